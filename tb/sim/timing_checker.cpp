@@ -113,6 +113,9 @@ struct TimingChecker::RegisterWatch {
         pin::bus_t data_1, data_2, stored;
     };
     std::vector<Edge> edges;
+    // The last edge until the register has stored (one delta later): a clock fall in between
+    // must not lose it, so it joins `edges` only when complete.
+    std::optional<Edge> storing;
     std::optional<sc_time> mux_change;
     sc_core::sc_event stored_ready;
 
@@ -182,16 +185,24 @@ void TimingChecker::add_window(const std::string& where, const sc_core::sc_signa
 
 void TimingChecker::add_register(const std::string& where, const pin::TwoInputRegister& r, int figure_register,
                                  int width) {
-    registers_.push_back(std::unique_ptr<RegisterWatch>(new RegisterWatch{where, figure_register, width, r, {}, {}, {}}));
+    registers_.push_back(
+        std::unique_ptr<RegisterWatch>(new RegisterWatch{where, figure_register, width, r, {}, {}, {}, {}}));
     RegisterWatch& w = *registers_.back();
     add_window(where, r.write_strobe(), {{figure_register == 46 ? "mux_44.out" : "mux_47.out", &r.mux_output()}}, &w);
     spawn_method(
         [&w] {
-            w.edges.push_back({sc_time_stamp(), w.reg.data_1.read(), w.reg.data_2.read(), 0});
+            w.storing = RegisterWatch::Edge{sc_time_stamp(), w.reg.data_1.read(), w.reg.data_2.read(), 0};
             w.stored_ready.notify(sc_core::SC_ZERO_TIME);  // the register stores in this delta cycle
         },
         r.write_strobe().posedge_event(), "register_edge");
-    spawn_method([&w] { w.edges.back().stored = w.reg.storage().stored(); }, w.stored_ready, "register_stored");
+    spawn_method(
+        [&w] {
+            if (!w.storing) return;
+            w.storing->stored = w.reg.storage().stored();
+            w.edges.push_back(*w.storing);
+            w.storing.reset();
+        },
+        w.stored_ready, "register_stored");
     spawn_method(
         [this, &w] {
             if (busy_fell_index_ == clock_index_ && !w.mux_change) w.mux_change = sc_time_stamp();
