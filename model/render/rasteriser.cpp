@@ -48,6 +48,11 @@ public:
             ++image_.stats.culled_triangles;
             return;
         }
+        if (nearly_antiparallel(v[0].normal, v[1].normal) || nearly_antiparallel(v[1].normal, v[2].normal) ||
+            nearly_antiparallel(v[2].normal, v[0].normal)) {
+            ++image_.stats.antiparallel_triangles;
+            return;
+        }
         std::sort(v.begin(), v.end(), [](const EdgePoint& a, const EdgePoint& b) { return a.y < b.y; });
         const int first_row = std::max(0, static_cast<int>(std::ceil(v[0].y - 0.5)));
         const int end_row = std::min(view_.size(), static_cast<int>(std::ceil(v[2].y - 0.5)));
@@ -70,12 +75,15 @@ private:
         const long long n = end - first;
         if (n <= 0) return;
         ++image_.stats.spans;
+        // Two edge points can be antiparallel even where no two vertices are (normals 120 degrees
+        // apart around a great circle): the device's set-up is undefined, so the span is left out.
         if (nearly_antiparallel(left.normal, right.normal)) {
             ++image_.stats.antiparallel_spans;
             return;
         }
         image_.stats.short_spans += n < 3 ? 1 : 0;
         image_.stats.longest_span = std::max(image_.stats.longest_span, n);
+        image_.stats.pixels_drawn += n;
         const auto fraction = [&](long long column) { return (column + 0.5 - left.x) / (right.x - left.x); };
         device_.run(slerp(left.normal, right.normal, fraction(first)), slerp(left.normal, right.normal, fraction(end - 1)),
                     n, normals_);

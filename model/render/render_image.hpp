@@ -21,10 +21,12 @@ struct PixelSample {
 
 struct RenderStats {
     long long triangles = 0, culled_triangles = 0;
+    long long antiparallel_triangles = 0;  // two vertex normals nearly antiparallel: no slerp edge, not drawn
     long long spans = 0;
     long long short_spans = 0;         // n < 3: set-up normals only, no recurrence
     long long antiparallel_spans = 0;  // ends nearly antiparallel: not drawn (no great circle)
     long long longest_span = 0;
+    long long pixels_drawn = 0;        // sum of the spans' n: the covered pixels again where nothing overlaps
 };
 
 struct RenderImage {
