@@ -1,5 +1,6 @@
 add_subdirectory(report)
 add_subdirectory(sim)
+add_subdirectory(output)
 add_subdirectory(tlm)
 add_subdirectory(cli)
 add_subdirectory(tests)

@@ -10,7 +10,6 @@ add_library(normgen_explore STATIC
   line_metrics.cpp
   list_parse.cpp
   lyon_form.cpp
-  partial_file.cpp
   patent_form.cpp
   reinsch_form.cpp
   restart_form.cpp

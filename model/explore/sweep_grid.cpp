@@ -76,8 +76,13 @@ std::vector<FormPoint> make_form_points(const SweepGrid& grid) {
     return points;
 }
 
-long long count_grid_points(const std::vector<LinePoint>& lines, const std::vector<FormPoint>& points) {
-    const long double total = static_cast<long double>(lines.size()) * static_cast<long double>(points.size());
+long long count_lines(const SweepGrid& grid) {
+    const std::size_t per_pixel_count = grid.random_pairs > 0 ? static_cast<std::size_t>(grid.random_pairs) : grid.psi_deg.size();
+    return static_cast<long long>(grid.pixels.size() * per_pixel_count);
+}
+
+long long count_grid_points(const SweepGrid& grid, const std::vector<FormPoint>& points) {
+    const long double total = static_cast<long double>(count_lines(grid)) * static_cast<long double>(points.size());
     if (total > max_grid_points)
         throw InputError("the grid has " + std::to_string(static_cast<long long>(total)) + " points, more than " +
                          std::to_string(max_grid_points) + ": narrow --widths, --cos-widths, --pixels, --psi-deg or --random-pairs");

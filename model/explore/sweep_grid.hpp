@@ -51,7 +51,9 @@ ref::Vec3 psi_line_end(double psi_deg);
 // A seeded pair of unit normals at most max_psi_deg apart.
 std::pair<ref::Vec3, ref::Vec3> random_pair(std::uint64_t pair_seed);
 
-// Throws InputError if the grid has more than max_grid_points points.
-long long count_grid_points(const std::vector<LinePoint>& lines, const std::vector<FormPoint>& points);
+// The lines make_lines would build, counted without building them.
+long long count_lines(const SweepGrid& grid);
+// Throws InputError if the grid has more than max_grid_points points; call before make_lines.
+long long count_grid_points(const SweepGrid& grid, const std::vector<FormPoint>& points);
 
 }  // namespace normgen::explore

@@ -4,5 +4,5 @@ target_link_libraries(normgen_cli PUBLIC normgen_ref)
 
 add_executable(normgen main.cpp command_compare.cpp command_netlist.cpp command_ref.cpp command_run.cpp command_sweep.cpp
   delay_options.cpp literal_notes.cpp misuse_options.cpp run_tlm.cpp timing_report.cpp)
-target_link_libraries(normgen PRIVATE normgen_cli normgen_explore normgen_report normgen_tb normgen_tlm_tb normgen::systemc)
+target_link_libraries(normgen PRIVATE normgen_cli normgen_explore normgen_output normgen_report normgen_tb normgen_tlm_tb normgen::systemc)
 set_target_properties(normgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

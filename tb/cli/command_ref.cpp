@@ -1,11 +1,10 @@
 // `normgen ref`: the reference arithmetic on one line, no simulation kernel.
 #include <iostream>
-#include <memory>
 
 #include "commands.hpp"
 #include "csv_writer.hpp"
 #include "device_options.hpp"
-#include "partial_file.hpp"
+#include "output_set.hpp"
 #include "text_report.hpp"
 
 namespace normgen::cli {
@@ -28,8 +27,8 @@ int command_ref(const Args& args) {
     const DeviceConfig config = parse_device_config(o);
     const LineRequest line = parse_line(o, config);
     const auto rows = static_cast<std::size_t>(o.integer("--rows", 40, 0, 1LL << 40));
-    std::unique_ptr<explore::PartialFile> csv;
-    if (auto path = o.value("--csv")) csv = std::make_unique<explore::PartialFile>(*path, "--csv");
+    output::OutputSet outputs;
+    output::AtomicFile* csv = o.has("--csv") ? &outputs.add(*o.value("--csv"), "--csv") : nullptr;
 
     const ref::LineSetup setup = ref::setup_line(line.na, line.nb, line.pixels, config);
     const long long strobes = config.variant.strobes_per_line(line.pixels);
@@ -39,7 +38,7 @@ int command_ref(const Args& args) {
     report::print_accuracy(std::cout, record);
     if (csv) {
         report::write_line_csv(csv->stream(), record);
-        csv->commit();
+        outputs.commit();
     }
     return 0;
 }

@@ -1,8 +1,11 @@
 // `normgen run`: one line (or several back to back) through the pin-level model with the
 // Fig. 5 driver, the scoreboard and the handshake checker.
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "csv_writer.hpp"
@@ -12,11 +15,12 @@
 #include "input_error.hpp"
 #include "literal_notes.hpp"
 #include "misuse_options.hpp"
-#include "partial_file.hpp"
+#include "output_set.hpp"
 #include "run_tlm.hpp"
 #include "testbench.hpp"
 #include "text_report.hpp"
 #include "timing_report.hpp"
+#include "vcd_capture.hpp"
 
 namespace normgen::cli {
 
@@ -37,6 +41,19 @@ void print_handshake(std::ostream& out, const tb::HandshakeChecker& checker, con
         << "  Start -> 35 rises: " << f.start_to_busy.to_string() << "\n"
         << "  strobe period on 34: " << f.strobe_period.to_string() << ", width: " << f.strobe_width.to_string()
         << "\n  last strobe -> 35 falls: " << f.last_strobe_to_idle.to_string() << '\n';
+}
+
+// --vcd X writes the regular files X.vcd and X.gtkw beside X; X itself must not be a device.
+output::AtomicFile& add_vcd_file(output::OutputSet& outputs, const std::string& given, const std::string& path) {
+    const auto not_regular = [](const std::string& name) {
+        return InputError("--vcd: '" + name + "' is not a regular file (--vcd X writes the files X.vcd and X.gtkw)");
+    };
+    struct stat s {};
+    if (stat(given.c_str(), &s) == 0 && S_ISDIR(s.st_mode))
+        throw InputError("--vcd: '" + given + "' is a directory, not a file name");
+    if (stat(given.c_str(), &s) == 0 && !S_ISREG(s.st_mode)) throw not_regular(given);
+    if (stat(path.c_str(), &s) == 0 && !S_ISREG(s.st_mode) && !S_ISDIR(s.st_mode)) throw not_regular(path);
+    return outputs.add(path, "--vcd");
 }
 }  // namespace
 
@@ -74,27 +91,21 @@ int command_run(const Args& args) {
     if (model == Model::tlm && o.has("--misuse"))
         throw InputError("--misuse applies to --model pin only (the TLM model has no pins); --reset-after works on both");
     const MisusePlan plan = plan_misuse(o, tb::LineJob{setup, strobes}, lines, config);
-    // Every output is checked and opened under its temporary name before the simulation starts.
-    std::unique_ptr<explore::PartialFile> csv;
-    if (auto path = o.value("--csv")) csv = std::make_unique<explore::PartialFile>(*path, "--csv");
-    if (model == Model::tlm) return run_tlm(o, {config, setup, clock_ns, lines, reset_after, rows}, csv.get());
+    // Every output is checked and its temporary created before the simulation starts.
+    output::OutputSet outputs;
+    output::AtomicFile* csv = o.has("--csv") ? &outputs.add(*o.value("--csv"), "--csv") : nullptr;
+    if (model == Model::tlm) return run_tlm(o, {config, setup, clock_ns, lines, reset_after, rows}, csv);
 
     tb::TestbenchOptions options;
     options.config = config;
     options.clock_period = sc_core::sc_time(clock_ns, sc_core::SC_NS);
     apply_delay_options(o, config.arith.width, options);
-    std::unique_ptr<explore::PartialPath> vcd;
-    std::unique_ptr<explore::PartialFile> gtkw;
+    std::optional<output::VcdCapture> vcd;  // outlives the bench: its tracer writes into it
     if (auto path = o.value("--vcd")) {
-        explore::check_output_path(*path, "--vcd");
-        std::string base = *path;  // SystemC names the file BASE.vcd
-        if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
-        if (o.value("--csv") == base + ".vcd" || o.value("--csv") == report::gtkw_path_for(*path))
-            throw InputError("--csv and --vcd name the same file '" + *o.value("--csv") + "'");
-        vcd = std::make_unique<explore::PartialPath>(base + ".vcd", base + ".partial.vcd", "--vcd");
-        gtkw = std::make_unique<explore::PartialFile>(report::gtkw_path_for(*path), "--vcd");
-        gtkw->stream() << report::gtkw_session(*path, config);
-        options.vcd_path = vcd->partial();
+        output::AtomicFile& file = add_vcd_file(outputs, *path, report::vcd_path_for(*path));
+        add_vcd_file(outputs, *path, report::gtkw_path_for(*path)).stream() << report::gtkw_session(*path, config);
+        vcd.emplace(file);
+        options.vcd_path = vcd->tracer_path();
     }
     auto bench = std::make_unique<tb::Testbench>("tb", options);
     for (const tb::LineJob& job : plan.jobs) bench->add_line(job);
@@ -125,15 +136,13 @@ int command_run(const Args& args) {
               << "\nresult: " << (result.errors == 0 ? "PASS" : "FAIL") << " (" << result.errors << " error(s))\n";
     if (csv && shown < records.size()) {
         report::write_line_csv(csv->stream(), records[shown], {{"clock_ns", std::to_string(clock_ns)}});
-        csv->commit();
     } else if (csv) {
         std::cout << "no line was recorded: no CSV written\n";
+        outputs.discard(*csv);
     }
-    bench.reset();  // closes the VCD
-    if (vcd) {
-        vcd->commit();
-        gtkw->commit();
-    }
+    bench.reset();  // closes the tracer
+    if (vcd) vcd->finish();
+    outputs.commit();
     return result.errors == 0 ? 0 : 1;
 }
 

@@ -2,7 +2,6 @@
 // forms x widths x lines through the reference arithmetic, no simulation kernel, on all cores.
 #include <cstdio>
 #include <iostream>
-#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -11,7 +10,7 @@
 #include "input_error.hpp"
 #include "list_parse.hpp"
 #include "options.hpp"
-#include "partial_file.hpp"
+#include "output_set.hpp"
 #include "sweep_csv.hpp"
 
 namespace normgen::cli {
@@ -100,21 +99,24 @@ int command_sweep(const Args& args) {
         return 0;
     }
     const SweepRequest request = parse_request(o);
-    const auto lines = explore::make_lines(request.grid);
+    // Every limit from the grid's counts, before a line is built.
     const auto points = explore::make_form_points(request.grid);
-    const long long grid_points = explore::count_grid_points(lines, points);
+    const long long grid_points = explore::count_grid_points(request.grid, points);
     const bool per_pixel = o.has("--per-pixel-csv");
     if (per_pixel) {
-        long long rows = 0;
-        for (const auto& line : lines) rows += line.pixels * static_cast<long long>(points.size());
+        long double rows = 0;
+        for (const long long n : request.grid.pixels)
+            rows += static_cast<long double>(n) * static_cast<long double>(grid_points / request.grid.pixels.size());
         if (rows > max_per_pixel_rows)
-            throw InputError("--per-pixel-csv: the grid has " + std::to_string(rows) + " pixel rows, more than " +
-                             std::to_string(max_per_pixel_rows) + ": narrow the grid");
+            throw InputError("--per-pixel-csv: the grid has " + std::to_string(static_cast<long long>(rows)) +
+                             " pixel rows, more than " + std::to_string(max_per_pixel_rows) + ": narrow the grid");
     }
-    // Open the outputs before the work, so an unwritable path fails at once.
-    std::unique_ptr<explore::PartialFile> csv, pixel_csv;
-    if (auto path = o.value("--csv")) csv = std::make_unique<explore::PartialFile>(*path, "--csv");
-    if (auto path = o.value("--per-pixel-csv")) pixel_csv = std::make_unique<explore::PartialFile>(*path, "--per-pixel-csv");
+    // Open the outputs before the work, so an unwritable or clashing path fails at once.
+    output::OutputSet outputs;
+    output::AtomicFile* csv = o.has("--csv") ? &outputs.add(*o.value("--csv"), "--csv") : nullptr;
+    output::AtomicFile* pixel_csv =
+        per_pixel ? &outputs.add(*o.value("--per-pixel-csv"), "--per-pixel-csv") : nullptr;
+    const auto lines = explore::make_lines(request.grid);
 
     explore::SweepOptions options;
     options.threads = request.threads;
@@ -131,11 +133,8 @@ int command_sweep(const Args& args) {
                                       {"threshold_shade8_lsb", threshold.str()},
                                       {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"}};
     explore::write_summary_csv(csv ? csv->stream() : std::cout, lines, points, results, keys);
-    if (csv) csv->commit();
-    if (pixel_csv) {
-        explore::write_per_pixel_csv(pixel_csv->stream(), lines, points, results, keys);
-        pixel_csv->commit();
-    }
+    if (pixel_csv) explore::write_per_pixel_csv(pixel_csv->stream(), lines, points, results, keys);
+    outputs.commit();
     if (request.progress) {
         long long normals = 0;
         for (const auto& line : lines) normals += line.pixels * static_cast<long long>(points.size());

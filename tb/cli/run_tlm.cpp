@@ -51,7 +51,7 @@ sc_time reset_offset(const RunRequest& r, const tlm_model::SequenceTiming& timin
 }
 }  // namespace
 
-int run_tlm(const Options& o, const RunRequest& r, explore::PartialFile* csv) {
+int run_tlm(const Options& o, const RunRequest& r, output::AtomicFile* csv) {
     reject_pin_only_options(o);
     tb::TlmBenchOptions options;
     options.config = r.config;

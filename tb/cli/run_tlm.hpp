@@ -7,7 +7,7 @@
 #include "device_config.hpp"
 #include "line_setup.hpp"
 #include "options.hpp"
-#include "partial_file.hpp"
+#include "atomic_file.hpp"
 
 namespace normgen::cli {
 
@@ -26,6 +26,6 @@ struct RunRequest {
     std::size_t rows = 40;
 };
 
-int run_tlm(const Options& options, const RunRequest& request, explore::PartialFile* csv);
+int run_tlm(const Options& options, const RunRequest& request, output::AtomicFile* csv);
 
 }  // namespace normgen::cli

@@ -1,6 +1,6 @@
 #pragma once
 // The per-pixel CSV (docs/csv-format.md): `# key=value` header lines, then one row per pixel.
-// The caller owns the file (explore::PartialFile: written as FILE.partial, renamed when complete).
+// The caller owns the file (output::AtomicFile: written under a unique temporary, renamed when complete).
 #include <ostream>
 #include <string>
 #include <utility>

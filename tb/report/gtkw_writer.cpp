@@ -70,6 +70,11 @@ void Session::slice(char axis, int first, int pin_n0, int pin_out) {
 }
 }  // namespace
 
+std::string vcd_path_for(const std::string& vcd_option) {
+    if (vcd_option.size() > 4 && vcd_option.compare(vcd_option.size() - 4, 4, ".vcd") == 0) return vcd_option;
+    return vcd_option + ".vcd";
+}
+
 std::string gtkw_path_for(const std::string& vcd_path) {
     std::string base = vcd_path;
     if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
@@ -77,8 +82,7 @@ std::string gtkw_path_for(const std::string& vcd_path) {
 }
 
 std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config) {
-    std::string vcd = vcd_path;
-    if (vcd.size() <= 4 || vcd.compare(vcd.size() - 4, 4, ".vcd") != 0) vcd += ".vcd";  // as the testbench names it
+    const std::string vcd = vcd_path_for(vcd_path);
     Session s(config);
     s.group("Pins 31-35 (Fig. 1: Start, clock, reset, data valid, End)", true);
     for (const char* pin : {"pin_33_reset_n", "pin_31_start_n", "pin_32_clock", "pin_35_busy", "pin_34_valid"})

@@ -8,6 +8,9 @@
 
 namespace normgen::report {
 
+// FILE -> FILE.vcd, as the testbench names the VCD (a name already ending in ".vcd" is kept).
+std::string vcd_path_for(const std::string& vcd_option);
+
 // FILE.vcd -> FILE.gtkw (any other name gets ".gtkw" appended after removing a ".vcd").
 std::string gtkw_path_for(const std::string& vcd_path);
 

@@ -1,0 +1,29 @@
+#include "output_set.hpp"
+
+#include "input_error.hpp"
+
+namespace normgen::output {
+
+AtomicFile& OutputSet::add(const std::string& path, const std::string& option) {
+    OutputTarget target = check_target(path, option);
+    for (const auto& f : files_)
+        if (same_file(f->target(), target))
+            throw InputError(f->target().option + " and " + option + " name the same file '" + path + "'");
+    files_.push_back(std::make_unique<AtomicFile>(std::move(target)));
+    return *files_.back();
+}
+
+void OutputSet::discard(const AtomicFile& file) {
+    for (auto it = files_.begin(); it != files_.end(); ++it)
+        if (it->get() == &file) {
+            files_.erase(it);
+            return;
+        }
+}
+
+void OutputSet::commit() {
+    for (const auto& f : files_) f->finish();
+    for (const auto& f : files_) f->publish();
+}
+
+}  // namespace normgen::output

@@ -1,0 +1,24 @@
+#pragma once
+// The output files of one command: each checked and its temporary created before any work, no
+// two the same file, all committed together at the end (every file finished before any is
+// renamed, so a write failure in one leaves none of them under its final name).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "atomic_file.hpp"
+
+namespace normgen::output {
+
+class OutputSet {
+public:
+    // InputError if `path` cannot be written or is the same file as an output added before.
+    AtomicFile& add(const std::string& path, const std::string& option);
+    void discard(const AtomicFile& file);  // not written after all: its temporary is removed
+    void commit();
+
+private:
+    std::vector<std::unique_ptr<AtomicFile>> files_;
+};
+
+}  // namespace normgen::output

@@ -1,0 +1,67 @@
+#include "output_target.hpp"
+
+#include <limits.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+
+#include "input_error.hpp"
+
+namespace normgen::output {
+
+namespace {
+std::string real_path(const std::string& path) {
+    char buffer[PATH_MAX];
+    return realpath(path.c_str(), buffer) ? std::string(buffer) : path;
+}
+
+std::string name_of(const std::string& path) {
+    const std::size_t slash = path.rfind('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+}  // namespace
+
+std::string directory_of(const std::string& path) {
+    const std::size_t slash = path.rfind('/');
+    return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
+
+OutputTarget check_target(const std::string& path, const std::string& option) {
+    if (path.empty()) throw InputError(option + " needs a file name, got ''");
+    OutputTarget t{option, path, "", false, false, 0, 0};
+    const std::string cannot = option + ": cannot write '" + path + "': ";
+    struct stat s {};
+    if (stat(path.c_str(), &s) == 0) {
+        if (S_ISDIR(s.st_mode)) throw InputError(option + ": '" + path + "' is a directory, not a file name");
+        t.exists = true;
+        t.special = !S_ISREG(s.st_mode);
+        t.dev = s.st_dev;
+        t.ino = s.st_ino;
+        // Root may write anything: a file without any write bit was made read-only on purpose.
+        if (access(path.c_str(), W_OK) != 0 || (!t.special && (s.st_mode & 0222) == 0))
+            throw InputError(cannot + "it exists and is read-only (normgen does not replace it)");
+        t.resolved = t.special ? path : real_path(path);
+        if (t.special) return t;
+    } else if (errno != ENOENT && errno != ENOTDIR) {
+        throw InputError(cannot + std::strerror(errno));
+    }
+    const std::string dir = directory_of(t.exists ? t.resolved : path);
+    if (stat(dir.c_str(), &s) != 0) throw InputError(cannot + "directory '" + dir + "' does not exist");
+    if (!S_ISDIR(s.st_mode)) throw InputError(cannot + "'" + dir + "' is not a directory");
+    if (access(dir.c_str(), W_OK) != 0) throw InputError(cannot + "directory '" + dir + "' is not writable");
+    if (!t.exists) {
+        const std::string real_dir = real_path(dir);
+        t.resolved = real_dir + (real_dir.back() == '/' ? "" : "/") + name_of(path);
+    }
+    return t;
+}
+
+bool same_file(const OutputTarget& a, const OutputTarget& b) {
+    if (a.exists && b.exists) return a.dev == b.dev && a.ino == b.ino;
+    return !a.exists && !b.exists && a.resolved == b.resolved;
+}
+
+}  // namespace normgen::output

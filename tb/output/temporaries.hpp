@@ -1,0 +1,19 @@
+#pragma once
+// The temporaries this process has created and not yet renamed or removed. A SIGINT, SIGTERM,
+// SIGHUP, SIGPIPE or SIGABRT removes them (only if the name still holds the file normgen created)
+// before the signal's default action ends the process, so an interrupted run leaves no litter.
+#include <sys/types.h>
+
+#include <string>
+
+namespace normgen::output {
+
+// Tracks `path` (a file, or a directory removed after the files) created as inode `ino` on
+// `dev`; returns the slot to pass to untrack_temporary. Installs the signal handlers once.
+int track_temporary(const std::string& path, bool directory, dev_t dev, ino_t ino);
+void untrack_temporary(int slot);
+
+// Removes `path` if it is still the inode normgen created; false if it was not (left alone).
+bool remove_own(const std::string& path, bool directory, dev_t dev, ino_t ino);
+
+}  // namespace normgen::output
