@@ -1,9 +1,12 @@
 # Bit-width exploration (issue 5): the sweep engine, its metrics, the alternative recurrence
 # forms and the prior-art models. Plain C++ on top of normgen_ref, no SystemC.
 add_library(normgen_explore STATIC
+  adversarial_search.cpp
   deering_form.cpp
+  error_bound.cpp
   form.cpp
   form_registry.cpp
+  gate_cost.cpp
   ideal_line.cpp
   linear_interpolator.cpp
   linear_renorm_form.cpp
@@ -16,7 +19,9 @@ add_library(normgen_explore STATIC
   slerp_form.cpp
   sweep.cpp
   sweep_csv.cpp
-  sweep_grid.cpp)
+  sweep_grid.cpp
+  width_chooser.cpp
+  widths_csv.cpp)
 target_include_directories(normgen_explore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(normgen_explore PUBLIC normgen_ref Threads::Threads)

@@ -37,6 +37,8 @@ Cost DeeringForm::cost(const ref::ArithConfig& arith, long long pixels) const {
     Cost c;
     c.multipliers = 6;  // three squares, three scalings
     c.adders = 5;       // three interpolation steps, two for the dot product
+    c.multiplier_cells = 3LL * arith.width * arith.width + 3LL * arith.width * arith.cos_width;
+    c.adder_bits = 3LL * (arith.width + interpolator_guard_bits(pixels)) + 2LL * arith.width;
     c.register_bits = LinearInterpolator::register_bits(arith, pixels);
     c.table_bits = static_cast<long long>(table_size_) * arith.cos_width;
     c.pipeline_stages = 5;  // square, add, add, table look-up, scale

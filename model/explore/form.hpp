@@ -2,9 +2,11 @@
 // A way of producing the normals of one line in W-bit fixed point: the patent's recurrence,
 // a better-conditioned variant, or a prior-art method. Each form says which grid axes it uses,
 // what it costs in hardware, and computes a line into a LineMetrics.
+#include <optional>
 #include <string>
 
 #include "device_config.hpp"
+#include "error_bound.hpp"
 #include "ideal_line.hpp"
 #include "line_metrics.hpp"
 #include "line_setup.hpp"
@@ -15,6 +17,9 @@ namespace normgen::explore {
 struct Cost {
     int multipliers = 0;
     int adders = 0;              // adders and subtractors, one per W-bit-ish carry chain
+    long long multiplier_cells = 0;  // sum over multipliers of a x b (array multiplier: one cell per bit pair)
+    long long adder_bits = 0;        // sum over adders of their widths (one full adder per bit)
+    long long shifter_mux_bits = 0;  // 2:1 multiplexers of variable shifters
     long long register_bits = 0; // state registers of the datapath (not the pixel counter, common to all)
     long long table_bits = 0;    // lookup-table memory
     double cycles_per_normal = 1;
@@ -36,6 +41,12 @@ public:
     virtual bool uses_carry_in() const { return false; }  // the patent's adders' carry-in axis
     virtual bool uses_rounding() const { return true; }
     virtual Cost cost(const ref::ArithConfig& arith, long long pixels) const = 0;
+    // A proven upper bound on the error of every line of `pixels` pixels whose angle lies in
+    // `psi` (docs/error-bound.md); nullopt where the form has none.
+    virtual std::optional<ErrorBound> error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const {
+        (void)arith, (void)pixels, (void)psi;
+        return std::nullopt;
+    }
     // Every pixel t = 0 .. n-1 of the line into `metrics`, in order.
     virtual void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const = 0;
 };

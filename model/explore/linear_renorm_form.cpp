@@ -9,6 +9,8 @@ Cost LinearRenormForm::cost(const ref::ArithConfig& arith, long long pixels) con
     Cost c;
     c.multipliers = 6;  // three squares, three scalings; the exact 1/sqrt unit is not counted
     c.adders = 5;
+    c.multiplier_cells = 6LL * arith.width * arith.width;
+    c.adder_bits = 3LL * (arith.width + interpolator_guard_bits(pixels)) + 2LL * arith.width;
     c.register_bits = LinearInterpolator::register_bits(arith, pixels);
     c.pipeline_stages = 5;  // square, add, add, 1/sqrt, scale
     c.setup_normals = 2;

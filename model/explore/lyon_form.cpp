@@ -15,6 +15,8 @@ Cost LyonForm::cost(const ref::ArithConfig& arith, long long pixels) const {
     Cost c;
     c.multipliers = 6;  // three squares, three scalings
     c.adders = 6;       // three interpolation steps, two for the dot product, one for 3 - N.N
+    c.multiplier_cells = 6LL * arith.width * arith.width;
+    c.adder_bits = 3LL * (arith.width + interpolator_guard_bits(pixels)) + 3LL * arith.width;
     c.register_bits = LinearInterpolator::register_bits(arith, pixels);
     c.pipeline_stages = 5;  // square, add, add, subtract, scale
     c.setup_normals = 2;    // N_A, N_B

@@ -1,5 +1,8 @@
 #include "patent_form.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include "datapath.hpp"
 
 namespace normgen::explore {
@@ -8,6 +11,8 @@ Cost PatentForm::cost(const ref::ArithConfig& arith, long long) const {
     Cost c;
     c.multipliers = 3;  // 2, 6, 10
     c.adders = 3;       // 1, 5, 9
+    c.multiplier_cells = 3LL * arith.cos_width * arith.width;  // C x W: input 2's grounded LSB needs no cells
+    c.adder_bits = 3LL * arith.width;
     c.register_bits = 6LL * arith.width + arith.cos_width;  // 3/4/7/8/11/12 and 13
     c.pipeline_stages = 2;  // multiplier, then adder, in one clock
     c.setup_normals = 2;    // N(0), N(1)
@@ -48,6 +53,42 @@ void PatentForm::run(const LineInput& line, const ref::ArithConfig& arith, LineM
     metrics.add(0, s.n0, false);
     metrics.add(1, s.n1, false);
     run_recurrence(s.n0, s.n1, s.cos_code, 1, s.pixels, arith, metrics);
+}
+
+namespace {
+// The largest |error| one step of the cut and the adder injects, in LSB of N: the cut of a
+// product that is a multiple of 2^-(C-2) LSB (floor, or floor(y + 1/2)), then the carry-in's
+// bias cin - 1 (docs/error-bound.md).
+double step_error_lsb(const ref::ArithConfig& arith) {
+    const double granule = std::ldexp(1.0, -(arith.cos_width - 2));
+    const double bias = 1.0 - arith.carry_in;
+    if (arith.rounding == ref::Rounding::truncate) return 1 - granule + bias;  // in [-(1 - granule), 0]
+    return 0.5 + bias;                                                          // in (-1/2, 1/2]
+}
+}  // namespace
+
+ErrorBound patent_recurrence_bound(const ref::ArithConfig& arith, long long pixels, long long segment, PsiRange psi) {
+    const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
+    // Register 13 holds cos phi to the nearest of 2^-(C-1), from a cos within 1 ulp.
+    const double coefficient_error = std::ldexp(1.0, -arith.cos_width) + std::ldexp(1.0, -53);
+    ErrorBound bound = max_over_range(pixels, psi, [&](double phi_lo, double phi_hi) {
+        RecurrenceErrorModel m;
+        m.setup_error = root3 * lsb / 2;  // nearest codes, no saturation: |component| <= 1 < 2 - LSB
+        m.step_error = root3 * lsb * step_error_lsb(arith);
+        m.coefficient_error = coefficient_error;
+        const double cos_hi = std::min(1.0, round_up(std::cos(phi_lo) + coefficient_error));
+        const double cos_lo = std::max(0.0, round_down(std::cos(phi_hi) - coefficient_error));
+        m.theta_lo = cos_hi >= 1 ? 0 : round_down(std::acos(cos_hi));
+        m.theta_hi = round_up(std::acos(cos_lo));
+        return recurrence_bound(segment, m);
+    });
+    // The analysis assumes no register wraps: every component within 1 + bound of the origin.
+    if (!(bound.normal < 1 - lsb)) bound.normal = std::numeric_limits<double>::infinity();
+    return bound;
+}
+
+std::optional<ErrorBound> PatentForm::error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const {
+    return patent_recurrence_bound(arith, pixels, pixels, psi);
 }
 
 }  // namespace normgen::explore

@@ -13,7 +13,12 @@ public:
     bool uses_carry_in() const override { return true; }
     Cost cost(const ref::ArithConfig& arith, long long pixels) const override;
     void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const override;
+    std::optional<ErrorBound> error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const override;
 };
+
+// The bound of the patent's recurrence run for `segment` pixels (N(0), N(1) loaded, then
+// segment - 2 steps) on lines of `pixels` pixels, so phi = psi / (pixels - 1). Shared with restart.
+ErrorBound patent_recurrence_bound(const ref::ArithConfig& arith, long long pixels, long long segment, PsiRange psi);
 
 // The recurrence from the loaded N(t0-1) = prev, N(t0) = cur, for pixels t0+1 .. end-1. Shared
 // with the restart form.

@@ -21,6 +21,7 @@ public:
     bool uses_cos_width() const override { return true; }
     Cost cost(const ref::ArithConfig& arith, long long pixels) const override;
     void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const override;
+    std::optional<ErrorBound> error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const override;
 };
 
 // Bits of the exponent register: frac_bits of k stays below 2^7 for every line the sweep accepts.

@@ -23,4 +23,10 @@ void RestartForm::run(const LineInput& line, const ref::ArithConfig& arith, Line
     }
 }
 
+// Each segment restarts from exactly quantised normals: the patent's bound over K pixels, with
+// phi still psi / (n - 1).
+std::optional<ErrorBound> RestartForm::error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const {
+    return patent_recurrence_bound(arith, pixels, std::min(pixels, period_), psi);
+}
+
 }  // namespace normgen::explore

@@ -17,3 +17,9 @@ add_test(NAME explore_plots_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plots_smoke_test.sh $<TARGET_FILE:normgen> ${PROJECT_SOURCE_DIR}/.venv/bin/python
           ${PROJECT_SOURCE_DIR}/tools/plots ${CMAKE_CURRENT_BINARY_DIR}/plots_smoke)
 set_tests_properties(explore_plots_smoke PROPERTIES LABELS "integration")
+
+# The certified-widths engine: the bound against measured errors, the chooser against scans.
+add_executable(bound_tests error_bound_test.cpp width_chooser_test.cpp)
+target_link_libraries(bound_tests PRIVATE normgen_explore GTest::gtest_main)
+gtest_discover_tests(bound_tests TEST_FILTER "-*Regression*" PROPERTIES LABELS "unit")
+gtest_discover_tests(bound_tests TEST_FILTER "*Regression*" PROPERTIES LABELS "regression")

@@ -1,0 +1,240 @@
+#include "adversarial_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include "sweep_grid.hpp"
+
+namespace normgen::explore {
+
+namespace {
+constexpr double radians_per_degree = 3.14159265358979323846 / 180.0;
+
+ref::Vec3 unit(ref::Vec3 v) { return (1.0 / ref::norm(v)) * v; }
+
+// A unit vector orthogonal to `a`.
+ref::Vec3 orthogonal(ref::Vec3 a) {
+    const ref::Vec3 guide = std::fabs(a.x) < 0.6 ? ref::Vec3{1, 0, 0} : ref::Vec3{0, 1, 0};
+    return unit(guide - ref::dot(guide, a) * a);
+}
+
+struct Plane {
+    ref::Vec3 start, axis;  // orthonormal: the line of angle psi ends at cos psi start + sin psi axis
+};
+
+std::vector<Plane> search_planes() {
+    const ref::Vec3 sweep_start = psi_line_start();
+    const ref::Vec3 sweep_axis = unit(psi_line_end(90) - ref::dot(psi_line_end(90), sweep_start) * sweep_start);
+    const ref::Vec3 diagonal = unit({1, 1, 1});
+    return {{sweep_start, sweep_axis},
+            {{1, 0, 0}, {0, 1, 0}},
+            {{0, 1, 0}, {0, 0, 1}},
+            {{0, 0, 1}, {1, 0, 0}},
+            {diagonal, unit({1, -1, 0})},
+            {unit({0, 0.6, 0.8}), unit({1, 0, 0})}};
+}
+
+// Angles, degrees: fine where the patent's error peaks (small psi), coarser above.
+std::vector<double> dense_angles(PsiRange psi, double density) {
+    struct Band {
+        double end, step;
+    };
+    const Band bands[] = {{3, 0.01}, {10, 0.02}, {60, 0.1}, {180, 0.25}};
+    std::vector<double> angles;
+    if (psi.lo_deg <= 0) angles.push_back(0);
+    double a = 0;
+    for (const Band& b : bands) {
+        const double step = b.step / density;
+        while (a + step <= b.end + 1e-9) {
+            a += step;
+            if (a >= psi.lo_deg && a <= psi.hi_deg) angles.push_back(a);
+        }
+    }
+    if (angles.empty() || angles.back() < psi.hi_deg) angles.push_back(psi.hi_deg);
+    return angles;
+}
+
+// Rotates `v` by `angle` towards `direction` (orthogonal to v).
+ref::Vec3 turn(ref::Vec3 v, ref::Vec3 direction, double angle) {
+    return unit(std::cos(angle) * v + std::sin(angle) * direction);
+}
+
+void merge_into(SearchResult& total, const SearchResult& part, const SearchTarget& target) {
+    if (part.lines_tried == 0) return;
+    if (total.lines_tried == 0 || target.badness(part.worst) > target.badness(total.worst)) total.worst = part.worst;
+    total.lines_tried += part.lines_tried;
+    total.broken |= part.broken;
+}
+
+double angle_between(const TestLine& l) { return ref::angle_degrees(l.na, l.nb); }
+bool in_range(const TestLine& l, PsiRange psi) {
+    const double a = angle_between(l);
+    return a >= psi.lo_deg && a <= psi.hi_deg;
+}
+
+// Coordinate search over the four tangent directions of N_A and N_B, with a few random moves per
+// round (the error landscape is rough: rounding patterns change with every LSB).
+LineError local_search(const Form& form, const ref::ArithConfig& arith, long long pixels, LineError best,
+                       const SearchOptions& options, std::uint64_t seed, long long& evaluations) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> gauss;
+    double step = std::max(1e-4, 0.05 * best.psi_deg * radians_per_degree);
+    int left = options.local_evaluations;
+    auto try_line = [&](const TestLine& candidate) {
+        if (left <= 0 || !in_range(candidate, options.psi)) return false;
+        --left;
+        ++evaluations;
+        const LineError e = measure_line(form, arith, pixels, candidate);
+        if (options.target.badness(e) <= options.target.badness(best)) return false;
+        best = e;
+        return true;
+    };
+    while (left > 0 && step > 1e-10) {
+        bool improved = false;
+        const ref::Vec3 a_u = orthogonal(best.line.na), a_v = unit(ref::cross(best.line.na, a_u));
+        const ref::Vec3 b_u = orthogonal(best.line.nb), b_v = unit(ref::cross(best.line.nb, b_u));
+        for (const double sign : {1.0, -1.0}) {
+            const TestLine base = best.line;
+            improved |= try_line({turn(base.na, a_u, sign * step), base.nb});
+            improved |= try_line({turn(base.na, a_v, sign * step), base.nb});
+            improved |= try_line({base.na, turn(base.nb, b_u, sign * step)});
+            improved |= try_line({base.na, turn(base.nb, b_v, sign * step)});
+        }
+        for (int k = 0; k < 4; ++k) {
+            const TestLine base = best.line;
+            const double s = step * std::fabs(gauss(rng));
+            improved |= try_line({turn(base.na, unit(gauss(rng) * a_u + gauss(rng) * a_v), s),
+                                  turn(base.nb, unit(gauss(rng) * b_u + gauss(rng) * b_v), s)});
+        }
+        if (!improved) step /= 2;
+    }
+    return best;
+}
+}  // namespace
+
+double SearchTarget::badness(const LineError& e) const {
+    const bool by_shade = std::isfinite(shade8), by_angle = std::isfinite(degrees);
+    if (!by_shade && !by_angle) return e.shade8;
+    return std::max(by_shade ? e.shade8 / shade8 : 0.0, by_angle ? e.degrees / degrees : 0.0);
+}
+
+LineError measure_line(const Form& form, const ref::ArithConfig& arith, long long pixels, const TestLine& line) {
+    const ref::LineSetup setup = patent_setup(line.na, line.nb, pixels, ref::ArithConfig{});
+    const IdealLine ideal(setup);
+    LineMetrics metrics(ideal, arith.frac_bits(), 0.5);
+    form.run({setup, ideal}, arith, metrics);
+    const LineSummary s = metrics.summary();
+    return {line, setup.psi / radians_per_degree, s.max_err_shade8_lsb, s.max_angle_deg};
+}
+
+std::vector<TestLine> dense_lines(PsiRange psi, double density) {
+    std::vector<TestLine> lines;
+    const std::vector<double> angles = dense_angles(psi, density);
+    for (const Plane& p : search_planes())
+        for (const double a : angles) {
+            const double r = a * radians_per_degree;
+            lines.push_back({p.start, std::cos(r) * p.start + std::sin(r) * p.axis});
+        }
+    return lines;
+}
+
+std::vector<TestLine> random_small_psi_lines(long long count, std::uint64_t seed, PsiRange psi) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> gauss;
+    std::uniform_real_distribution<double> uniform(0, 1);
+    const double hi = std::min(psi.hi_deg, std::max(psi.lo_deg, 10.0));
+    std::vector<TestLine> lines;
+    while (static_cast<long long>(lines.size()) < count) {
+        const ref::Vec3 g{gauss(rng), gauss(rng), gauss(rng)};
+        if (ref::norm(g) < 1e-6) continue;
+        const ref::Vec3 na = unit(g);
+        const ref::Vec3 u = orthogonal(na), v = unit(ref::cross(na, u));
+        const double spin = 2 * 3.14159265358979323846 * uniform(rng);
+        const ref::Vec3 axis = std::cos(spin) * u + std::sin(spin) * v;
+        const double x = uniform(rng);
+        const double angle = psi.lo_deg + (hi - psi.lo_deg) * x * x;  // denser towards the small end
+        const double r = angle * radians_per_degree;
+        lines.push_back({na, std::cos(r) * na + std::sin(r) * axis});
+    }
+    return lines;
+}
+
+SearchResult worst_of(const Form& form, const ref::ArithConfig& arith, long long pixels, const std::vector<TestLine>& lines,
+                      const SearchOptions& options) {
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
+    std::mutex mutex;
+    SearchResult result;
+    auto work = [&] {
+        SearchResult local;
+        for (std::size_t i; !stop && (i = next++) < lines.size();) {
+            const LineError e = measure_line(form, arith, pixels, lines[i]);
+            ++local.lines_tried;
+            if (local.lines_tried == 1 || options.target.badness(e) > options.target.badness(local.worst)) local.worst = e;
+            if (options.target.broken_by(e)) {
+                local.broken = true;
+                if (options.stop_at_break) stop = true;
+            }
+        }
+        const std::lock_guard<std::mutex> lock(mutex);
+        merge_into(result, local, options.target);
+    };
+    const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(lines.size())));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    return result;
+}
+
+SearchResult adversarial_search(const Form& form, const ref::ArithConfig& arith, long long pixels,
+                                const SearchOptions& options) {
+    SearchResult total;
+    auto merge = [&](const SearchResult& r) {
+        merge_into(total, r, options.target);
+        return options.stop_at_break && total.broken;
+    };
+    if (merge(worst_of(form, arith, pixels, dense_lines(options.psi, options.density), options))) return total;
+    if (merge(worst_of(form, arith, pixels, random_small_psi_lines(options.random_pairs, options.seed, options.psi), options)))
+        return total;
+
+    if (options.local_starts <= 0 || total.lines_tried == 0) return total;
+    // Local search from the worst dense line and from the worst lines of a few angle bands.
+    std::vector<LineError> starts{total.worst};
+    const std::vector<TestLine> probes = dense_lines(options.psi, std::min(0.25, options.density));
+    for (int k = 1; k < options.local_starts && !probes.empty(); ++k) {
+        const std::size_t begin = probes.size() * static_cast<std::size_t>(k - 1) / static_cast<std::size_t>(options.local_starts);
+        const std::size_t end = probes.size() * static_cast<std::size_t>(k) / static_cast<std::size_t>(options.local_starts);
+        const std::vector<TestLine> band(probes.begin() + static_cast<long>(begin), probes.begin() + static_cast<long>(end));
+        SearchOptions quiet = options;
+        quiet.stop_at_break = false;
+        quiet.threads = 1;
+        const SearchResult r = worst_of(form, arith, pixels, band, quiet);
+        merge_into(total, r, options.target);
+        starts.push_back(r.worst);
+    }
+    std::vector<LineError> found(starts.size());
+    std::vector<long long> evaluations(starts.size(), 0);
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t i; (i = next++) < starts.size();)
+            found[i] = local_search(form, arith, pixels, starts[i], options, options.seed + 7919 * (i + 1), evaluations[i]);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::min<int>(options.threads, static_cast<int>(starts.size())); ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    for (std::size_t i = 0; i < found.size(); ++i) {
+        SearchResult r;
+        r.worst = found[i];
+        r.broken = options.target.broken_by(found[i]);
+        r.lines_tried = evaluations[i];
+        merge(r);
+    }
+    return total;
+}
+
+}  // namespace normgen::explore

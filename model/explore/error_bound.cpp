@@ -1,0 +1,111 @@
+#include "error_bound.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <tuple>
+
+#include "sweep_grid.hpp"
+
+namespace normgen::explore {
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+// Relative margin for every libm result and double operation the bound uses: glibc documents
+// sin, cos, acos, asin within 1-2 ulp (2.2e-16 each); 1e-13 covers chains of a few dozen.
+constexpr double margin = 1e-13;
+// Absolute slack on the final bound: the ideal the metric uses is the double rounding of
+// cos(t phi) N_A + sin(t phi) N_K (a few 1e-16), and |ideal| = 1 within as much.
+constexpr double ideal_slack = 1e-12;
+
+// max |sin a| over [lo, hi], 0 <= lo <= hi.
+double max_abs_sin(double lo, double hi) {
+    lo = round_down(lo);
+    hi = round_up(hi);
+    if (hi - lo >= pi) return 1;
+    const double first_peak = pi / 2 + pi * std::ceil((lo - pi / 2) / pi);  // the first pi/2 + k pi >= lo
+    if (round_down(first_peak) <= hi) return 1;
+    return std::min(1.0, round_up(std::max(std::fabs(std::sin(lo)), std::fabs(std::sin(hi)))));
+}
+}  // namespace
+
+double round_up(double x) { return x >= 0 ? x * (1 + margin) + 1e-300 : x * (1 - margin); }
+double round_down(double x) { return x >= 0 ? x * (1 - margin) : x * (1 + margin) - 1e-300; }
+
+double ErrorBound::degrees() const {
+    if (!(normal < 1)) return 180;
+    return round_up(std::asin(round_up(normal)) * 180 / pi);
+}
+
+ChebyshevSums chebyshev_u_sums(long long pixels, double theta_lo, double theta_hi) {
+    ChebyshevSums s;
+    // sin theta >= min(sin lo, sin hi) on [lo, hi] within [0, pi].
+    const double min_sin = theta_lo > 0 ? round_down(std::min(std::sin(theta_lo), std::sin(std::min(theta_hi, pi)))) : 0;
+    double previous = 0;  // u_{j-1}
+    // e(t), t <= n-1, takes u_{t-1}, u_{t-2} on the set-up and u_0 .. u_{t-2} on the steps.
+    for (long long j = 0; j + 2 <= pixels; ++j) {
+        const double m = static_cast<double>(j + 1);
+        double u = m;
+        if (min_sin > 0) u = std::min(m, round_up(max_abs_sin(m * theta_lo, m * theta_hi) / min_sin));
+        if (j + 3 <= pixels) s.sum += u;
+        if (j > 0) s.max_pair = std::max(s.max_pair, u + previous);
+        else s.max_pair = std::max(s.max_pair, u);  // t = 2: u_1 + u_0 follows; t = 1 alone is 1
+        previous = u;
+    }
+    s.sum = round_up(s.sum);
+    s.max_pair = round_up(s.max_pair);
+    return s;
+}
+
+namespace {
+// Memo of chebyshev_u_sums: the width chooser asks for each (n, theta interval) once per width.
+ChebyshevSums cached_sums(long long pixels, double theta_lo, double theta_hi) {
+    static std::mutex mutex;
+    static std::map<std::tuple<long long, double, double>, ChebyshevSums> cache;
+    const auto key = std::make_tuple(pixels, theta_lo, theta_hi);
+    {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (const auto it = cache.find(key); it != cache.end()) return it->second;
+    }
+    const ChebyshevSums sums = chebyshev_u_sums(pixels, theta_lo, theta_hi);
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (cache.size() > 1000000) cache.clear();
+    cache.emplace(key, sums);
+    return sums;
+}
+}  // namespace
+
+ErrorBound recurrence_bound(long long pixels, const RecurrenceErrorModel& m) {
+    const ChebyshevSums u = cached_sums(pixels, m.theta_lo, m.theta_hi);
+    ErrorBound b;
+    b.setup = round_up(m.setup_error * u.max_pair);
+    b.rounding = round_up(m.step_error * u.sum);
+    b.coefficient = round_up(2 * round_up(m.coefficient_error) * u.sum);
+    b.normal = round_up(b.setup + b.rounding + b.coefficient) + ideal_slack;
+    return b;
+}
+
+std::vector<std::pair<double, double>> phi_intervals(long long pixels, PsiRange psi) {
+    const double to_phi = pi / 180 / static_cast<double>(pixels - 1);
+    std::vector<std::pair<double, double>> intervals;
+    auto add = [&](double lo_deg, double hi_deg) {
+        intervals.emplace_back(std::max(0.0, round_down(lo_deg * to_phi)), round_up(hi_deg * to_phi));
+    };
+    constexpr double geometric_start_deg = 1e-3, ratio = 1.02;
+    double lo = psi.lo_deg;
+    if (lo < geometric_start_deg) {
+        const double hi = std::min(psi.hi_deg, geometric_start_deg);
+        add(lo, hi);
+        lo = hi;
+    }
+    while (lo < psi.hi_deg) {
+        const double hi = std::min(psi.hi_deg, lo * ratio);
+        add(lo, hi);
+        lo = hi;
+    }
+    if (intervals.empty()) add(psi.lo_deg, psi.hi_deg);  // a single angle
+    return intervals;
+}
+
+}  // namespace normgen::explore

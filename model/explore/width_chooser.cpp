@@ -1,0 +1,157 @@
+#include "width_chooser.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+#include "gate_cost.hpp"
+#include "sweep_grid.hpp"
+
+namespace normgen::explore {
+
+SearchTarget WidthTarget::search_target() const {
+    SearchTarget t;
+    t.shade8 = shade8;
+    if (degrees) t.degrees = *degrees;
+    return t;
+}
+
+bool WidthTarget::met_by(const ErrorBound& b) const {
+    return b.shade8() <= shade8 && (!degrees || b.degrees() <= *degrees);
+}
+
+std::vector<Candidate> candidates(const Form& form, long long pixels, PsiRange psi, bool with_bounds) {
+    std::vector<Candidate> all;
+    const std::vector<int> widths = [] {
+        std::vector<int> w;
+        for (int b = ref::min_width; b <= ref::max_width; ++b) w.push_back(b);
+        return w;
+    }();
+    // The sweep's placeholders for an axis a form does not use (make_form_points).
+    const std::vector<int> cos_widths = form.uses_cos_width() ? widths : std::vector<int>{16};
+    const std::vector<ref::Rounding> roundings =
+        form.uses_rounding() ? std::vector<ref::Rounding>{ref::Rounding::truncate, ref::Rounding::nearest}
+                             : std::vector<ref::Rounding>{ref::Rounding::nearest};
+    const std::vector<int> carry_ins = form.uses_carry_in() ? std::vector<int>{0, 1} : std::vector<int>{1};
+    for (const int w : widths)
+        for (const int c : cos_widths)
+            for (const ref::Rounding r : roundings)
+                for (const int cin : carry_ins) {
+                    Candidate k;
+                    k.arith.width = w;
+                    k.arith.cos_width = c;
+                    k.arith.rounding = r;
+                    k.arith.carry_in = cin;
+                    k.cost = form.cost(k.arith, pixels);
+                    k.cost_ge = cost_ge(k.cost);
+                    if (with_bounds) k.bound = form.error_bound(k.arith, pixels, psi);
+                    all.push_back(k);
+                }
+    auto key = [](const Candidate& k) {
+        return std::make_tuple(k.cost_ge, k.cost.register_bits, k.arith.width, k.arith.cos_width,
+                               static_cast<int>(k.arith.rounding), -k.arith.carry_in);
+    };
+    std::sort(all.begin(), all.end(), [&](const Candidate& a, const Candidate& b) { return key(a) < key(b); });
+    return all;
+}
+
+std::optional<Candidate> cheapest_certified(const std::vector<Candidate>& all, const WidthTarget& target) {
+    for (const Candidate& k : all)
+        if (k.bound && target.met_by(*k.bound)) return k;
+    return std::nullopt;
+}
+
+namespace {
+std::string describe(const Candidate& k) {
+    std::ostringstream s;
+    s << "W=" << k.arith.width << " C=" << k.arith.cos_width << ' ' << ref::to_string(k.arith.rounding)
+      << " cin=" << k.arith.carry_in;
+    return s.str();
+}
+
+// Lines that broke earlier candidates, tried first on each new one (the last breaker first).
+// Only lines the search itself found, so the chooser answers as a scan of every candidate
+// through the full search would.
+class BreakerPool {
+public:
+    bool breaks(const Form& form, const Candidate& k, long long pixels, const SearchTarget& target) {
+        for (std::size_t i = 0; i < lines_.size(); ++i)
+            if (target.broken_by(measure_line(form, k.arith, pixels, lines_[i]))) {
+                std::rotate(lines_.begin(), lines_.begin() + static_cast<long>(i), lines_.begin() + static_cast<long>(i) + 1);
+                return true;
+            }
+        return false;
+    }
+    void add(const TestLine& line) { lines_.insert(lines_.begin(), line); }
+
+private:
+    std::vector<TestLine> lines_;
+};
+}  // namespace
+
+std::vector<WidthAnswer> choose_widths(const WidthQuery& q) {
+    const Form& form = *q.form;
+    const std::vector<Candidate> all = candidates(form, q.pixels, q.psi, true);
+    SearchOptions full = q.search;
+    full.psi = q.psi;
+    full.target = q.target.search_target();
+    full.stop_at_break = false;
+    SearchOptions breaking = full;
+    breaking.stop_at_break = true;
+    auto say = [&](const std::string& m) {
+        if (q.progress) q.progress(form.name() + " n=" + std::to_string(q.pixels) + ": " + m);
+    };
+
+    WidthAnswer certified{"certified", cheapest_certified(all, q.target), {}, ""};
+    if (certified.choice) {
+        say("certified " + describe(*certified.choice) + ", searching it");
+        certified.search = adversarial_search(form, certified.choice->arith, q.pixels, full);
+        const ErrorBound& b = *certified.choice->bound;
+        if (certified.search.worst.shade8 > b.shade8() || certified.search.worst.degrees > b.degrees())
+            throw std::logic_error("the search found " + std::to_string(certified.search.worst.shade8) +
+                                   " shade LSB above the bound " + std::to_string(b.shade8()) + " of " + form.name() +
+                                   " " + describe(*certified.choice) + ": the bound is wrong");
+    } else {
+        const bool any_bound = std::any_of(all.begin(), all.end(), [](const Candidate& k) { return k.bound.has_value(); });
+        certified.note = any_bound ? "no configuration up to W=C=48 has a bound within the target"
+                                   : "no proven bound for this form";
+    }
+
+    // Unbroken: the cheapest candidate (never dearer than the certified one) that survives the
+    // pool of known breakers and then the full search.
+    WidthAnswer unbroken{"unbroken", std::nullopt, {}, ""};
+    BreakerPool pool;
+    const SearchTarget target = q.target.search_target();
+    long long full_searches = 0;
+    for (const Candidate& k : all) {
+        if (certified.choice && k.cost_ge > certified.choice->cost_ge) break;
+        if (pool.breaks(form, k, q.pixels, target)) continue;
+        if (certified.choice && k.arith.width == certified.choice->arith.width &&
+            k.arith.cos_width == certified.choice->arith.cos_width && k.arith.rounding == certified.choice->arith.rounding &&
+            k.arith.carry_in == certified.choice->arith.carry_in) {
+            unbroken.choice = k;
+            unbroken.search = certified.search;
+            break;
+        }
+        ++full_searches;
+        say("trying " + describe(k));
+        const SearchResult r = adversarial_search(form, k.arith, q.pixels, breaking);
+        if (r.broken) {
+            pool.add(r.worst.line);
+            continue;
+        }
+        unbroken.choice = k;
+        unbroken.search = r;
+        break;
+    }
+    if (!unbroken.choice) {
+        unbroken.note = "every configuration up to W=C=48 is broken; worst line shown for the richest one";
+        unbroken.search = adversarial_search(form, all.back().arith, q.pixels, full);
+    }
+    say("done after " + std::to_string(full_searches) + " full searches");
+    return {certified, unbroken};
+}
+
+}  // namespace normgen::explore

@@ -1,0 +1,56 @@
+#pragma once
+// `normgen widths`: for one form and pixel count, the cheapest configuration (by cost_ge) whose
+// proven bound meets a target (certified) and the cheapest that the adversarial search cannot
+// break (unbroken). Configurations span the form's own axes of the sweep: W and C in 6..48,
+// both roundings, both carry-ins.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "adversarial_search.hpp"
+#include "form.hpp"
+
+namespace normgen::explore {
+
+struct WidthTarget {
+    double shade8 = 0.5;
+    std::optional<double> degrees;
+    SearchTarget search_target() const;
+    bool met_by(const ErrorBound& b) const;
+};
+
+struct Candidate {
+    ref::ArithConfig arith;
+    Cost cost;
+    double cost_ge = 0;
+    std::optional<ErrorBound> bound;
+};
+
+struct WidthAnswer {
+    std::string kind;                 // "certified" or "unbroken"
+    std::optional<Candidate> choice;  // none: no configuration qualifies
+    SearchResult search;              // the full search on the choice (or on the richest candidate)
+    std::string note;
+};
+
+struct WidthQuery {
+    const Form* form = nullptr;
+    long long pixels = 0;
+    WidthTarget target;
+    PsiRange psi;
+    SearchOptions search;  // threads, seed, effort; psi and target are the query's
+    std::function<void(const std::string&)> progress;
+};
+
+// Every configuration over the form's axes (unused axes hold the sweep's placeholders), in
+// order of cost_ge, then register bits, W, C, rounding, carry-in.
+std::vector<Candidate> candidates(const Form& form, long long pixels, PsiRange psi, bool with_bounds);
+
+// The cheapest candidate whose bound meets the target (a pure scan over `all`).
+std::optional<Candidate> cheapest_certified(const std::vector<Candidate>& all, const WidthTarget& target);
+
+// Both answers. Throws std::logic_error if the search finds a line above a certified bound.
+std::vector<WidthAnswer> choose_widths(const WidthQuery& query);
+
+}  // namespace normgen::explore

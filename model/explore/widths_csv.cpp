@@ -1,0 +1,92 @@
+#include "widths_csv.hpp"
+
+#include <iomanip>
+#include <limits>
+
+namespace normgen::explore {
+
+const std::vector<std::string> widths_columns = {
+    "form", "pixels", "kind", "width", "cos_width", "rounding", "carry_in", "target_shade8_lsb", "bound_shade8_lsb",
+    "worst_found_shade8_lsb", "worst_psi_deg", "worst_na", "worst_nb", "cost_ge", "multipliers", "adders",
+    "register_bits", "table_bits", "target_deg", "bound_deg", "worst_found_deg", "bound_setup_shade8_lsb",
+    "bound_rounding_shade8_lsb", "bound_coefficient_shade8_lsb", "lines_searched", "note"};
+
+namespace {
+void write_vector(std::ostream& out, const ref::Vec3& v) {
+    out << std::setprecision(17) << v.x << ';' << v.y << ';' << v.z << std::setprecision(10);
+}
+
+// A note may hold a comma: quote it as RFC 4180 does.
+void write_text(std::ostream& out, const std::string& text) {
+    if (text.find_first_of(",\"") == std::string::npos) {
+        out << text;
+        return;
+    }
+    out << '"';
+    for (const char c : text) out << (c == '"' ? "\"\"" : std::string(1, c));
+    out << '"';
+}
+}  // namespace
+
+void write_widths_header(std::ostream& out, const HeaderKeys& keys) {
+    out << "# normgen widths csv\n# csv_version=1\n";
+    for (const auto& [key, value] : keys) out << "# " << key << '=' << value << '\n';
+    for (std::size_t i = 0; i < widths_columns.size(); ++i) out << (i ? "," : "") << widths_columns[i];
+    out << '\n';
+}
+
+void write_widths_row(std::ostream& out, const WidthsRow& row) {
+    const WidthAnswer& a = row.answer;
+    const Form& f = *row.form_model;
+    out << std::setprecision(10) << row.form << ',' << row.pixels << ',' << a.kind << ',';
+    const bool chosen = a.choice.has_value();
+    const bool searched = a.search.lines_tried > 0;
+    if (chosen) {
+        const ref::ArithConfig& c = a.choice->arith;
+        out << c.width << ',';
+        if (f.uses_cos_width()) out << c.cos_width;
+        out << ',';
+        if (f.uses_rounding()) out << ref::to_string(c.rounding);
+        out << ',';
+        if (f.uses_carry_in()) out << c.carry_in;
+    } else {
+        out << ",,,";
+    }
+    out << ',' << row.target.shade8 << ',';
+    const bool bounded = chosen && a.choice->bound && a.choice->bound->normal < std::numeric_limits<double>::infinity();
+    if (bounded) out << a.choice->bound->shade8();
+    out << ',';
+    if (searched) {
+        out << a.search.worst.shade8 << ',' << a.search.worst.psi_deg << ',';
+        write_vector(out, a.search.worst.line.na);
+        out << ',';
+        write_vector(out, a.search.worst.line.nb);
+    } else {
+        out << ",,,";
+    }
+    out << ',';
+    if (chosen) {
+        const Cost& c = a.choice->cost;
+        out << a.choice->cost_ge << ',' << c.multipliers << ',' << c.adders << ',' << c.register_bits << ',' << c.table_bits;
+    } else {
+        out << ",,,,";
+    }
+    out << ',';
+    if (row.target.degrees) out << *row.target.degrees;
+    out << ',';
+    if (bounded) out << a.choice->bound->degrees();
+    out << ',';
+    if (searched) out << a.search.worst.degrees;
+    out << ',';
+    if (bounded) {
+        const ErrorBound& b = *a.choice->bound;
+        out << shade8_levels * b.setup << ',' << shade8_levels * b.rounding << ',' << shade8_levels * b.coefficient;
+    } else {
+        out << ",,";
+    }
+    out << ',' << a.search.lines_tried << ',';
+    write_text(out, a.note);
+    out << '\n';
+}
+
+}  // namespace normgen::explore

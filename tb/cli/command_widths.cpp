@@ -1,0 +1,115 @@
+// `normgen widths`: which W and C for n pixels at a target accuracy (docs/error-bound.md,
+// docs/exploration.md "Certified widths"). For each form and n: the cheapest configuration whose
+// proven bound meets the target (certified) and the cheapest the adversarial search cannot
+// break (unbroken). Written on the thin CLI (CLI11).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "commands.hpp"
+#include "form_registry.hpp"
+#include "input_error.hpp"
+#include "list_parse.hpp"
+#include "partial_file.hpp"
+#include "sweep_grid.hpp"
+#include "thin_cli.hpp"
+#include "widths_csv.hpp"
+
+namespace normgen::cli {
+
+namespace {
+// Every form the sweep has, with the sweep's documented example parameters.
+const char* const default_forms = "patent,reinsch,restart:16,lyon,deering:256,linear-renorm,slerp";
+// The search tries about 1.4e4 lines of n pixels per configuration it searches in full.
+constexpr long long max_widths_pixels = 16384;
+
+struct WidthsRequest {
+    std::string pixels, forms = default_forms, csv;
+    double target_shade8 = 0.5, psi_min_deg = 0, psi_max_deg = explore::max_psi_deg;
+    std::optional<double> target_deg;
+    int threads = 1;
+    long long seed = 1;
+    bool no_progress = false;
+};
+
+std::string command_line(const Args& args) {
+    std::string line = "normgen widths";
+    for (const auto& a : args) line += " " + a;
+    return line;
+}
+
+std::string text_of(double value) {
+    std::ostringstream s;
+    s << value;
+    return s.str();
+}
+}  // namespace
+
+int command_widths(const Args& args) {
+    WidthsRequest r;
+    r.threads = static_cast<int>(std::min(256u, std::max(1u, std::thread::hardware_concurrency())));
+    CLI::App app{"For each form and pixel count: the cheapest configuration whose proven error bound meets the\n"
+                 "target (kind certified) and the cheapest one the adversarial search cannot break (kind\n"
+                 "unbroken). One CSV row per (form, pixels, kind); columns: docs/exploration.md.",
+                 "widths"};
+    app.add_option("--pixels", r.pixels, "n, pixels per line: a list, ranges A..B[:STEP], 3.." + std::to_string(max_widths_pixels))
+        ->required();
+    app.add_option("--target-shade8", r.target_shade8, "largest error 255|N - ideal| allowed, 8-bit shade LSB")
+        ->check(CLI::Range(1e-9, 255.0))
+        ->capture_default_str();
+    app.add_option("--target-deg", r.target_deg, "largest angle to the ideal allowed, degrees (also)")->check(CLI::Range(1e-12, 180.0));
+    app.add_option("--forms", r.forms, "forms, as in normgen sweep")->capture_default_str();
+    app.add_option("--psi-min-deg", r.psi_min_deg, "lines with psi from this angle")->check(CLI::Range(0.0, explore::max_psi_deg))
+        ->capture_default_str();
+    app.add_option("--psi-max-deg", r.psi_max_deg, "lines with psi up to this angle")->check(CLI::Range(0.0, explore::max_psi_deg))
+        ->capture_default_str();
+    app.add_option("--csv", r.csv, "the CSV (default: standard output)");
+    app.add_option("--threads", r.threads, "search threads (default: all cores)")->check(CLI::Range(1, 256));
+    app.add_option("--seed", r.seed, "seed of the random small-psi lines")->check(CLI::Range(0LL, 1LL << 62))->capture_default_str();
+    app.add_flag("--no-progress", r.no_progress, "no progress lines on standard error");
+    if (const auto done = parse_thin(app, args)) return *done;
+
+    if (r.psi_min_deg > r.psi_max_deg) throw InputError("--psi-min-deg must not exceed --psi-max-deg");
+    const std::vector<long long> pixels = explore::parse_int_list(r.pixels, "--pixels", 3, max_widths_pixels);
+    const auto forms = explore::parse_forms(r.forms);
+    std::unique_ptr<explore::PartialFile> csv;
+    if (!r.csv.empty()) csv = std::make_unique<explore::PartialFile>(r.csv, "--csv");
+
+    explore::WidthTarget target;
+    target.shade8 = r.target_shade8;
+    target.degrees = r.target_deg;
+    explore::HeaderKeys keys = {{"command", command_line(args)},
+                                {"target_shade8_lsb", text_of(r.target_shade8)},
+                                {"psi_range_deg", text_of(r.psi_min_deg) + ".." + text_of(r.psi_max_deg)},
+                                {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"},
+                                {"certified", "bound_shade8_lsb is proven for every line in psi_range_deg (docs/error-bound.md)"},
+                                {"unbroken", "no line the adversarial search tried exceeds the target: evidence, not proof"}};
+    if (r.target_deg) keys.emplace_back("target_deg", text_of(*r.target_deg));
+    std::ostream& out = csv ? csv->stream() : std::cout;
+    explore::write_widths_header(out, keys);
+    for (const auto& form : forms)
+        for (const long long n : pixels) {
+            explore::WidthQuery q;
+            q.form = form.get();
+            q.pixels = n;
+            q.target = target;
+            q.psi = {r.psi_min_deg, r.psi_max_deg};
+            q.search.threads = r.threads;
+            q.search.seed = static_cast<std::uint64_t>(r.seed);
+            if (!r.no_progress) q.progress = [](const std::string& m) { std::fprintf(stderr, "normgen widths: %s\n", m.c_str()); };
+            for (const explore::WidthAnswer& a : explore::choose_widths(q))
+                explore::write_widths_row(out, {form->name(), n, target, form.get(), a});
+            out.flush();
+        }
+    if (csv) {
+        csv->commit();
+        if (!r.no_progress) std::fprintf(stderr, "normgen widths: wrote %s\n", r.csv.c_str());
+    } else {
+        check_stdout("the CSV");
+    }
+    return 0;
+}
+
+}  // namespace normgen::cli

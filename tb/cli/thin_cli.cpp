@@ -1,0 +1,32 @@
+#include "thin_cli.hpp"
+
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+namespace normgen::cli {
+
+std::optional<int> parse_thin(CLI::App& app, const Args& args) {
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
+    try {
+        app.parse(reversed);
+    } catch (const CLI::CallForHelp&) {
+        std::cout << app.help();
+        check_stdout("the help");
+        return 0;
+    } catch (const CLI::ParseError& e) {
+        std::string message = e.what();
+        for (char& c : message)
+            if (c == '\n' || c == '\r') c = ' ';
+        std::cerr << "normgen " << app.get_name() << ": error: " << message << '\n';
+        return 2;
+    }
+    return std::nullopt;
+}
+
+void check_stdout(const char* what) {
+    std::cout.flush();
+    if (!std::cout) throw std::runtime_error(std::string("writing ") + what + " to standard output failed");
+}
+
+}  // namespace normgen::cli

@@ -1,0 +1,21 @@
+#pragma once
+// The thin command line: CLI11 parses and prints the help; commands then hand their values to the
+// model's own checks (InputError). New commands are written on this layer, not on options.hpp.
+#include <optional>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+
+namespace normgen::cli {
+
+// Parses `args` into `app`. Returns an exit code when the command is over: 0 after --help (on
+// standard output, checked), 2 after a parse error (one line on standard error). Returns nullopt
+// when the command should go on.
+std::optional<int> parse_thin(CLI::App& app, const Args& args);
+
+// Standard output flushed and checked: an InputError-free way to learn that a pipe or disk
+// failed. Throws std::runtime_error naming what was being written.
+void check_stdout(const char* what);
+
+}  // namespace normgen::cli

@@ -1,0 +1,167 @@
+// The proven bound (docs/error-bound.md) against measured errors: random lines, small-psi lines in
+// random planes, dense lines in the search's planes and the adversarial search's worst line.
+// No line may exceed the bound at its own psi, nor the bound over the whole range.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "adversarial_search.hpp"
+#include "error_bound.hpp"
+#include "form_registry.hpp"
+#include "sweep_grid.hpp"
+
+using namespace normgen;
+using namespace normgen::explore;
+
+namespace {
+struct BoundCase {
+    const char* form;
+    int width, cos_width;
+    ref::Rounding rounding;
+    int carry_in;
+    long long pixels;
+};
+
+std::string case_name(const testing::TestParamInfo<BoundCase>& info) {
+    std::string name = info.param.form;
+    for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name + "_W" + std::to_string(info.param.width) + "_C" + std::to_string(info.param.cos_width) + "_" +
+           ref::to_string(info.param.rounding) + "_cin" + std::to_string(info.param.carry_in) + "_n" +
+           std::to_string(info.param.pixels);
+}
+
+const BoundCase bound_cases[] = {
+    {"patent", 20, 22, ref::Rounding::nearest, 1, 64},   {"patent", 20, 22, ref::Rounding::truncate, 1, 64},
+    {"patent", 22, 22, ref::Rounding::nearest, 0, 64},   {"patent", 22, 22, ref::Rounding::truncate, 0, 64},
+    {"patent", 25, 26, ref::Rounding::nearest, 1, 256},  {"patent", 16, 14, ref::Rounding::truncate, 1, 16},
+    {"restart:16", 16, 20, ref::Rounding::nearest, 1, 256}, {"restart:8", 14, 16, ref::Rounding::truncate, 0, 100},
+    {"reinsch", 22, 12, ref::Rounding::nearest, 1, 256}, {"reinsch", 20, 8, ref::Rounding::truncate, 1, 128},
+    {"slerp", 10, 16, ref::Rounding::nearest, 1, 64},
+};
+
+ref::ArithConfig arith_of(const BoundCase& c) {
+    ref::ArithConfig a;
+    a.width = c.width;
+    a.cos_width = c.cos_width;
+    a.rounding = c.rounding;
+    a.carry_in = c.carry_in;
+    return a;
+}
+
+std::vector<TestLine> random_lines(std::size_t count, std::uint64_t seed) {
+    std::vector<TestLine> lines;
+    for (std::size_t k = 0; k < count; ++k) {
+        const auto [a, b] = random_pair(seed + k);
+        lines.push_back({a, b});
+    }
+    const auto small = random_small_psi_lines(static_cast<long long>(count), seed, {0, 179.9});
+    lines.insert(lines.end(), small.begin(), small.end());
+    return lines;
+}
+
+class BoundHolds : public testing::TestWithParam<BoundCase> {
+protected:
+    // Every line within the bound at its own psi, which is within the bound over [0, 179.9].
+    void check_lines(const std::vector<TestLine>& lines) {
+        const BoundCase& c = GetParam();
+        const auto form = make_form(c.form);
+        const ref::ArithConfig a = arith_of(c);
+        const auto whole = form->error_bound(a, c.pixels, {0, 179.9});
+        ASSERT_TRUE(whole && std::isfinite(whole->normal)) << "the case must have a finite bound";
+        double worst_ratio = 0;
+        for (const TestLine& line : lines) {
+            const LineError e = measure_line(*form, a, c.pixels, line);
+            const auto own = form->error_bound(a, c.pixels, {e.psi_deg, e.psi_deg});
+            ASSERT_TRUE(own.has_value());
+            ASSERT_LE(e.shade8, own->shade8()) << "psi " << e.psi_deg;
+            ASSERT_LE(e.degrees, own->degrees()) << "psi " << e.psi_deg;
+            ASSERT_LE(own->normal, whole->normal * (1 + 1e-12)) << "psi " << e.psi_deg;
+            worst_ratio = std::max(worst_ratio, e.shade8 / own->shade8());
+        }
+        RecordProperty("worst_ratio_to_bound", std::to_string(worst_ratio));
+    }
+};
+
+TEST_P(BoundHolds, OnRandomAndSmallPsiLines) { check_lines(random_lines(150, 11)); }
+
+TEST_P(BoundHolds, OnDenseLinesOfTheSearchPlanes) { check_lines(dense_lines({0, 179.9}, 0.2)); }
+
+TEST_P(BoundHolds, OnTheAdversarialSearchsWorstLine) {
+    const BoundCase& c = GetParam();
+    const auto form = make_form(c.form);
+    SearchOptions o;
+    o.density = 0.5;
+    o.random_pairs = 500;
+    o.local_evaluations = 150;
+    const SearchResult r = adversarial_search(*form, arith_of(c), c.pixels, o);
+    check_lines({r.worst.line});
+}
+
+INSTANTIATE_TEST_SUITE_P(Forms, BoundHolds, testing::ValuesIn(bound_cases), case_name);
+
+class RegressionBoundHolds : public BoundHolds {};
+// 10^5 lines in all: about 9,100 per case.
+TEST_P(RegressionBoundHolds, OnManyRandomLines) { check_lines(random_lines(4550, 1000)); }
+INSTANTIATE_TEST_SUITE_P(Forms, RegressionBoundHolds, testing::ValuesIn(bound_cases), case_name);
+
+// The search reaches most of the patent's bound: the bound is not loose by more than a bit.
+TEST(BoundTightness, SearchReachesMostOfThePatentBound) {
+    const auto form = make_form("patent");
+    const BoundCase c = bound_cases[4];
+    SearchOptions o;
+    o.threads = 2;
+    const SearchResult r = adversarial_search(*form, arith_of(c), c.pixels, o);
+    const double bound = form->error_bound(arith_of(c), c.pixels, {0, 179.9})->shade8();
+    EXPECT_GT(r.worst.shade8, 0.75 * bound);
+    EXPECT_LE(r.worst.shade8, bound);
+}
+
+// u_j bounds |U_j(cos theta)| for theta in the interval, against the recurrence in long double.
+TEST(ChebyshevSums, BoundEveryUjOnRandomIntervals) {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> angle(0, 3.14159265358979 / 2), width(0, 1e-3);
+    for (int k = 0; k < 200; ++k) {
+        const double lo = k % 4 == 0 ? angle(rng) * 1e-4 : angle(rng), hi = lo + width(rng) * (k % 3);
+        const long long n = 2 + static_cast<long long>(rng() % 600);
+        const ChebyshevSums s = chebyshev_u_sums(n, lo, hi);
+        long double sum = 0, max_pair = 1;
+        for (const double theta : {lo, (lo + hi) / 2, hi}) {
+            const long double x = std::cos(static_cast<long double>(theta));
+            long double u_prev = 0, u = 1, total = 0;  // U_{-1}, U_0
+            for (long long j = 0; j + 2 <= n; ++j) {
+                if (j + 3 <= n) total += std::fabs(u);
+                if (j > 0) max_pair = std::max(max_pair, std::fabs(u) + std::fabs(u_prev));
+                const long double next = 2 * x * u - u_prev;
+                u_prev = u;
+                u = next;
+            }
+            sum = std::max(sum, total);
+        }
+        EXPECT_LE(static_cast<double>(sum), s.sum * (1 + 1e-12)) << lo << " " << hi << " n " << n;
+        EXPECT_LE(static_cast<double>(max_pair), s.max_pair * (1 + 1e-12)) << lo << " " << hi << " n " << n;
+    }
+}
+
+// At psi -> 0 every U_j(1) = j + 1 is reached: the sums are the t^2/2 worst case exactly.
+TEST(ChebyshevSums, AtThetaZeroAreTheIntegers) {
+    const ChebyshevSums s = chebyshev_u_sums(100, 0, 0);
+    EXPECT_NEAR(s.sum, 98.0 * 99 / 2, 1e-6);
+    EXPECT_NEAR(s.max_pair, 99 + 98, 1e-9);
+}
+
+// Forms without a derivation say so rather than guess.
+TEST(ErrorBound, LerpFormsHaveNone) {
+    for (const char* name : {"lyon", "deering:256", "linear-renorm"})
+        EXPECT_FALSE(make_form(name)->error_bound(ref::ArithConfig{}, 64, {0, 10}).has_value()) << name;
+}
+
+// Too few bits for the no-wrap assumption: no bound at all, not a small one.
+TEST(ErrorBound, InfiniteWhereARegisterCouldWrap) {
+    ref::ArithConfig a;
+    a.width = 8;
+    a.cos_width = 8;
+    EXPECT_TRUE(std::isinf(make_form("patent")->error_bound(a, 4096, {0, 179.9})->normal));
+}
+}  // namespace

@@ -1,0 +1,108 @@
+// The width chooser against brute-force scans: the certified answer is the cheapest configuration
+// of the whole grid whose bound meets the target, the unbroken one the cheapest that a fixed set
+// of lines does not break.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "form_registry.hpp"
+#include "gate_cost.hpp"
+#include "width_chooser.hpp"
+
+using namespace normgen;
+using namespace normgen::explore;
+
+namespace {
+// The search cut down to a fixed, small set of dense lines: deterministic and quick.
+SearchOptions fixed_lines() {
+    SearchOptions o;
+    o.density = 0.05;
+    o.random_pairs = 0;
+    o.local_starts = 0;
+    return o;
+}
+
+TEST(WidthChooser, CertifiedIsTheCheapestBoundWithinTargetOfTheWholeGrid) {
+    for (const char* name : {"patent", "reinsch", "restart:16"}) {
+        const auto form = make_form(name);
+        for (const double target : {0.5, 2.0}) {
+            double best = INFINITY;
+            for (int w = ref::min_width; w <= ref::max_width; ++w)
+                for (int c = ref::min_width; c <= ref::max_width; ++c)
+                    for (const ref::Rounding r : {ref::Rounding::truncate, ref::Rounding::nearest})
+                        for (const int cin : {0, 1}) {
+                            ref::ArithConfig a;
+                            a.width = w, a.cos_width = c, a.rounding = r, a.carry_in = cin;
+                            const auto b = form->error_bound(a, 200, {0, 179.9});
+                            if (b && b->shade8() <= target) best = std::min(best, cost_ge(form->cost(a, 200)));
+                        }
+            const auto chosen = cheapest_certified(candidates(*form, 200, {0, 179.9}, true), {target, std::nullopt});
+            ASSERT_TRUE(chosen.has_value()) << name;
+            EXPECT_EQ(chosen->cost_ge, best) << name << " target " << target;
+            EXPECT_LE(chosen->bound->shade8(), target);
+        }
+    }
+}
+
+TEST(WidthChooser, AnAngleTargetIsMetToo) {
+    const auto form = make_form("patent");
+    const auto all = candidates(*form, 128, {0, 179.9}, true);
+    const auto chosen = cheapest_certified(all, {255.0, 0.01});
+    ASSERT_TRUE(chosen.has_value());
+    EXPECT_LE(chosen->bound->degrees(), 0.01);
+    const auto looser = cheapest_certified(all, {255.0, 0.1});
+    EXPECT_LT(looser->cost_ge, chosen->cost_ge);
+}
+
+TEST(WidthChooser, UnbrokenIsTheFirstCandidateTheLinesDoNotBreak) {
+    for (const char* name : {"patent", "reinsch", "lyon"}) {
+        const auto form = make_form(name);
+        WidthQuery q;
+        q.form = form.get();
+        q.pixels = 48;
+        q.target = {0.5, std::nullopt};
+        q.psi = {0, 30};
+        q.search = fixed_lines();
+        const auto answers = choose_widths(q);
+        ASSERT_EQ(answers.size(), 2u);
+        const WidthAnswer& unbroken = answers[1];
+        ASSERT_EQ(unbroken.kind, "unbroken");
+
+        const std::vector<TestLine> lines = dense_lines(q.psi, q.search.density);
+        const SearchTarget target = q.target.search_target();
+        std::optional<Candidate> scanned;
+        for (const Candidate& k : candidates(*form, q.pixels, q.psi, false)) {
+            bool broken = false;
+            for (const TestLine& line : lines)
+                if ((broken = target.broken_by(measure_line(*form, k.arith, q.pixels, line)))) break;
+            if (!broken) {
+                scanned = k;
+                break;
+            }
+        }
+        ASSERT_EQ(unbroken.choice.has_value(), scanned.has_value()) << name;
+        if (!scanned) continue;
+        EXPECT_EQ(unbroken.choice->arith.width, scanned->arith.width) << name;
+        EXPECT_EQ(unbroken.choice->arith.cos_width, scanned->arith.cos_width) << name;
+        EXPECT_EQ(unbroken.choice->arith.rounding, scanned->arith.rounding) << name;
+        EXPECT_EQ(unbroken.choice->arith.carry_in, scanned->arith.carry_in) << name;
+        EXPECT_LE(unbroken.search.worst.shade8, 0.5);
+        if (answers[0].choice) EXPECT_LE(unbroken.choice->cost_ge, answers[0].choice->cost_ge);
+    }
+}
+
+TEST(WidthChooser, AFormWithoutABoundIsNotCertified) {
+    const auto form = make_form("lyon");
+    WidthQuery q;
+    q.form = form.get();
+    q.pixels = 16;
+    q.psi = {0, 179.9};
+    q.search = fixed_lines();
+    const auto answers = choose_widths(q);
+    EXPECT_FALSE(answers[0].choice.has_value());
+    EXPECT_EQ(answers[0].note, "no proven bound for this form");
+    // Lerp-based forms cannot follow slerp near 180 degrees at any width.
+    EXPECT_FALSE(answers[1].choice.has_value());
+    EXPECT_GT(answers[1].search.worst.shade8, 0.5);
+}
+}  // namespace
