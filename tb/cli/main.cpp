@@ -21,6 +21,7 @@ const Command commands[] = {
     {"sweep", normgen::cli::command_sweep, "bit-width exploration: accuracy and cost over a grid (docs/exploration.md)"},
     {"compare", normgen::cli::command_compare, "seeded random lines through the TLM and the pin-level model; any difference"},
     {"netlist", normgen::cli::command_netlist, "every leaf port of the elaborated device and the signal it is bound to"},
+    {"render", normgen::cli::command_render, "a shaded surface, every span through the device (docs/render.md)"},
 };
 
 void print_usage(std::ostream& out) {

@@ -1,0 +1,113 @@
+#!/usr/bin/env python3
+"""Side-by-side Phong renders and error maps from a `normgen render` CSV (docs/render.md).
+
+Top row: the shades of the truth (analytic normal; absent for a mesh), exact slerp, the device at
+the CSV's configuration, Gouraud and linear interpolation + renormalisation. Bottom row: error maps
+in 8-bit shade LSB, the device against exact slerp, then every method against the truth, each with
+its maximum in the title."""
+import argparse
+import math
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+SHADES = [
+    ("shade_truth", "truth (analytic normal)"),
+    ("shade_exact", "exact slerp (double)"),
+    ("shade_device", "device"),
+    ("shade_gouraud", "Gouraud"),
+    ("shade_linear_renorm", "linear + renormalisation"),
+]
+# (method, reference, title): error maps |method - reference|
+ERRORS = [
+    ("shade_device", "shade_exact", "device vs exact slerp"),
+    ("shade_device", "shade_truth", "device vs truth"),
+    ("shade_exact", "shade_truth", "exact slerp vs truth"),
+    ("shade_gouraud", "shade_truth", "Gouraud vs truth"),
+    ("shade_linear_renorm", "shade_truth", "linear + renorm vs truth"),
+]
+
+
+def read_render_csv(path):
+    """Header keys and a dict of column -> float array (empty fields are NaN)."""
+    header, rows, names = {}, [], None
+    with open(path) as f:
+        for line in f:
+            line = line.rstrip("\n")
+            if line.startswith("# "):
+                key, _, value = line[2:].partition("=")
+                header[key] = value
+            elif names is None:
+                names = line.split(",")
+            elif line:
+                rows.append([float(v) if v else math.nan for v in line.split(",")])
+    if names is None or not rows:
+        raise ValueError(f"{path}: no rows")
+    for required in ("px", "py", "shade_exact", "shade_device", "err_shade8_lsb"):
+        if required not in names:
+            raise ValueError(f"{path}: no column {required}")
+    table = np.array(rows)
+    return header, {name: table[:, i] for i, name in enumerate(names)}
+
+
+def to_image(columns, size, values):
+    image = np.full((size, size), np.nan)
+    image[columns["py"].astype(int), columns["px"].astype(int)] = values
+    return image
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("csv", help="per-pixel CSV written by normgen render --csv")
+    parser.add_argument("output", help="image to write (.png or .svg)")
+    args = parser.parse_args(argv)
+    try:
+        header, columns = read_render_csv(args.csv)
+        size = int(header["size"])
+    except (OSError, ValueError, KeyError) as e:
+        print(f"render: error: {e}", file=sys.stderr)
+        return 2
+    has_truth = not np.all(np.isnan(columns["shade_truth"]))
+    shades = [s for s in SHADES if has_truth or s[0] != "shade_truth"]
+    errors = [e for e in ERRORS if has_truth or e[1] != "shade_truth"]
+    panels = max(len(shades), len(errors))
+    fig, axes = plt.subplots(2, panels, figsize=(3.2 * panels, 6.9), squeeze=False)
+    grey = plt.get_cmap("gray").copy()
+    grey.set_bad("midnightblue")
+    heat = plt.get_cmap("inferno").copy()
+    heat.set_bad("midnightblue")
+    for axis, (column, title) in zip(axes[0], shades):
+        axis.imshow(to_image(columns, size, columns[column]), cmap=grey, vmin=0, vmax=255, interpolation="nearest")
+        axis.set_title(title, fontsize=9)
+    for axis, (method, reference, title) in zip(axes[1], errors):
+        error = np.abs(columns[method] - columns[reference])
+        worst = float(np.nanmax(error))
+        shown = axis.imshow(to_image(columns, size, error), cmap=heat, vmin=0, vmax=max(worst, 0.5),
+                            interpolation="nearest")
+        axis.set_title(f"{title}\nmax {worst:.3g} LSB", fontsize=9)
+        fig.colorbar(shown, ax=axis, fraction=0.046, pad=0.02)
+    for axis in axes.flat:
+        axis.set_xticks([])
+        axis.set_yticks([])
+    for axis in axes.flat[len(shades):panels]:
+        axis.axis("off")
+    for axis in axes[1][len(errors):]:
+        axis.axis("off")
+    configuration = f"form {header.get('form')}, W={header.get('width')}"
+    for key, label in (("cos_width", "C="), ("rounding", ""), ("carry_in", "carry-in ")):
+        if header.get(key):
+            configuration += f", {label}{header[key]}" if label else f", {header[key]}"
+    fig.suptitle(f"normgen render: {header.get('surface')} {size}x{size}, {configuration}, "
+                 f"specular exponent {header.get('specular_exp')} (errors in 8-bit shade LSB)")
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=100)
+    print(f"render: wrote {args.output}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
