@@ -65,19 +65,31 @@ double step_error_lsb(const ref::ArithConfig& arith) {
     if (arith.rounding == ref::Rounding::truncate) return 1 - granule + bias;  // in [-(1 - granule), 0]
     return 0.5 + bias;                                                          // in (-1/2, 1/2]
 }
+
+// |cos phi - c_q| over [phi_lo, phi_hi]. Register 13 holds the nearest of 2^-(C-1) to a cos
+// within 1 ulp; where both ends of the interval (widened by that ulp) take the same code, every
+// line in it does (cos is monotone), and the error is the larger distance of the ends to it.
+double cos_code_error(const ref::ArithConfig& arith, double phi_lo, double phi_hi) {
+    constexpr double libm = 0x1p-52;
+    const double half_lsb = std::ldexp(1.0, -arith.cos_width);
+    const int frac = arith.cos_frac_bits();
+    const double cos_hi = std::cos(phi_lo) + libm, cos_lo = std::cos(phi_hi) - libm;
+    const ref::code_t code = ref::quantize(cos_hi, frac, 0, arith.cos_max_code());
+    if (code != ref::quantize(cos_lo, frac, 0, arith.cos_max_code())) return half_lsb + libm;
+    const double c_q = ref::decode(code, frac);
+    return std::min(half_lsb, round_up(std::max(std::fabs(cos_hi - c_q), std::fabs(cos_lo - c_q)))) + libm;
+}
 }  // namespace
 
 ErrorBound patent_recurrence_bound(const ref::ArithConfig& arith, long long pixels, long long segment, PsiRange psi) {
     const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
-    // Register 13 holds cos phi to the nearest of 2^-(C-1), from a cos within 1 ulp.
-    const double coefficient_error = std::ldexp(1.0, -arith.cos_width) + std::ldexp(1.0, -53);
     ErrorBound bound = max_over_range(pixels, psi, [&](double phi_lo, double phi_hi) {
         RecurrenceErrorModel m;
         m.setup_error = root3 * lsb / 2;  // nearest codes, no saturation: |component| <= 1 < 2 - LSB
         m.step_error = root3 * lsb * step_error_lsb(arith);
-        m.coefficient_error = coefficient_error;
-        const double cos_hi = std::min(1.0, round_up(std::cos(phi_lo) + coefficient_error));
-        const double cos_lo = std::max(0.0, round_down(std::cos(phi_hi) - coefficient_error));
+        m.coefficient_error = cos_code_error(arith, phi_lo, phi_hi);
+        const double cos_hi = std::min(1.0, round_up(std::cos(phi_lo) + m.coefficient_error));
+        const double cos_lo = std::max(0.0, round_down(std::cos(phi_hi) - m.coefficient_error));
         m.theta_lo = cos_hi >= 1 ? 0 : round_down(std::acos(cos_hi));
         m.theta_hi = round_up(std::acos(cos_lo));
         return recurrence_bound(segment, m);

@@ -4,7 +4,6 @@
 // break (unbroken). Written on the thin CLI (CLI11).
 #include <cstdio>
 #include <iostream>
-#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -12,7 +11,8 @@
 #include "form_registry.hpp"
 #include "input_error.hpp"
 #include "list_parse.hpp"
-#include "partial_file.hpp"
+#include "output_set.hpp"
+#include "standard_output.hpp"
 #include "sweep_grid.hpp"
 #include "thin_cli.hpp"
 #include "widths_csv.hpp"
@@ -74,8 +74,8 @@ int command_widths(const Args& args) {
     if (r.psi_min_deg > r.psi_max_deg) throw InputError("--psi-min-deg must not exceed --psi-max-deg");
     const std::vector<long long> pixels = explore::parse_int_list(r.pixels, "--pixels", 3, max_widths_pixels);
     const auto forms = explore::parse_forms(r.forms);
-    std::unique_ptr<explore::PartialFile> csv;
-    if (!r.csv.empty()) csv = std::make_unique<explore::PartialFile>(r.csv, "--csv");
+    output::OutputSet outputs;
+    output::AtomicFile* csv = r.csv.empty() ? nullptr : &outputs.add(r.csv, "--csv");
 
     explore::WidthTarget target;
     target.shade8 = r.target_shade8;
@@ -104,10 +104,10 @@ int command_widths(const Args& args) {
             out.flush();
         }
     if (csv) {
-        csv->commit();
+        outputs.commit();
         if (!r.no_progress) std::fprintf(stderr, "normgen widths: wrote %s\n", r.csv.c_str());
     } else {
-        check_stdout("the CSV");
+        output::finish_standard_output();
     }
     return 0;
 }

@@ -1,8 +1,10 @@
 #include "thin_cli.hpp"
 
 #include <iostream>
-#include <stdexcept>
 #include <string>
+
+#include "input_error.hpp"
+#include "standard_output.hpp"
 
 namespace normgen::cli {
 
@@ -12,7 +14,7 @@ std::optional<int> parse_thin(CLI::App& app, const Args& args) {
         app.parse(reversed);
     } catch (const CLI::CallForHelp&) {
         std::cout << app.help();
-        check_stdout("the help");
+        output::finish_standard_output();
         return 0;
     } catch (const CLI::ParseError& e) {
         std::string message = e.what();
@@ -25,8 +27,11 @@ std::optional<int> parse_thin(CLI::App& app, const Args& args) {
 }
 
 void check_stdout(const char* what) {
-    std::cout.flush();
-    if (!std::cout) throw std::runtime_error(std::string("writing ") + what + " to standard output failed");
+    try {
+        output::finish_standard_output();
+    } catch (const InputError& e) {
+        throw InputError(std::string("writing ") + what + ": " + e.what());
+    }
 }
 
 }  // namespace normgen::cli

@@ -10,12 +10,11 @@
 namespace normgen::cli {
 
 // Parses `args` into `app`. Returns an exit code when the command is over: 0 after --help (on
-// standard output, checked), 2 after a parse error (one line on standard error). Returns nullopt
+// standard output, checked: InputError if it cannot be written), 2 after a parse error (one line on standard error). Returns nullopt
 // when the command should go on.
 std::optional<int> parse_thin(CLI::App& app, const Args& args);
 
-// Standard output flushed and checked: an InputError-free way to learn that a pipe or disk
-// failed. Throws std::runtime_error naming what was being written.
+// Standard output flushed and checked after `what` was written to it (InputError if it failed).
 void check_stdout(const char* what);
 
 }  // namespace normgen::cli
