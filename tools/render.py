@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""Side-by-side Phong renders and error maps from a `normgen render` CSV (docs/render.md).
+"""Side-by-side Phong renders and error maps from `normgen render` CSVs (docs/render.md).
 
-Top row: the shades of the truth (analytic normal; absent for a mesh), exact slerp, the device at
-the CSV's configuration, Gouraud and linear interpolation + renormalisation. Bottom row: error maps
-in 8-bit shade LSB, the device against exact slerp, then every method against the truth, each with
-its maximum in the title."""
+One CSV: top row, the shades of the truth (analytic normal; absent for a mesh), exact slerp, the
+device at the CSV's configuration, Gouraud and linear interpolation + renormalisation; bottom row,
+error maps in 8-bit shade LSB, the device against exact slerp, then every method against the
+truth, each with its maximum in the title.
+Several CSVs (e.g. one surface at several widths): one column each, the device's shade above its
+error against exact slerp."""
 import argparse
 import math
 import sys
@@ -60,49 +62,82 @@ def to_image(columns, size, values):
     return image
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("csv", help="per-pixel CSV written by normgen render --csv")
-    parser.add_argument("output", help="image to write (.png or .svg)")
-    args = parser.parse_args(argv)
-    try:
-        header, columns = read_render_csv(args.csv)
-        size = int(header["size"])
-    except (OSError, ValueError, KeyError) as e:
-        print(f"render: error: {e}", file=sys.stderr)
-        return 2
+def configuration(header):
+    text = f"form {header.get('form')}, W={header.get('width')}"
+    for key, label in (("cos_width", "C="), ("rounding", ""), ("carry_in", "carry-in ")):
+        if header.get(key):
+            text += f", {label}{header[key]}"
+    return text
+
+
+def colour_maps():
+    grey = plt.get_cmap("gray").copy()
+    grey.set_bad("midnightblue")
+    heat = plt.get_cmap("inferno").copy()
+    heat.set_bad("midnightblue")
+    return grey, heat
+
+
+def draw_error(fig, axis, image, title, heat):
+    worst = float(np.nanmax(image))
+    shown = axis.imshow(image, cmap=heat, vmin=0, vmax=max(worst, 0.5), interpolation="nearest")
+    axis.set_title(f"{title}\nmax {worst:.3g} LSB", fontsize=9)
+    fig.colorbar(shown, ax=axis, fraction=0.046, pad=0.02)
+
+
+def draw_methods(header, columns):
+    size = int(header["size"])
     has_truth = not np.all(np.isnan(columns["shade_truth"]))
     shades = [s for s in SHADES if has_truth or s[0] != "shade_truth"]
     errors = [e for e in ERRORS if has_truth or e[1] != "shade_truth"]
     panels = max(len(shades), len(errors))
     fig, axes = plt.subplots(2, panels, figsize=(3.2 * panels, 6.9), squeeze=False)
-    grey = plt.get_cmap("gray").copy()
-    grey.set_bad("midnightblue")
-    heat = plt.get_cmap("inferno").copy()
-    heat.set_bad("midnightblue")
+    grey, heat = colour_maps()
     for axis, (column, title) in zip(axes[0], shades):
         axis.imshow(to_image(columns, size, columns[column]), cmap=grey, vmin=0, vmax=255, interpolation="nearest")
         axis.set_title(title, fontsize=9)
     for axis, (method, reference, title) in zip(axes[1], errors):
-        error = np.abs(columns[method] - columns[reference])
-        worst = float(np.nanmax(error))
-        shown = axis.imshow(to_image(columns, size, error), cmap=heat, vmin=0, vmax=max(worst, 0.5),
-                            interpolation="nearest")
-        axis.set_title(f"{title}\nmax {worst:.3g} LSB", fontsize=9)
-        fig.colorbar(shown, ax=axis, fraction=0.046, pad=0.02)
+        draw_error(fig, axis, to_image(columns, size, np.abs(columns[method] - columns[reference])), title, heat)
+    for row, used in ((axes[0], len(shades)), (axes[1], len(errors))):
+        for axis in row[used:]:
+            axis.axis("off")
+    fig.suptitle(f"normgen render: {header.get('surface')} {size}x{size}, {configuration(header)}, "
+                 f"specular exponent {header.get('specular_exp')} (errors in 8-bit shade LSB)")
+    return fig, axes
+
+
+def draw_row(renders):
+    fig, axes = plt.subplots(2, len(renders), figsize=(3.4 * len(renders), 6.9), squeeze=False)
+    grey, heat = colour_maps()
+    for column, (header, columns) in enumerate(renders):
+        size = int(header["size"])
+        axes[0][column].imshow(to_image(columns, size, columns["shade_device"]), cmap=grey, vmin=0, vmax=255,
+                               interpolation="nearest")
+        axes[0][column].set_title(f"device\n{configuration(header)}", fontsize=9)
+        draw_error(fig, axes[1][column], to_image(columns, size, columns["err_shade8_lsb"]), "device vs exact slerp",
+                   heat)
+    first = renders[0][0]
+    fig.suptitle(f"normgen render: {first.get('surface')} {first.get('size')}x{first.get('size')}, specular exponent "
+                 f"{first.get('specular_exp')} (errors in 8-bit shade LSB)")
+    return fig, axes
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("csv", nargs="+", help="per-pixel CSVs written by normgen render --csv")
+    parser.add_argument("output", help="image to write (.png or .svg)")
+    args = parser.parse_args(argv)
+    try:
+        renders = [read_render_csv(path) for path in args.csv]
+        for header, _ in renders:
+            int(header["size"])
+    except (OSError, ValueError, KeyError) as e:
+        print(f"render: error: {e}", file=sys.stderr)
+        return 2
+    fig, axes = draw_methods(*renders[0]) if len(renders) == 1 else draw_row(renders)
     for axis in axes.flat:
         axis.set_xticks([])
         axis.set_yticks([])
-    for axis in axes.flat[len(shades):panels]:
-        axis.axis("off")
-    for axis in axes[1][len(errors):]:
-        axis.axis("off")
-    configuration = f"form {header.get('form')}, W={header.get('width')}"
-    for key, label in (("cos_width", "C="), ("rounding", ""), ("carry_in", "carry-in ")):
-        if header.get(key):
-            configuration += f", {label}{header[key]}" if label else f", {header[key]}"
-    fig.suptitle(f"normgen render: {header.get('surface')} {size}x{size}, {configuration}, "
-                 f"specular exponent {header.get('specular_exp')} (errors in 8-bit shade LSB)")
     fig.tight_layout()
     fig.savefig(args.output, dpi=100)
     print(f"render: wrote {args.output}")

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # tools/render.py on `normgen render` CSVs: a surface with a truth and a mesh without one must each
-# give a PNG; a CSV without rows must exit 2 with a message. Usage: NORMGEN PYTHON TOOLS_DIR WORK_DIR
+# give a PNG, and both a row; a CSV without rows must exit 2 with a message. Usage: NORMGEN PYTHON TOOLS_DIR WORK_DIR
 set -euo pipefail
 normgen=$1 python=$2 tools=$3 out=$4
 rm -rf "$out" && mkdir -p "$out"
@@ -9,10 +9,12 @@ for surface in torus icosphere; do
   "$python" "$tools/render.py" "$out/$surface.csv" "$out/$surface.png" | grep -q "wrote $out/$surface.png"
   [[ "$(head -c 4 "$out/$surface.png" | od -An -c | tr -d ' ')" == "211PNG" ]] || { echo "$surface.png is not a PNG"; exit 1; }
 done
+"$python" "$tools/render.py" "$out/torus.csv" "$out/icosphere.csv" "$out/row.png" | grep -q "wrote $out/row.png"
+[[ -s "$out/row.png" ]] || { echo "row.png missing"; exit 1; }
 grep '^#\|^px' "$out/torus.csv" > "$out/empty.csv"
 set +e
 message=$("$python" "$tools/render.py" "$out/empty.csv" "$out/empty.png" 2>&1)
 status=$?
 set -e
 [[ $status -eq 2 && "$message" == *"no rows"* ]] || { echo "empty CSV: exit $status, '$message'"; exit 1; }
-echo "render tool: 2 pictures and the empty-CSV error as expected"
+echo "render tool: 3 pictures and the empty-CSV error as expected"
