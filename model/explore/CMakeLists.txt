@@ -12,6 +12,7 @@ add_library(normgen_explore STATIC
   linear_renorm_form.cpp
   line_metrics.cpp
   list_parse.cpp
+  line_file.cpp
   lyon_form.cpp
   patent_form.cpp
   reinsch_form.cpp

@@ -2,6 +2,8 @@
 
 #include <iomanip>
 
+#include "gate_cost.hpp"
+
 namespace normgen::explore {
 
 const std::vector<std::string> summary_columns = {
@@ -9,11 +11,15 @@ const std::vector<std::string> summary_columns = {
     "pixels",        "psi_deg",        "pair_seed",         "max_angle_deg", "rms_angle_deg",
     "max_err_lsb",   "max_err_shade8_lsb", "max_norm_err",  "first_pixel_over_threshold",
     "overflow_count", "multipliers",   "adders",            "register_bits", "table_bits",
-    "cycles_per_normal", "pipeline_stages", "setup_normals"};
+    "cycles_per_normal", "pipeline_stages", "setup_normals", "cost_ge", "na", "nb"};
 
 const std::vector<std::string> per_pixel_columns = {
     "form",  "width",  "cos_width", "rounding", "carry_in",  "pixels",         "psi_deg",  "pair_seed", "t",
     "x_code", "y_code", "z_code",   "angle_deg", "err_lsb", "err_shade8_lsb", "norm_err", "overflow"};
+
+void write_vector(std::ostream& out, const ref::Vec3& v) {
+    out << std::setprecision(17) << v.x << ';' << v.y << ';' << v.z << std::setprecision(10);
+}
 
 namespace {
 void write_header(std::ostream& out, const char* kind, const std::vector<std::string>& columns, const HeaderKeys& keys) {
@@ -55,7 +61,11 @@ void write_summary_csv(std::ostream& out, const std::vector<LinePoint>& lines, c
         out << ',' << s.max_angle_deg << ',' << s.rms_angle_deg << ',' << s.max_err_lsb << ',' << s.max_err_shade8_lsb
             << ',' << s.max_norm_err << ',' << s.first_pixel_over_threshold << ',' << s.overflow_count << ','
             << c.multipliers << ',' << c.adders << ',' << c.register_bits << ',' << c.table_bits << ','
-            << c.cycles_per_normal << ',' << c.pipeline_stages << ',' << c.setup_normals << '\n';
+            << c.cycles_per_normal << ',' << c.pipeline_stages << ',' << c.setup_normals << ',' << cost_ge(c) << ',';
+        write_vector(out, line.na);
+        out << ',';
+        write_vector(out, line.nb);
+        out << '\n';
     });
 }
 

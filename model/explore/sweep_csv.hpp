@@ -10,11 +10,14 @@
 
 namespace normgen::explore {
 
-constexpr int csv_version = 1;
+constexpr int csv_version = 2;  // 2: cost_ge, na, nb appended
 extern const std::vector<std::string> summary_columns;    // one row per grid point
 extern const std::vector<std::string> per_pixel_columns;  // one row per pixel of every grid point
 
 using HeaderKeys = std::vector<std::pair<std::string, std::string>>;  // written as `# key=value`
+
+// A vector field as x;y;z with every digit: a row replays exactly through --lines or --na/--nb.
+void write_vector(std::ostream& out, const ref::Vec3& v);
 
 void write_summary_csv(std::ostream& out, const std::vector<LinePoint>& lines, const std::vector<FormPoint>& points,
                        const std::vector<SweepResult>& results, const HeaderKeys& keys);

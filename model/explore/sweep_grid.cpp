@@ -38,7 +38,9 @@ std::pair<ref::Vec3, ref::Vec3> random_pair(std::uint64_t pair_seed) {
 std::vector<LinePoint> make_lines(const SweepGrid& grid) {
     std::vector<LinePoint> lines;
     for (const long long n : grid.pixels) {
-        if (grid.random_pairs > 0) {
+        if (!grid.file_lines.empty()) {
+            for (const auto& [a, b] : grid.file_lines) lines.push_back({n, ref::angle_degrees(a, b), std::nullopt, a, b});
+        } else if (grid.random_pairs > 0) {
             for (long long k = 0; k < grid.random_pairs; ++k) {
                 const std::uint64_t seed = grid.seed + static_cast<std::uint64_t>(k);
                 const auto [a, b] = random_pair(seed);
@@ -77,7 +79,9 @@ std::vector<FormPoint> make_form_points(const SweepGrid& grid) {
 }
 
 long long count_lines(const SweepGrid& grid) {
-    const std::size_t per_pixel_count = grid.random_pairs > 0 ? static_cast<std::size_t>(grid.random_pairs) : grid.psi_deg.size();
+    const std::size_t per_pixel_count = !grid.file_lines.empty() ? grid.file_lines.size()
+                                        : grid.random_pairs > 0   ? static_cast<std::size_t>(grid.random_pairs)
+                                                                  : grid.psi_deg.size();
     return static_cast<long long>(grid.pixels.size() * per_pixel_count);
 }
 
@@ -85,7 +89,7 @@ long long count_grid_points(const SweepGrid& grid, const std::vector<FormPoint>&
     const long double total = static_cast<long double>(count_lines(grid)) * static_cast<long double>(points.size());
     if (total > max_grid_points)
         throw InputError("the grid has " + std::to_string(static_cast<long long>(total)) + " points, more than " +
-                         std::to_string(max_grid_points) + ": narrow --widths, --cos-widths, --pixels, --psi-deg or --random-pairs");
+                         std::to_string(max_grid_points) + ": narrow --widths, --cos-widths, --pixels, --psi-deg, --random-pairs or --lines");
     return static_cast<long long>(total);
 }
 

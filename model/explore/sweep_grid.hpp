@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "form.hpp"
+#include "line_file.hpp"
 
 namespace normgen::explore {
 
@@ -23,6 +24,7 @@ struct SweepGrid {
     std::vector<long long> pixels{256};
     std::vector<double> psi_deg{45};   // used when random_pairs == 0
     long long random_pairs = 0;
+    std::vector<LineEnds> file_lines;  // --lines FILE: replaces psi_deg and random pairs
     std::uint64_t seed = 1;
     std::vector<std::unique_ptr<Form>> forms;
     double threshold_shade8 = 0.5;     // for first_pixel_over_threshold

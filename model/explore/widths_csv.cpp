@@ -12,10 +12,6 @@ const std::vector<std::string> widths_columns = {
     "bound_rounding_shade8_lsb", "bound_coefficient_shade8_lsb", "lines_searched", "note"};
 
 namespace {
-void write_vector(std::ostream& out, const ref::Vec3& v) {
-    out << std::setprecision(17) << v.x << ';' << v.y << ';' << v.z << std::setprecision(10);
-}
-
 // A note may hold a comma: quote it as RFC 4180 does.
 void write_text(std::ostream& out, const std::string& text) {
     if (text.find_first_of(",\"") == std::string::npos) {

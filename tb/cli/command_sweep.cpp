@@ -30,6 +30,8 @@ const char* const help =
     "  --pixels LIST          n, pixels per line, 3..1048576 (default 256)\n"
     "  --psi-deg LIST         angle between N_A and N_B, degrees, 0..179.9 (default 45)\n"
     "  --random-pairs K       instead of --psi-deg: K seeded random unit pairs, 1..1000000\n"
+    "  --lines FILE           instead of --psi-deg: one line per row, 'ax,ay,az bx,by,bz', # comments\n"
+    "                         (psi_deg is then measured)\n"
     "  --seed S               first pair's seed (pair k uses S + k), 0..2^62 (default 1)\n"
     "  --threshold-shade8 X   error for first_pixel_over_threshold, 8-bit shade LSB (default 0.5)\n"
     "  --threads N            worker threads, 1..256 (default: all cores)\n"
@@ -63,8 +65,9 @@ SweepRequest parse_request(const Options& o) {
         g.roundings.push_back(ref::parse_rounding(name));
     g.carry_ins = int_list<int>(o, "--carry-in", "0,1", 0, 1);
     g.pixels = int_list<long long>(o, "--pixels", "256", 3, explore::max_sweep_pixels);
-    if (o.has("--psi-deg") && o.has("--random-pairs"))
-        throw InputError("--psi-deg and --random-pairs exclude each other: give one");
+    if (o.has("--psi-deg") + o.has("--random-pairs") + o.has("--lines") > 1)
+        throw InputError("--psi-deg, --random-pairs and --lines exclude each other: give one");
+    if (auto path = o.value("--lines")) g.file_lines = explore::read_line_file(*path, "--lines");
     if (o.has("--seed") && !o.has("--random-pairs")) throw InputError("--seed needs --random-pairs");
     g.psi_deg = explore::parse_real_list(o.text("--psi-deg", "45"), "--psi-deg", 0, explore::max_psi_deg);
     g.random_pairs = o.integer("--random-pairs", 0, 1, explore::max_random_pairs);
@@ -92,7 +95,7 @@ std::string command_line(const Args& args) {
 int command_sweep(const Args& args) {
     const Options o(args,
                     {"--forms", "--widths", "--cos-widths", "--rounding", "--carry-in", "--pixels", "--psi-deg",
-                     "--random-pairs", "--seed", "--threshold-shade8", "--threads", "--csv", "--per-pixel-csv"},
+                     "--random-pairs", "--lines", "--seed", "--threshold-shade8", "--threads", "--csv", "--per-pixel-csv"},
                     {"--help", "--no-progress"});
     if (o.flag("--help")) {
         std::cout << help;
