@@ -4,8 +4,11 @@ add_executable(explore_tests
   list_parse_test.cpp
   patent_crosscheck_test.cpp
   sweep_cli_test.cpp
-  sweep_csv_test.cpp)
+  sweep_csv_test.cpp
+  widths_cli_test.cpp
+  ../cli/run_binary.cpp)
 target_link_libraries(explore_tests PRIVATE normgen_explore GTest::gtest_main)
+target_include_directories(explore_tests PRIVATE ../cli)
 target_compile_definitions(explore_tests PRIVATE
   NORMGEN_BINARY="$<TARGET_FILE:normgen>"
   NORMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

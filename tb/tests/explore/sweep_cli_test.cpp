@@ -55,7 +55,7 @@ TEST(SweepCli, EveryInvalidOptionExitsTwoWithOneLineNamingIt) {
         {"--pixels 2000000", "--pixels must list integers in [3, 1048576], got 2000000"},
         {"--psi-deg 180", "--psi-deg must list numbers in [0, 179.9], got '180'"},
         {"--psi-deg -1", "--psi-deg must list numbers in [0, 179.9], got '-1'"},
-        {"--psi-deg 10 --random-pairs 3", "--psi-deg and --random-pairs exclude each other"},
+        {"--psi-deg 10 --random-pairs 3", "--psi-deg, --random-pairs and --lines exclude each other"},
         {"--seed 3", "--seed needs --random-pairs"},
         {"--random-pairs 0", "--random-pairs must be an integer in [1, 1000000], got 0"},
         {"--random-pairs 2 --seed -1", "--seed must be an integer in [0, 4611686018427387904], got -1"},
