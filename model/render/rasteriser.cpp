@@ -30,7 +30,7 @@ EdgePoint along(const EdgePoint& a, const EdgePoint& b, double f) {
 
 class TriangleRasteriser {
 public:
-    TriangleRasteriser(const Scene& scene, const View& view, const Phong& phong, const SpanDevice& device,
+    TriangleRasteriser(const Scene& scene, const View& view, const Phong& phong, const SpanSource& device,
                        RenderImage& image)
         : scene_(scene), view_(view), phong_(phong), device_(device), image_(image) {}
 
@@ -110,18 +110,18 @@ private:
     const Scene& scene_;
     const View& view_;
     const Phong& phong_;
-    const SpanDevice& device_;
+    const SpanSource& device_;
     RenderImage& image_;
     SpanNormals normals_;  // reused by every span
 };
 }  // namespace
 
-RenderImage rasterise(const Scene& scene, int size, const Phong& phong, const SpanDevice& device) {
+RenderImage rasterise(const Scene& scene, int size, const Phong& phong, const SpanSource& spans) {
     RenderImage image;
     image.size = size;
     image.pixels.resize(static_cast<std::size_t>(size) * size);
     const View view(scene.mesh, size);
-    TriangleRasteriser rasteriser(scene, view, phong, device, image);
+    TriangleRasteriser rasteriser(scene, view, phong, spans, image);
     for (const auto& triangle : scene.mesh.triangles) rasteriser.draw(triangle);
     return image;
 }

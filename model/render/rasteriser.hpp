@@ -9,6 +9,6 @@
 
 namespace normgen::render {
 
-RenderImage rasterise(const Scene& scene, int size, const Phong& phong, const SpanDevice& device);
+RenderImage rasterise(const Scene& scene, int size, const Phong& phong, const SpanSource& spans);
 
 }  // namespace normgen::render

@@ -14,14 +14,22 @@ struct SpanNormals {
     std::vector<ref::Vec3> device;  // the form's W-bit normals, decoded
 };
 
-class SpanDevice {
+// Where the rasteriser gets each span's normals: the reference arithmetic (SpanDevice) or, in
+// the command line, the SystemC models.
+class SpanSource {
+public:
+    virtual ~SpanSource() = default;
+    // The n >= 1 normals from unit na (first pixel) to unit nb (last pixel), not nearly antiparallel.
+    virtual void run(ref::Vec3 na, ref::Vec3 nb, long long n, SpanNormals& out) const = 0;
+};
+
+class SpanDevice : public SpanSource {
 public:
     SpanDevice(std::unique_ptr<explore::Form> form, const ref::ArithConfig& arith);
 
-    // The n >= 1 normals from unit na (first pixel) to unit nb (last pixel), not nearly
-    // antiparallel. A span of n < 3 pixels has no recurrence step (the device emits N(2)
-    // onwards): its pixels are the W-bit set-up normals the external unit would load.
-    void run(ref::Vec3 na, ref::Vec3 nb, long long n, SpanNormals& out) const;
+    // A span of n < 3 pixels has no recurrence step (the device emits N(2) onwards): its pixels
+    // are the W-bit set-up normals the external unit would load.
+    void run(ref::Vec3 na, ref::Vec3 nb, long long n, SpanNormals& out) const override;
 
     const explore::Form& form() const { return *form_; }
     const ref::ArithConfig& arith() const { return arith_; }

@@ -12,12 +12,15 @@
 #include "rasteriser.hpp"
 #include "render_csv.hpp"
 #include "render_summary.hpp"
+#include "simulated_spans.hpp"
+#include "supported_config.hpp"
 #include "thin_cli.hpp"
 
 namespace normgen::cli {
 
 namespace {
 constexpr int min_size = 8, max_size = 2048;  // 2048^2 samples are about 0.4 GB
+constexpr int max_simulated_size = 512;        // --model pin|tlm: 512^2 through the pins in under 1 s
 
 struct RenderRequest {
     std::string surface;
@@ -41,7 +44,9 @@ void add_options(CLI::App& app, RenderRequest& r) {
     app.add_option("--rounding", r.rounding, "product cuts: truncate or nearest")->capture_default_str();
     app.add_option("--carry-in", r.arith.carry_in, "adders 1/5/9: 0 (patent literal) or 1 (corrected)")
         ->capture_default_str();
-    app.add_option("--model", r.model, "ref (reference arithmetic); pin and tlm are not built yet")
+    app.add_option("--model", r.model,
+                   "ref (reference arithmetic), tlm (the TLM model) or pin (the pin-level model behind the TLM-to-pin "
+                   "transactor): one span a line, patent form, --size up to " + std::to_string(max_simulated_size))
         ->capture_default_str();
     app.add_option("--specular-exp", r.specular_exp, "Phong specular exponent")
         ->capture_default_str()
@@ -133,6 +138,22 @@ void print_summary(const RenderRequest& r, const render::RenderImage& image, con
     print_errors("linear + renormalisation", s.linear_renorm_vs_truth);
     print_errors("gouraud", s.gouraud_vs_truth);
 }
+// The device the SystemC models stand for: the corrected preset at the requested arithmetic.
+DeviceConfig simulated_config(const RenderRequest& r, const render::SpanDevice& device) {
+    DeviceConfig config = DeviceConfig::preset("corrected");
+    config.arith = r.arith;
+    if (r.model == "ref") return config;
+    if (r.model != "pin" && r.model != "tlm") throw InputError("--model must be ref, pin or tlm, got '" + r.model + "'");
+    if (device.form().name() != "patent")
+        throw InputError("--model " + r.model + " simulates the patent's device: it needs --form patent, got '" +
+                         device.form().name() + "'");
+    if (r.size > max_simulated_size)
+        throw InputError("--size must be at most " + std::to_string(max_simulated_size) + " with --model " + r.model +
+                         " (one simulated line per span), got " + std::to_string(r.size));
+    if (const std::string why = tlm_model::unsupported_reason(config); !why.empty())
+        throw InputError("--model " + r.model + ": the SystemC models do not run this configuration (" + why + ")");
+    return config;
+}
 }  // namespace
 
 int command_render(const Args& args) {
@@ -144,19 +165,23 @@ int command_render(const Args& args) {
     if (const auto done = parse_thin(app, args)) return *done;
 
     r.arith.rounding = ref::parse_rounding(r.rounding);
-    if (r.model != "ref") {
-        if (r.model == "pin" || r.model == "tlm")
-            throw InputError("--model " + r.model + " is not built yet: only --model ref (the reference arithmetic)");
-        throw InputError("--model must be ref, pin or tlm, got '" + r.model + "'");
-    }
     const render::SpanDevice device(make_one_form(r.form), r.arith);
+    const DeviceConfig config = simulated_config(r, device);
     const render::Scene scene = render::make_scene(r.surface);
     const render::Phong phong = render::make_phong(r.specular_exp);
     output::OutputSet outputs;
     output::AtomicFile& csv = outputs.add(r.csv, "--csv");
 
     const auto start = std::chrono::steady_clock::now();
-    const render::RenderImage image = render::rasterise(scene, r.size, phong, device);
+    render::RenderImage image;
+    if (r.model == "ref") {
+        image = render::rasterise(scene, r.size, phong, device);
+    } else {
+        SimulatedSpans spans(device, config, r.model == "pin" ? tb::TlmTarget::pin_transactor : tb::TlmTarget::tlm_model);
+        render::rasterise(scene, r.size, phong, spans);  // records the spans
+        spans.simulate();
+        image = render::rasterise(scene, r.size, phong, spans);
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const render::RenderSummary summary = render::summarize(image);
     render::write_render_csv(csv.stream(), image, header(args, r, device, phong, image, summary));

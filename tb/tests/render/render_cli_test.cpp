@@ -112,6 +112,27 @@ TEST(RenderCli, MeshHasNoTruthAndUnusedAxesAreEmpty) {
     EXPECT_EQ(csv.header.at("truth"), "none (a mesh)");
 }
 
+// Issue 13: the reference arithmetic, the TLM model and the pin-level model give the same device
+// shade at every pixel, at widths where the device's error is large (so a difference would show).
+TEST(RenderCli, ModelsGiveIdenticalDeviceShades) {
+    for (const char* surface : {"torus", "bulb"}) {
+        const std::string options = std::string("--surface ") + surface + " --size 64 --width 14 --cos-width 15";
+        const RenderCsv ref = render(options + " --model ref");
+        ASSERT_GT(ref.rows.size(), 500u);
+        EXPECT_GT(std::stod(ref.header.at("max_err_shade8_lsb")), 1.0) << "widths too generous to tell models apart";
+        for (const char* model : {"tlm", "pin"}) {
+            const RenderCsv simulated = render(options + " --model " + model);
+            EXPECT_EQ(simulated.header.at("model"), model);
+            ASSERT_EQ(simulated.rows.size(), ref.rows.size()) << model;
+            for (std::size_t i = 0; i < ref.rows.size(); ++i) {
+                for (const char* column : {"px", "py", "shade_device", "err_normal_shade8_lsb"})
+                    ASSERT_EQ(simulated.rows[i][simulated.column(column)], ref.rows[i][ref.column(column)])
+                        << surface << " " << model << " row " << i << " " << column;
+            }
+        }
+    }
+}
+
 TEST(RenderCli, BadInputExits2WithOneLineAndNoFile) {
     const std::string path = temp_path("rejected.csv");
     const std::vector<std::pair<std::string, std::string>> cases = {
@@ -127,7 +148,8 @@ TEST(RenderCli, BadInputExits2WithOneLineAndNoFile) {
         {"--surface sphere --size 32 --form restart:1", "--form"},
         {"--surface sphere --size 32 --rounding up", "--rounding"},
         {"--surface sphere --size 32 --carry-in 2", "--carry-in"},
-        {"--surface sphere --size 32 --model pin", "--model pin is not built yet"},
+        {"--surface sphere --size 600 --model pin", "--size must be at most 512 with --model pin"},
+        {"--surface sphere --size 32 --model tlm --form reinsch", "--model tlm simulates the patent's device"},
         {"--surface sphere --size 32 --model gate", "--model must be ref, pin or tlm"},
         {"--surface sphere --size 32 --specular-exp 0", "--specular-exp"},
         {"--surface sphere --size 32 --frobnicate 1", "--frobnicate"},
