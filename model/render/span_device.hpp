@@ -32,7 +32,6 @@ public:
     void run(ref::Vec3 na, ref::Vec3 nb, long long n, SpanNormals& out) const override;
 
     const explore::Form& form() const { return *form_; }
-    const ref::ArithConfig& arith() const { return arith_; }
 
 private:
     std::unique_ptr<explore::Form> form_;

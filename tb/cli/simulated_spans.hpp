@@ -20,7 +20,6 @@ public:
     void run(ref::Vec3 na, ref::Vec3 nb, long long n, render::SpanNormals& out) const override;
     // Simulates the recorded spans; throws std::runtime_error if the simulation did not finish.
     void simulate();
-    long long simulated_lines() const { return static_cast<long long>(lines_.size()); }
 
 private:
     struct Span {
