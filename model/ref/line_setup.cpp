@@ -1,5 +1,6 @@
 #include "line_setup.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "input_error.hpp"
@@ -10,11 +11,15 @@ namespace {
 Vec3 unit(Vec3 v, const char* option, bool& was_normalised) {
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
         throw InputError(std::string(option) + " must be finite");
-    const double length = norm(v);
-    if (!(length > 0) || !std::isfinite(length))
-        throw InputError(std::string(option) + " must be a non-zero vector of finite length");
-    was_normalised = std::fabs(length - 1.0) > 1e-12;
-    return (1.0 / length) * v;
+    const double largest = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+    if (!(largest > 0)) throw InputError(std::string(option) + " must be a non-zero vector of finite length");
+    // Scaled by a power of two first (exact), so the squares of 1e-200 or 1e308 neither under-
+    // nor overflow; for every other vector the result is bit for bit the unscaled one.
+    const int exponent = std::ilogb(largest);
+    const Vec3 scaled{std::scalbn(v.x, -exponent), std::scalbn(v.y, -exponent), std::scalbn(v.z, -exponent)};
+    const double length = norm(scaled);
+    was_normalised = std::fabs(std::scalbn(length, exponent) - 1.0) > 1e-12;
+    return (1.0 / length) * scaled;
 }
 
 std::array<code_t, 3> quantize_normal(Vec3 v, const ArithConfig& a) {

@@ -48,6 +48,7 @@ output::AtomicFile& add_vcd_file(output::OutputSet& outputs, const std::string& 
     const auto not_regular = [](const std::string& name) {
         return InputError("--vcd: '" + name + "' is not a regular file (--vcd X writes the files X.vcd and X.gtkw)");
     };
+    if (given.empty()) throw InputError("--vcd needs a file name, got ''");
     struct stat s {};
     if (stat(given.c_str(), &s) == 0 && S_ISDIR(s.st_mode))
         throw InputError("--vcd: '" + given + "' is a directory, not a file name");

@@ -64,9 +64,11 @@ sc_time parse_time(const std::string& text, const std::string& option) {
 }
 
 namespace {
-// "key=value,key=value": calls `apply` for each pair; InputError on a malformed list.
+// "key=value,key=value": calls `apply` for each pair; InputError on a malformed list or a key
+// given twice (which of the two was meant is a guess).
 void for_each_pair(const std::string& list, const std::string& option,
                    const std::function<void(const std::string&, const std::string&)>& apply) {
+    std::set<std::string> seen;
     std::size_t start = 0;
     while (start <= list.size()) {
         const std::size_t comma = std::min(list.find(',', start), list.size());
@@ -74,6 +76,8 @@ void for_each_pair(const std::string& list, const std::string& option,
         const std::size_t eq = item.find('=');
         if (eq == std::string::npos || eq == 0)
             throw InputError(option + " takes KEY=TIME[,KEY=TIME...], got '" + list + "'");
+        if (!seen.insert(item.substr(0, eq)).second)
+            throw InputError(option + ": '" + item.substr(0, eq) + "' given twice in '" + list + "'");
         apply(item.substr(0, eq), item.substr(eq + 1));
         start = comma + 1;
     }

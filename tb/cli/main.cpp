@@ -7,7 +7,9 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "error_line.hpp"
 #include "input_error.hpp"
+#include "standard_output.hpp"
 
 namespace {
 using normgen::cli::Command;
@@ -34,23 +36,32 @@ int sc_main(int argc, char* argv[]) {
     (void)banner_disabled;
     if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "help") == 0) {
         print_usage(argc < 2 ? std::cerr : std::cout);
-        return argc < 2 ? 2 : 0;
+        if (argc < 2) return 2;
+        try {
+            normgen::output::finish_standard_output();
+        } catch (const normgen::InputError& e) {
+            std::cerr << "normgen: error: " << e.what() << '\n';
+            return 2;
+        }
+        return 0;
     }
     const normgen::cli::Args args(argv + 2, argv + argc);
     for (const auto& c : commands) {
         if (std::strcmp(argv[1], c.name) != 0) continue;
         try {
-            return c.run(args);
+            const int code = c.run(args);
+            normgen::output::finish_standard_output();  // a lost report is not a success
+            return code;
         } catch (const normgen::InputError& e) {
-            std::cerr << "normgen " << c.name << ": error: " << e.what() << '\n';
+            std::cerr << "normgen " << c.name << ": error: " << normgen::cli::one_line(e.what()) << '\n';
             return 2;
         } catch (const std::exception& e) {
             // Not an input the checks above should have let through: say so rather than abort.
-            std::cerr << "normgen " << c.name << ": internal error: " << e.what() << '\n';
+            std::cerr << "normgen " << c.name << ": internal error: " << normgen::cli::one_line(e.what()) << '\n';
             return 3;
         }
     }
-    std::cerr << "normgen: error: unknown command '" << argv[1] << "'\n";
+    std::cerr << "normgen: error: unknown command '" << normgen::cli::one_line(argv[1]) << "'\n";
     print_usage(std::cerr);
     return 2;
 }

@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "device_options.hpp"
 #include "input_error.hpp"
 
 namespace normgen::cli {
@@ -44,6 +45,9 @@ bool has_misuse(const Options& o) { return o.has("--misuse") || o.has("--reset-a
 
 MisusePlan plan_misuse(const Options& o, const tb::LineJob& clean, long long lines, const DeviceConfig& config) {
     MisusePlan plan;
+    for (const char* option : {"--misuse-after", "--stop-cycles"})
+        if (o.has(option) && !o.has("--misuse"))
+            throw InputError(std::string(option) + " needs --misuse (it says when or how long to misuse the protocol)");
     if (!has_misuse(o)) {
         plan.jobs.assign(static_cast<std::size_t>(lines), clean);
         return plan;
@@ -75,6 +79,14 @@ MisusePlan plan_misuse(const Options& o, const tb::LineJob& clean, long long lin
     plan.misused_line = static_cast<int>(plan.jobs.size());
     plan.jobs.push_back(misused);
     for (long long k = 0; k < lines; ++k) plan.jobs.push_back(clean);
+    // The record limit holds for the misused line too (2^K strobes from a wrapped counter 14).
+    long long recorded = 0;
+    for (const tb::LineJob& job : plan.jobs) recorded += job.expected_strobes + 16;  // as command_run counts a line
+    if (recorded > max_recorded_normals)
+        throw InputError("--misuse " + o.text("--misuse", "") + ": the run would record " + std::to_string(recorded) +
+                         " normals (the misused line " + std::to_string(misused.expected_strobes) +
+                         "), more than the per-run record limit " + std::to_string(max_recorded_normals) +
+                         ": lower --counter-width, --pixels or --lines");
     return plan;
 }
 

@@ -27,6 +27,9 @@ Options::Options(const std::vector<std::string>& args, const std::set<std::strin
                 values_[name] = *inline_value;
             } else {
                 if (i + 1 >= args.size()) throw InputError(name + " needs a value");
+                // `--csv --pixels 8` forgot the file name; a value starting with "--" goes as --csv=--x.
+                if (args[i + 1].rfind("--", 0) == 0)
+                    throw InputError(name + " needs a value, got the option '" + args[i + 1] + "'");
                 values_[name] = args[++i];
             }
         } else {

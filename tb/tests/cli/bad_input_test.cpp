@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -273,4 +274,49 @@ TEST(BadInput, BadInputAfterAGoodOutputPathLeavesNoFile) {
     for (const auto& path : {csv, csv + ".partial", vcd, temp_path("late.partial.vcd"), temp_path("late.gtkw"),
                              temp_path("late.gtkw.partial")})
         EXPECT_FALSE(exists(path)) << path;
+}
+
+// Issue 17, classes 8-10.
+TEST(BadInput, MisuseTimingWithoutAMisuseIsNotIgnored) {
+    expect_all_rejected({
+        {"run --misuse-after 3", {"--misuse-after needs --misuse"}},
+        {"run --stop-cycles 3", {"--stop-cycles needs --misuse"}},
+        {"run --reset-after 3 --misuse-after 3", {"--misuse-after needs --misuse"}},
+    });
+}
+
+TEST(BadInput, ARepeatedKeyInADelayListIsNotSilentlyTheLast) {
+    expect_all_rejected({
+        {"run --delay gate=1ns,gate=2ns", {"--delay: 'gate' given twice in 'gate=1ns,gate=2ns'"}},
+        {"run --delays typical --timing-limits setup=1ns,hold=1ns,setup=2ns", {"--timing-limits: 'setup' given twice"}},
+    });
+}
+
+TEST(BadInput, AnOptionWhereAValueBelongsIsAMissingValue) {
+    expect_all_rejected({
+        {"run --csv --pixels 8", {"--csv needs a value, got the option '--pixels'"}},
+        {"sweep --per-pixel-csv --no-progress", {"--per-pixel-csv needs a value, got the option '--no-progress'"}},
+    });
+}
+
+TEST(BadInput, AValueWithANewlineStillGivesOneLine) {
+    expect_all_rejected({
+        {"run --width '1\n2'", {"--width must be an integer in [6, 48], got '1\\n2'"}},
+        {"ref --csv '" + temp_path("no\ndir") + "/x.csv'", {"--csv: cannot write", "no\\ndir", "does not exist"}},
+        {"run --delay 'gate=1ns\nx'", {"--delay gate takes times", "1ns\\nx"}},
+    });
+}
+
+TEST(BadInput, LimitsAreCheckedBeforeAnythingIsBuilt) {
+    // Once built for 27 s and 1.3 GB before the grid cap, or ended in bad_alloc.
+    const auto start = std::chrono::steady_clock::now();
+    expect_all_rejected({
+        {"sweep --no-progress --random-pairs 100000 --pixels 3..1000:10", {"the grid has 20000000 points, more than 10000000"}},
+        {"sweep --no-progress --random-pairs 1000000 --pixels 3..3000:100", {"the grid has 60000000 points"}},
+        {"sweep --no-progress --pixels 1000000,1000001 --psi-deg 10,20 --per-pixel-csv " + temp_path("pp.csv"),
+         {"--per-pixel-csv: the grid has 8000004 pixel rows"}},
+        // 2^22 strobes of the wrapped counter 14 plus the line itself: past the record limit.
+        {"run --misuse start-without-load --counter-width 22", {"the run would record", "per-run record limit 4194304"}},
+    });
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
 }

@@ -81,3 +81,14 @@ TEST(NetlistCommand, PrintsOnePortSignalPairPerLeafPort) {
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 119);
     EXPECT_NE(r.out.find("tb.device.control_unit_15.inverter_43.out tb.device.net_36\n"), std::string::npos);
 }
+
+TEST(RefCommand, TinyAndHugeVectorsAreNormalisedNotRejected) {
+    // Their squares under- or overflow; normgen scales by a power of two before normalising.
+    const auto unit = run_normgen("ref --rows 0 --na 0.5,0.5,0.5 --nb 1,0,0");
+    ASSERT_EQ(unit.exit_code, 0) << unit.err;
+    for (const std::string na : {"1e-200,1e-200,1e-200", "1e308,1e308,1e308", "4.9e-324,4.9e-324,4.9e-324"}) {
+        const auto r = run_normgen("ref --rows 0 --na " + na + " --nb 1,0,0");
+        EXPECT_EQ(r.exit_code, 0) << na << ": " << r.err;
+        EXPECT_EQ(r.out, unit.out) << na << ": the same line as any other vector of that direction";
+    }
+}

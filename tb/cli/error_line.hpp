@@ -1,0 +1,25 @@
+#pragma once
+// Every error is one line `normgen COMMAND: error: ...`: a control character in a value the user
+// gave (a newline in a file name) is shown escaped, so it cannot split or forge a message.
+#include <cstdio>
+#include <string>
+
+namespace normgen::cli {
+
+inline std::string one_line(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '\n') out += "\\n";
+        else if (c == '\r') out += "\\r";
+        else if (c == '\t') out += "\\t";
+        else if (u < 0x20 || u == 0x7f) {
+            char hex[5];
+            std::snprintf(hex, sizeof hex, "\\x%02x", u);
+            out += hex;
+        } else out += c;
+    }
+    return out;
+}
+
+}  // namespace normgen::cli
