@@ -18,4 +18,8 @@ for png in error_along_line heatmap_w_c error_vs_pixels literal_corrected_reinsc
 done
 table=$("$python" "$plots/cheapest.py" "$work/main.csv")
 grep -q "^| slerp | 64 | 14 |" <<<"$table" || { echo "cheapest table lacks the slerp row:"; echo "$table"; exit 1; }
-echo "plots smoke test: 5 figures and the cheapest table"
+"$normgen" widths --no-progress --pixels 16,32 --forms patent,reinsch --psi-max-deg 30 --csv "$work/widths.csv"
+"$python" "$plots/plot_widths.py" "$work/widths.csv" "$work/figures/widths_bound_vs_n.png"
+[[ $(head -c 8 "$work/figures/widths_bound_vs_n.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] ||
+  { echo "widths_bound_vs_n.png is not a PNG"; exit 1; }
+echo "plots smoke test: 6 figures and the cheapest table"
