@@ -13,6 +13,7 @@ int command_sweep(const Args& args);
 int command_run(const Args& args);
 int command_netlist(const Args& args);
 int command_compare(const Args& args);
+int command_widths(const Args& args);
 int command_render(const Args& args);
 
 struct Command {

@@ -21,6 +21,7 @@ const Command commands[] = {
     {"run", normgen::cli::command_run, "one line through the pin-level model, with scoreboards (and VCD, CSV)"},
     {"ref", normgen::cli::command_ref, "one line through the reference arithmetic (no simulation)"},
     {"sweep", normgen::cli::command_sweep, "bit-width exploration: accuracy and cost over a grid (docs/exploration.md)"},
+    {"widths", normgen::cli::command_widths, "which W and C for n pixels: certified by a proven bound, and unbroken by a search"},
     {"compare", normgen::cli::command_compare, "seeded random lines through the TLM and the pin-level model; any difference"},
     {"netlist", normgen::cli::command_netlist, "every leaf port of the elaborated device and the signal it is bound to"},
     {"render", normgen::cli::command_render, "a shaded surface, every span through the device (docs/render.md)"},
