@@ -1,6 +1,8 @@
 // `normgen run`, `ref` and `netlist` as a user calls them: exit codes, report, CSV contract, VCD.
 #include <gtest/gtest.h>
 
+#include <glob.h>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -61,8 +63,9 @@ TEST(RunCommand, CsvHasTheContractedHeaderAndOneRowPerPixel) {
         EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
     EXPECT_EQ(columns.rfind("t,x_code,y_code,z_code,x,y,z,", 0), 0u) << columns;
     EXPECT_EQ(rows, 12);
-    std::ifstream partial(csv + ".partial");
-    EXPECT_FALSE(partial.good());
+    glob_t left{};  // no temporary (CSV.partial-XXXXXX) beside it
+    EXPECT_EQ(glob((csv + ".partial*").c_str(), 0, nullptr, &left), GLOB_NOMATCH);
+    globfree(&left);
 }
 
 TEST(RunCommand, VcdHasPatentScopesAndPs) {

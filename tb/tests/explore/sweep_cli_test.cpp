@@ -1,7 +1,8 @@
 // `normgen sweep` as a user runs it: every invalid option exits 2 with one line naming the
-// option, a good run writes its CSV through FILE.partial.
+// option, a good run writes its CSV through a temporary beside it (FILE.partial-XXXXXX).
 #include <gtest/gtest.h>
 
+#include <glob.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -95,7 +96,9 @@ TEST(SweepCli, WritesTheCsvAndNoPartialFile) {
     for (std::string line; std::getline(csv, line);)
         if (line.rfind("patent,", 0) == 0 || line.rfind("reinsch,", 0) == 0) ++data_rows;
     EXPECT_EQ(data_rows, 2 * 2 + 2);  // patent over 2 W x 2 carry-ins, reinsch over 2 W
-    EXPECT_FALSE(std::ifstream(path + ".partial").good());
+    glob_t left{};
+    EXPECT_EQ(glob((path + ".partial*").c_str(), 0, nullptr, &left), GLOB_NOMATCH);
+    globfree(&left);
 }
 
 TEST(SweepCli, HelpListsEveryOption) {

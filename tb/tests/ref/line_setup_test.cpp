@@ -29,7 +29,18 @@ TEST(LineSetup, RejectsZeroNanAndInfiniteVectors) {
     expect_error({0, 0, 1}, {0, 0, 0}, 8, "--nb must be a non-zero");
     expect_error({nan, 0, 1}, {0, 0, 1}, 8, "--na must be finite");
     expect_error({0, 0, 1}, {0, inf, 1}, 8, "--nb must be finite");
-    expect_error({1e-320, 0, 0}, {0, 0, 1}, 8, "--na");  // denormal: length underflows to 0 or not
+}
+
+TEST(LineSetup, TinyAndHugeVectorsAreScaledBeforeNormalising) {
+    // Their squares under- or overflow; a power-of-two scale first keeps the direction.
+    for (const Vec3 v : {Vec3{1e-320, 0, 0}, Vec3{1e-200, 1e-200, 1e-200}, Vec3{1e308, 1e308, 1e308}}) {
+        const LineSetup s = setup_line(v, {0, 0, 1}, 8, cfg());
+        const LineSetup unit = setup_line({v.x > 0 ? 1.0 : 0.0, v.y > 0 ? 1.0 : 0.0, v.z > 0 ? 1.0 : 0.0}, {0, 0, 1}, 8, cfg());
+        EXPECT_NEAR(s.na.x, unit.na.x, 1e-15);
+        EXPECT_NEAR(s.na.y, unit.na.y, 1e-15);
+        EXPECT_NEAR(s.na.z, unit.na.z, 1e-15);
+        EXPECT_TRUE(s.na_was_normalised);
+    }
 }
 
 TEST(LineSetup, NormalisesNonUnitInputsAndSaysSo) {
