@@ -4,6 +4,7 @@ add_library(normgen_explore STATIC
   adversarial_search.cpp
   deering_form.cpp
   error_bound.cpp
+  feedback_form.cpp
   form.cpp
   form_registry.cpp
   gate_cost.cpp
@@ -16,11 +17,14 @@ add_library(normgen_explore STATIC
   lyon_form.cpp
   patent_form.cpp
   reinsch_form.cpp
+  reinsch_scaled_form.cpp
   restart_form.cpp
+  setup_unit_cost.cpp
   slerp_form.cpp
   sweep.cpp
   sweep_csv.cpp
   sweep_grid.cpp
+  sweep_shard.cpp
   width_chooser.cpp
   widths_csv.cpp)
 target_include_directories(normgen_explore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -42,6 +42,7 @@ ChebyshevSums chebyshev_u_sums(long long pixels, double theta_lo, double theta_h
     ChebyshevSums s;
     // sin theta >= min(sin lo, sin hi) on [lo, hi] within [0, pi].
     const double min_sin = theta_lo > 0 ? round_down(std::min(std::sin(theta_lo), std::sin(std::min(theta_hi, pi)))) : 0;
+    const double max_difference = round_up(1 / std::cos(std::min(theta_hi, pi) / 2));
     double previous = 0;  // u_{j-1}
     // e(t), t <= n-1, takes u_{t-1}, u_{t-2} on the set-up and u_0 .. u_{t-2} on the steps.
     for (long long j = 0; j + 2 <= pixels; ++j) {
@@ -49,12 +50,14 @@ ChebyshevSums chebyshev_u_sums(long long pixels, double theta_lo, double theta_h
         double u = m;
         if (min_sin > 0) u = std::min(m, round_up(max_abs_sin(m * theta_lo, m * theta_hi) / min_sin));
         if (j + 3 <= pixels) s.sum += u;
+        if (j >= 1 && j + 3 <= pixels) s.difference_sum += std::min(max_difference, u + previous);
         if (j > 0) s.max_pair = std::max(s.max_pair, u + previous);
         else s.max_pair = std::max(s.max_pair, u);  // t = 2: u_1 + u_0 follows; t = 1 alone is 1
         previous = u;
     }
     s.sum = round_up(s.sum);
     s.max_pair = round_up(s.max_pair);
+    s.difference_sum = round_up(s.difference_sum);
     return s;
 }
 
@@ -80,7 +83,7 @@ ErrorBound recurrence_bound(long long pixels, const RecurrenceErrorModel& m) {
     const ChebyshevSums u = cached_sums(pixels, m.theta_lo, m.theta_hi);
     ErrorBound b;
     b.setup = round_up(m.setup_error * u.max_pair);
-    b.rounding = round_up(m.step_error * u.sum);
+    b.rounding = round_up(m.step_error * u.sum + m.differenced_error * u.difference_sum);
     b.coefficient = round_up(2 * round_up(m.coefficient_error) * u.sum);
     b.normal = round_up(b.setup + b.rounding + b.coefficient) + ideal_slack;
     return b;

@@ -36,17 +36,20 @@ struct ErrorBound {
 // vector norms in normal units.
 struct RecurrenceErrorModel {
     double setup_error = 0;        // |e(0)|, |e(1)|
-    double step_error = 0;         // |g(k)|, the rounding one step injects
+    double step_error = 0;         // |a(k)|: the rounding one step injects, g(k) = a(k) + b(k+1) - b(k)
+    double differenced_error = 0;  // |b(k)|, b(1) = 0: a rounding whose residual the next step takes back
     double coefficient_error = 0;  // |c - c_q|
     double theta_lo = 0, theta_hi = 0;  // encloses acos(c_q), radians, within [0, pi]
 };
 
 // Bounds u_j >= |U_j(cos theta)| over [theta_lo, theta_hi] for j = 0 .. pixels-2:
 // max_pair = max over t < pixels of u_{t-1} + u_{t-2} (at least 1: t = 0, 1 carry e(0), e(1)),
-// sum = the sum of all u_j.
+// sum = the sum of u_j over j <= pixels-3, difference_sum = 1 + the sum over 1 <= j <= pixels-3 of
+// bounds of |U_j - U_{j-1}| = |cos((j + 1/2) theta)| / cos(theta/2).
 struct ChebyshevSums {
     double max_pair = 1;
     double sum = 0;
+    double difference_sum = 1;
 };
 ChebyshevSums chebyshev_u_sums(long long pixels, double theta_lo, double theta_hi);
 

@@ -25,6 +25,7 @@ struct Cost {
     double cycles_per_normal = 1;
     int pipeline_stages = 0;     // arithmetic blocks on the longest register-to-output path
     long long setup_normals = 0; // normals per line the external unit computes exactly
+    double setup_extra_ge = 0;   // the external unit's cost beyond the one per line every form needs
 };
 
 // The line as the external unit knows it: unit end normals and the ideal slerp.

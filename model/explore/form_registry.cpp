@@ -1,18 +1,21 @@
 #include "form_registry.hpp"
 
 #include "deering_form.hpp"
+#include "feedback_form.hpp"
 #include "input_error.hpp"
 #include "linear_renorm_form.hpp"
 #include "list_parse.hpp"
 #include "lyon_form.hpp"
 #include "patent_form.hpp"
 #include "reinsch_form.hpp"
+#include "reinsch_scaled_form.hpp"
 #include "restart_form.hpp"
 #include "slerp_form.hpp"
 
 namespace normgen::explore {
 
-const char* const form_names_help = "patent, reinsch, restart:K, lyon, deering:T, linear-renorm, slerp";
+const char* const form_names_help =
+    "patent, feedback, reinsch, reinsch-scaled:G, restart:K, lyon, deering:T, linear-renorm, slerp";
 
 namespace {
 long long parameter(const std::string& spec, const std::string& form, const std::string& what, long long min,
@@ -29,6 +32,10 @@ long long parameter(const std::string& spec, const std::string& form, const std:
 std::unique_ptr<Form> make_form(const std::string& spec) {
     if (spec == "patent") return std::make_unique<PatentForm>();
     if (spec == "reinsch") return std::make_unique<ReinschForm>();
+    if (spec == "feedback") return std::make_unique<FeedbackForm>();
+    if (spec.rfind("reinsch-scaled", 0) == 0 && (spec.size() == 14 || spec[14] == ':'))
+        return std::make_unique<ReinschScaledForm>(
+            static_cast<int>(parameter(spec, "reinsch-scaled", "guard bits G", 0, max_reinsch_guard_bits)));
     if (spec == "lyon") return std::make_unique<LyonForm>();
     if (spec == "linear-renorm") return std::make_unique<LinearRenormForm>();
     if (spec == "slerp") return std::make_unique<SlerpForm>();

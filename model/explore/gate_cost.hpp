@@ -14,6 +14,7 @@ struct GatePrices {
     double mux_bit = 2.5;        // 2:1 multiplexer
 };
 
+// The datapath's items at `prices`, plus the extra external-unit cost the form already carries.
 double cost_ge(const Cost& cost, const GatePrices& prices = {});
 
 }  // namespace normgen::explore

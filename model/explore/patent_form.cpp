@@ -81,17 +81,22 @@ double cos_code_error(const ref::ArithConfig& arith, double phi_lo, double phi_h
 }
 }  // namespace
 
+RecurrenceErrorModel patent_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi) {
+    RecurrenceErrorModel m;
+    m.coefficient_error = cos_code_error(arith, phi_lo, phi_hi);
+    const double cos_hi = std::min(1.0, round_up(std::cos(phi_lo) + m.coefficient_error));
+    const double cos_lo = std::max(0.0, round_down(std::cos(phi_hi) - m.coefficient_error));
+    m.theta_lo = cos_hi >= 1 ? 0 : round_down(std::acos(cos_hi));
+    m.theta_hi = round_up(std::acos(cos_lo));
+    return m;
+}
+
 ErrorBound patent_recurrence_bound(const ref::ArithConfig& arith, long long pixels, long long segment, PsiRange psi) {
     const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
     ErrorBound bound = max_over_range(pixels, psi, [&](double phi_lo, double phi_hi) {
-        RecurrenceErrorModel m;
+        RecurrenceErrorModel m = patent_coefficient_model(arith, phi_lo, phi_hi);
         m.setup_error = root3 * lsb / 2;  // nearest codes, no saturation: |component| <= 1 < 2 - LSB
         m.step_error = root3 * lsb * step_error_lsb(arith);
-        m.coefficient_error = cos_code_error(arith, phi_lo, phi_hi);
-        const double cos_hi = std::min(1.0, round_up(std::cos(phi_lo) + m.coefficient_error));
-        const double cos_lo = std::max(0.0, round_down(std::cos(phi_hi) - m.coefficient_error));
-        m.theta_lo = cos_hi >= 1 ? 0 : round_down(std::acos(cos_hi));
-        m.theta_hi = round_up(std::acos(cos_lo));
         return recurrence_bound(segment, m);
     });
     // The analysis assumes no register wraps: every component within 1 + bound of the origin.

@@ -18,6 +18,9 @@ public:
 
 // The bound of the patent's recurrence run for `segment` pixels (N(0), N(1) loaded, then
 // segment - 2 steps) on lines of `pixels` pixels, so phi = psi / (pixels - 1). Shared with restart.
+// The coefficient part on one phi interval: |cos phi - c_q| of register 13's code and the
+// interval of acos(c_q). Shared with the feedback form.
+RecurrenceErrorModel patent_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi);
 ErrorBound patent_recurrence_bound(const ref::ArithConfig& arith, long long pixels, long long segment, PsiRange psi);
 
 // The recurrence from the loaded N(t0-1) = prev, N(t0) = cur, for pixels t0+1 .. end-1. Shared

@@ -62,29 +62,34 @@ void ReinschForm::run(const LineInput& line, const ref::ArithConfig& arith, Line
     }
 }
 
+RecurrenceErrorModel reinsch_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi) {
+    const double relative = std::ldexp(1.0, -arith.cos_width) + std::ldexp(1.0, -48);  // + the double k
+    // Below this k the exponent register overflows and the form holds k = 0 (scale_coefficient).
+    const double k_floor = std::ldexp(1.0, arith.cos_width - ((1 << reinsch_exponent_bits) - 8));
+    const double s_lo = std::sin(phi_lo / 2), s_hi = std::sin(phi_hi / 2);
+    const double k_lo = round_down(4 * s_lo * s_lo), k_hi = round_up(4 * s_hi * s_hi);
+    RecurrenceErrorModel m;
+    m.coefficient_error = round_up(k_hi * relative / 2);  // |c - c_q| = |k - k_q| / 2
+    double kq_lo = round_down(k_lo * (1 - relative));
+    if (k_lo < round_up(k_floor)) {
+        m.coefficient_error = std::max(m.coefficient_error, round_up(std::min(k_hi, k_floor) / 2));
+        kq_lo = 0;
+    }
+    const double kq_hi = round_up(k_hi * (1 + relative));
+    // c_q = 1 - k_q / 2 = cos theta: theta = 2 asin(sqrt(k_q) / 2).
+    m.theta_lo = kq_lo > 0 ? round_down(2 * std::asin(round_down(std::sqrt(kq_lo) / 2))) : 0;
+    m.theta_hi = round_up(2 * std::asin(std::min(1.0, round_up(std::sqrt(kq_hi) / 2))));
+    return m;
+}
+
 // The same recurrence with 2 c_q = 2 - k_q (docs/error-bound.md): the cut of k N to N's LSB is
 // the only rounding, and k keeps C significant bits, so |k - k_q| <= k 2^-C.
 std::optional<ErrorBound> ReinschForm::error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const {
     const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
-    const double relative = std::ldexp(1.0, -arith.cos_width) + std::ldexp(1.0, -48);  // + the double k
-    // Below this k the exponent register overflows and the form holds k = 0 (scale_coefficient).
-    const double k_floor = std::ldexp(1.0, arith.cos_width - ((1 << reinsch_exponent_bits) - 8));
     ErrorBound bound = max_over_range(pixels, psi, [&](double phi_lo, double phi_hi) {
-        const double s_lo = std::sin(phi_lo / 2), s_hi = std::sin(phi_hi / 2);
-        const double k_lo = round_down(4 * s_lo * s_lo), k_hi = round_up(4 * s_hi * s_hi);
-        RecurrenceErrorModel m;
+        RecurrenceErrorModel m = reinsch_coefficient_model(arith, phi_lo, phi_hi);
         m.setup_error = root3 * lsb / 2;
         m.step_error = root3 * lsb * (arith.rounding == ref::Rounding::nearest ? 0.5 : 1.0);
-        m.coefficient_error = round_up(k_hi * relative / 2);  // |c - c_q| = |k - k_q| / 2
-        double kq_lo = round_down(k_lo * (1 - relative));
-        if (k_lo < round_up(k_floor)) {
-            m.coefficient_error = std::max(m.coefficient_error, round_up(std::min(k_hi, k_floor) / 2));
-            kq_lo = 0;
-        }
-        const double kq_hi = round_up(k_hi * (1 + relative));
-        // c_q = 1 - k_q / 2 = cos theta: theta = 2 asin(sqrt(k_q) / 2).
-        m.theta_lo = kq_lo > 0 ? round_down(2 * std::asin(round_down(std::sqrt(kq_lo) / 2))) : 0;
-        m.theta_hi = round_up(2 * std::asin(std::min(1.0, round_up(std::sqrt(kq_hi) / 2))));
         return recurrence_bound(pixels, m);
     });
     // No register wraps: |N| <= 1 + bound, and |D| = |N(t) - N(t-1)| <= 2 sin(phi/2) + 2 bound <= sqrt 2 + 2 bound.

@@ -24,6 +24,10 @@ public:
     std::optional<ErrorBound> error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const override;
 };
 
+// The coefficient part of the bound of both Reinsch forms on one phi interval: |c - c_q| with
+// c_q = 1 - k_q/2, and the interval of acos(c_q) (docs/error-bound.md).
+RecurrenceErrorModel reinsch_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi);
+
 // Bits of the exponent register: frac_bits of k stays below 2^7 for every line the sweep accepts.
 constexpr int reinsch_exponent_bits = 7;
 

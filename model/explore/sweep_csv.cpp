@@ -44,17 +44,19 @@ void write_point(std::ostream& out, const LinePoint& line, const FormPoint& poin
 
 template <typename RowWriter>
 void for_each_row(const std::vector<LinePoint>& lines, const std::vector<FormPoint>& points,
-                  const std::vector<SweepResult>& results, RowWriter write_row) {
-    for (std::size_t p = 0; p < points.size(); ++p)
-        for (std::size_t l = 0; l < lines.size(); ++l) write_row(lines[l], points[p], results[p * lines.size() + l]);
+                  const std::vector<SweepResult>& results, long long first_index, RowWriter write_row) {
+    for (std::size_t k = 0; k < results.size(); ++k) {
+        const std::size_t i = static_cast<std::size_t>(first_index) + k;
+        write_row(lines[i % lines.size()], points[i / lines.size()], results[k]);
+    }
 }
 }  // namespace
 
 void write_summary_csv(std::ostream& out, const std::vector<LinePoint>& lines, const std::vector<FormPoint>& points,
-                       const std::vector<SweepResult>& results, const HeaderKeys& keys) {
+                       const std::vector<SweepResult>& results, const HeaderKeys& keys, long long first_index) {
     write_header(out, "summary", summary_columns, keys);
     out << std::setprecision(10);
-    for_each_row(lines, points, results, [&](const LinePoint& line, const FormPoint& point, const SweepResult& r) {
+    for_each_row(lines, points, results, first_index, [&](const LinePoint& line, const FormPoint& point, const SweepResult& r) {
         const LineSummary& s = r.summary;
         const Cost& c = r.cost;
         write_point(out, line, point);
@@ -70,10 +72,10 @@ void write_summary_csv(std::ostream& out, const std::vector<LinePoint>& lines, c
 }
 
 void write_per_pixel_csv(std::ostream& out, const std::vector<LinePoint>& lines, const std::vector<FormPoint>& points,
-                         const std::vector<SweepResult>& results, const HeaderKeys& keys) {
+                         const std::vector<SweepResult>& results, const HeaderKeys& keys, long long first_index) {
     write_header(out, "per-pixel", per_pixel_columns, keys);
     out << std::setprecision(10);
-    for_each_row(lines, points, results, [&](const LinePoint& line, const FormPoint& point, const SweepResult& r) {
+    for_each_row(lines, points, results, first_index, [&](const LinePoint& line, const FormPoint& point, const SweepResult& r) {
         for (const PixelTrace& px : r.trace) {
             write_point(out, line, point);
             out << ',' << px.t << ',' << px.code[0] << ',' << px.code[1] << ',' << px.code[2] << ',' << px.angle_deg

@@ -19,9 +19,10 @@ using HeaderKeys = std::vector<std::pair<std::string, std::string>>;  // written
 // A vector field as x;y;z with every digit: a row replays exactly through --lines or --na/--nb.
 void write_vector(std::ostream& out, const ref::Vec3& v);
 
+// results[k] is the row of grid index first_index + k (CSV order): all rows, or one shard's.
 void write_summary_csv(std::ostream& out, const std::vector<LinePoint>& lines, const std::vector<FormPoint>& points,
-                       const std::vector<SweepResult>& results, const HeaderKeys& keys);
+                       const std::vector<SweepResult>& results, const HeaderKeys& keys, long long first_index = 0);
 void write_per_pixel_csv(std::ostream& out, const std::vector<LinePoint>& lines, const std::vector<FormPoint>& points,
-                         const std::vector<SweepResult>& results, const HeaderKeys& keys);
+                         const std::vector<SweepResult>& results, const HeaderKeys& keys, long long first_index = 0);
 
 }  // namespace normgen::explore

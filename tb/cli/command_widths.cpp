@@ -21,7 +21,8 @@ namespace normgen::cli {
 
 namespace {
 // Every form the sweep has, with the sweep's documented example parameters.
-const char* const default_forms = "patent,reinsch,restart:16,lyon,deering:256,linear-renorm,slerp";
+const char* const default_forms =
+    "patent,feedback,reinsch,reinsch-scaled:12,restart:16,lyon,deering:256,linear-renorm,slerp";
 // The search tries about 1.4e4 lines of n pixels per configuration it searches in full.
 constexpr long long max_widths_pixels = 16384;
 

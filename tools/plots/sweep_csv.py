@@ -5,6 +5,7 @@ INT_COLUMNS = {"width", "cos_width", "carry_in", "pixels", "pair_seed", "first_p
                "overflow_count", "multipliers", "adders", "register_bits", "table_bits", "pipeline_stages",
                "setup_normals", "t", "x_code", "y_code", "z_code", "overflow"}
 TEXT_COLUMNS = {"form", "rounding"}
+VECTOR_COLUMNS = {"na", "nb"}  # x;y;z (csv_version 2)
 # Errors are drawn on log axes; an exact 0 is drawn here (below any W <= 48 quantisation error).
 FLOOR = 1e-13
 
@@ -14,6 +15,8 @@ def _convert(column, text):
         return None  # an axis the form does not use
     if column in TEXT_COLUMNS:
         return text
+    if column in VECTOR_COLUMNS:
+        return tuple(float(v) for v in text.split(";"))
     if column in INT_COLUMNS:
         return int(text)
     return float(text)

@@ -5,6 +5,7 @@ add_executable(explore_tests
   patent_crosscheck_test.cpp
   sweep_cli_test.cpp
   sweep_csv_test.cpp
+  sweep_shard_test.cpp
   widths_cli_test.cpp
   ../cli/run_binary.cpp)
 target_link_libraries(explore_tests PRIVATE normgen_explore GTest::gtest_main)
@@ -22,7 +23,7 @@ add_test(NAME explore_plots_smoke
 set_tests_properties(explore_plots_smoke PROPERTIES LABELS "integration")
 
 # The certified-widths engine: the bound against measured errors, the chooser against scans.
-add_executable(bound_tests error_bound_test.cpp width_chooser_test.cpp)
+add_executable(bound_tests error_bound_test.cpp new_forms_test.cpp width_chooser_test.cpp)
 target_link_libraries(bound_tests PRIVATE normgen_explore GTest::gtest_main)
 gtest_discover_tests(bound_tests TEST_FILTER "-*Regression*" PROPERTIES LABELS "unit")
 gtest_discover_tests(bound_tests TEST_FILTER "*Regression*" PROPERTIES LABELS "regression")

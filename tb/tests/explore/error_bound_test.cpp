@@ -39,6 +39,8 @@ const BoundCase bound_cases[] = {
     {"restart:16", 16, 20, ref::Rounding::nearest, 1, 256}, {"restart:8", 14, 16, ref::Rounding::truncate, 0, 100},
     {"reinsch", 22, 12, ref::Rounding::nearest, 1, 256}, {"reinsch", 20, 8, ref::Rounding::truncate, 1, 128},
     {"slerp", 10, 16, ref::Rounding::nearest, 1, 64},
+    {"feedback", 18, 24, ref::Rounding::nearest, 1, 256}, {"feedback", 20, 22, ref::Rounding::truncate, 0, 64},
+    {"reinsch-scaled:8", 18, 10, ref::Rounding::nearest, 1, 256}, {"reinsch-scaled:3", 18, 9, ref::Rounding::truncate, 1, 128},
 };
 
 ref::ArithConfig arith_of(const BoundCase& c) {
@@ -102,8 +104,8 @@ TEST_P(BoundHolds, OnTheAdversarialSearchsWorstLine) {
 INSTANTIATE_TEST_SUITE_P(Forms, BoundHolds, testing::ValuesIn(bound_cases), case_name);
 
 class RegressionBoundHolds : public BoundHolds {};
-// 10^5 lines in all: about 9,100 per case.
-TEST_P(RegressionBoundHolds, OnManyRandomLines) { check_lines(random_lines(4550, 1000)); }
+// 10^5 lines in all: about 6,700 per case.
+TEST_P(RegressionBoundHolds, OnManyRandomLines) { check_lines(random_lines(3340, 1000)); }
 INSTANTIATE_TEST_SUITE_P(Forms, RegressionBoundHolds, testing::ValuesIn(bound_cases), case_name);
 
 // The search reaches most of the patent's bound: the bound is not loose by more than a bit.

@@ -87,7 +87,9 @@ TEST(WidthChooser, UnbrokenIsTheFirstCandidateTheLinesDoNotBreak) {
         EXPECT_EQ(unbroken.choice->arith.rounding, scanned->arith.rounding) << name;
         EXPECT_EQ(unbroken.choice->arith.carry_in, scanned->arith.carry_in) << name;
         EXPECT_LE(unbroken.search.worst.shade8, 0.5);
-        if (answers[0].choice) EXPECT_LE(unbroken.choice->cost_ge, answers[0].choice->cost_ge);
+        if (answers[0].choice) {
+            EXPECT_LE(unbroken.choice->cost_ge, answers[0].choice->cost_ge);
+        }
     }
 }
 
