@@ -12,6 +12,7 @@
 #include "options.hpp"
 #include "output_set.hpp"
 #include "sweep_csv.hpp"
+#include "sweep_shard.hpp"
 
 namespace normgen::cli {
 
@@ -35,6 +36,8 @@ const char* const help =
     "  --seed S               first pair's seed (pair k uses S + k), 0..2^62 (default 1)\n"
     "  --threshold-shade8 X   error for first_pixel_over_threshold, 8-bit shade LSB (default 0.5)\n"
     "  --threads N            worker threads, 1..256 (default: all cores)\n"
+    "  --shard K/N            only the K-th of N slices of the rows, 1 <= K <= N: shards 1..N\n"
+    "                         concatenated are the unsharded rows (tools/cluster_sweep.py runs them)\n"
     "  --csv FILE             summary CSV (default: standard output)\n"
     "  --per-pixel-csv FILE   also one row per pixel of every grid point (small grids only)\n"
     "  --no-progress          no progress lines on standard error\n";
@@ -45,6 +48,7 @@ struct SweepRequest {
     explore::SweepGrid grid;
     int threads = 1;
     bool progress = true;
+    explore::Shard shard;
 };
 
 template <typename T>
@@ -76,6 +80,7 @@ SweepRequest parse_request(const Options& o) {
     const long long cores = std::max(1u, std::thread::hardware_concurrency());
     r.threads = static_cast<int>(o.integer("--threads", std::min(cores, 256LL), 1, 256));
     r.progress = !o.flag("--no-progress");
+    if (auto shard = o.value("--shard")) r.shard = explore::parse_shard(*shard);
     return r;
 }
 
@@ -95,7 +100,7 @@ std::string command_line(const Args& args) {
 int command_sweep(const Args& args) {
     const Options o(args,
                     {"--forms", "--widths", "--cos-widths", "--rounding", "--carry-in", "--pixels", "--psi-deg",
-                     "--random-pairs", "--lines", "--seed", "--threshold-shade8", "--threads", "--csv", "--per-pixel-csv"},
+                     "--random-pairs", "--lines", "--seed", "--threshold-shade8", "--threads", "--shard", "--csv", "--per-pixel-csv"},
                     {"--help", "--no-progress"});
     if (o.flag("--help")) {
         std::cout << help;
@@ -104,12 +109,12 @@ int command_sweep(const Args& args) {
     const SweepRequest request = parse_request(o);
     // Every limit from the grid's counts, before a line is built.
     const auto points = explore::make_form_points(request.grid);
-    const long long grid_points = explore::count_grid_points(request.grid, points);
+    const explore::ShardPlan plan = explore::plan_shard(request.grid, points, request.shard);
     const bool per_pixel = o.has("--per-pixel-csv");
     if (per_pixel) {
         long double rows = 0;
         for (const long long n : request.grid.pixels)
-            rows += static_cast<long double>(n) * static_cast<long double>(grid_points / request.grid.pixels.size());
+            rows += static_cast<long double>(n) * static_cast<long double>(plan.grid_points / request.grid.pixels.size());
         if (rows > max_per_pixel_rows)
             throw InputError("--per-pixel-csv: the grid has " + std::to_string(static_cast<long long>(rows)) +
                              " pixel rows, more than " + std::to_string(max_per_pixel_rows) + ": narrow the grid");
@@ -127,7 +132,7 @@ int command_sweep(const Args& args) {
     options.threshold_shade8 = request.grid.threshold_shade8;
     if (request.progress) options.progress = print_progress;
     const auto start = std::chrono::steady_clock::now();
-    const auto results = explore::run_sweep(lines, points, options);
+    const auto results = explore::run_sweep_range(lines, points, plan.range, options);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     std::ostringstream threshold;
@@ -135,14 +140,13 @@ int command_sweep(const Args& args) {
     const explore::HeaderKeys keys = {{"command", command_line(args)},
                                       {"threshold_shade8_lsb", threshold.str()},
                                       {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"}};
-    explore::write_summary_csv(csv ? csv->stream() : std::cout, lines, points, results, keys);
-    if (pixel_csv) explore::write_per_pixel_csv(pixel_csv->stream(), lines, points, results, keys);
+    explore::write_summary_csv(csv ? csv->stream() : std::cout, lines, points, results, keys, plan.range.begin);
+    if (pixel_csv) explore::write_per_pixel_csv(pixel_csv->stream(), lines, points, results, keys, plan.range.begin);
     outputs.commit();
     if (request.progress) {
-        long long normals = 0;
-        for (const auto& line : lines) normals += line.pixels * static_cast<long long>(points.size());
+        const long long normals = explore::count_normals(lines, plan.range);
         std::fprintf(stderr, "normgen sweep: %lld grid points, %lld normals in %.2f s on %d threads (%.3g normals/s)\n",
-                     grid_points, normals, seconds, request.threads, static_cast<double>(normals) / seconds);
+                     plan.range.size(), normals, seconds, request.threads, static_cast<double>(normals) / seconds);
     }
     return 0;
 }
