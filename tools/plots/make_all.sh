@@ -33,6 +33,6 @@ forms=patent,reinsch,restart:16,restart:64,lyon,deering:256,deering:4096,linear-
   --line-pixels "$data/line.pixels.csv" --lengths "$data/lengths.csv" --out docs/figures
 # Which widths: certified by the bound, unbroken by the adversarial search (docs/error-bound.md).
 "$normgen" widths --pixels 64,256,512,1024,4096 --csv docs/figures/widths.csv
-"$python" tools/plots/plot_widths.py docs/figures/widths.csv docs/figures/widths_bound_vs_n.png
+"$python" tools/plots/plot_widths.py docs/figures/widths.csv docs/figures/widths_bound_vs_n.png docs/figures/widths_cost_vs_n.png
 "$python" tools/plots/cheapest.py "$data/small_angles.csv" > docs/figures/cheapest_small_angles.md
 echo "make_all: data in $data, figures and tables in docs/figures"

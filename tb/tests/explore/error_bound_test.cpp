@@ -10,6 +10,7 @@
 #include "error_bound.hpp"
 #include "form_registry.hpp"
 #include "sweep_grid.hpp"
+#include "width_chooser.hpp"
 
 using namespace normgen;
 using namespace normgen::explore;
@@ -165,5 +166,25 @@ TEST(ErrorBound, InfiniteWhereARegisterCouldWrap) {
     a.width = 8;
     a.cos_width = 8;
     EXPECT_TRUE(std::isinf(make_form("patent")->error_bound(a, 4096, {0, 179.9})->normal));
+}
+}  // namespace
+
+namespace {
+// The Done-when of the certified-widths issue: every certified answer for n = 64, 256, 1024 at
+// 0.5 shade LSB holds on lines the search never saw (fresh seeds, small psi in random planes).
+TEST(RegressionCertifiedAnswers, HoldOnLinesTheSearchNeverSaw) {
+    for (const char* name : {"patent", "feedback", "reinsch", "reinsch-scaled:12", "restart:16", "slerp"})
+        for (const long long n : {64LL, 256LL, 1024LL}) {
+            const auto form = make_form(name);
+            const auto chosen = cheapest_certified(candidates(*form, n, {0, 179.9}, true), {0.5, std::nullopt});
+            ASSERT_TRUE(chosen.has_value()) << name << " n " << n;
+            double worst = 0;
+            for (const TestLine& line : random_lines(1500, 777000 + static_cast<std::uint64_t>(n))) {
+                const LineError e = measure_line(*form, chosen->arith, n, line);
+                worst = std::max(worst, e.shade8);
+                ASSERT_LE(e.shade8, chosen->bound->shade8()) << name << " n " << n << " psi " << e.psi_deg;
+            }
+            ASSERT_LE(worst, 0.5) << name << " n " << n;
+        }
 }
 }  // namespace

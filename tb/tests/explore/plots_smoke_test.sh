@@ -19,7 +19,8 @@ done
 table=$("$python" "$plots/cheapest.py" "$work/main.csv")
 grep -q "^| slerp | 64 | 14 |" <<<"$table" || { echo "cheapest table lacks the slerp row:"; echo "$table"; exit 1; }
 "$normgen" widths --no-progress --pixels 16,32 --forms patent,reinsch --psi-max-deg 30 --csv "$work/widths.csv"
-"$python" "$plots/plot_widths.py" "$work/widths.csv" "$work/figures/widths_bound_vs_n.png"
-[[ $(head -c 8 "$work/figures/widths_bound_vs_n.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] ||
-  { echo "widths_bound_vs_n.png is not a PNG"; exit 1; }
-echo "plots smoke test: 6 figures and the cheapest table"
+"$python" "$plots/plot_widths.py" "$work/widths.csv" "$work/figures/widths_bound_vs_n.png" "$work/figures/widths_cost_vs_n.png"
+for png in widths_bound_vs_n widths_cost_vs_n; do
+  [[ $(head -c 8 "$work/figures/$png.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] || { echo "$png.png is not a PNG"; exit 1; }
+done
+echo "plots smoke test: 7 figures and the cheapest table"
