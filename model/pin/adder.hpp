@@ -13,6 +13,7 @@ public:
     BusOut out;
 
     Adder(sc_core::sc_module_name name, int width, sc_core::sc_time delay);
+    int width() const { return width_; }
 
 private:
     void evaluate();

@@ -16,6 +16,7 @@ public:
     WireOut q, q_n;
 
     DFlipFlop(sc_core::sc_module_name name, ClockEdge edge, sc_core::sc_time delay);
+    ClockEdge edge() const { return edge_; }
 
 private:
     void evaluate();

@@ -18,6 +18,8 @@ public:
 
     DataRegister(sc_core::sc_module_name name, int width, Coding coding, RegisterOutput output,
                  sc_core::sc_time delay);
+    int width() const { return width_; }
+    RegisterOutput output() const { return output_; }
     const bus_t& stored() const { return stored_; }   // register contents (traced by reference in the VCD)
 
 private:

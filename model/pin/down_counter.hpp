@@ -19,6 +19,7 @@ public:
     WireOut borrow_n;
 
     DownCounter(sc_core::sc_module_name name, int width, sc_core::sc_time delay);
+    int width() const { return width_; }
     const std::uint64_t& count() const { return count_; }  // traced in the VCD
 
 private:

@@ -15,6 +15,7 @@ public:
     BusOut out;
 
     Multiplexer(sc_core::sc_module_name name, MuxSelect polarity, sc_core::sc_time delay);
+    bool zero_selects_in_1() const { return zero_selects_in_1_; }
 
 private:
     void evaluate();

@@ -14,6 +14,7 @@ public:
     BusOut out;
 
     Multiplier(sc_core::sc_module_name name, const ref::ArithConfig& arith, sc_core::sc_time delay);
+    const ref::ArithConfig& arith() const { return arith_; }
 
 private:
     void evaluate();

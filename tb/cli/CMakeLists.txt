@@ -2,7 +2,7 @@ add_library(normgen_cli STATIC device_options.cpp options.cpp)
 target_include_directories(normgen_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(normgen_cli PUBLIC normgen_ref)
 
-add_executable(normgen main.cpp command_compare.cpp command_netlist.cpp command_ref.cpp command_render.cpp command_run.cpp command_sweep.cpp command_widths.cpp
+add_executable(normgen main.cpp command_compare.cpp command_netlist.cpp command_ref.cpp command_render.cpp command_run.cpp command_sweep.cpp command_verilog.cpp command_widths.cpp
   delay_options.cpp literal_notes.cpp misuse_options.cpp run_tlm.cpp simulated_spans.cpp thin_cli.cpp timing_report.cpp)
-target_link_libraries(normgen PRIVATE normgen_cli normgen_explore normgen_output normgen_render normgen_report normgen_tb normgen_tlm_tb normgen::systemc)
+target_link_libraries(normgen PRIVATE normgen_cli normgen_explore normgen_output normgen_render normgen_report normgen_rtl normgen_tb normgen_tlm_tb normgen::systemc)
 set_target_properties(normgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

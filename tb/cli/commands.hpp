@@ -15,6 +15,7 @@ int command_netlist(const Args& args);
 int command_compare(const Args& args);
 int command_widths(const Args& args);
 int command_render(const Args& args);
+int command_verilog(const Args& args);
 
 struct Command {
     const char* name;

@@ -25,6 +25,7 @@ const Command commands[] = {
     {"compare", normgen::cli::command_compare, "seeded random lines through the TLM and the pin-level model; any difference"},
     {"netlist", normgen::cli::command_netlist, "every leaf port of the elaborated device and the signal it is bound to"},
     {"render", normgen::cli::command_render, "a shaded surface, every span through the device (docs/render.md)"},
+    {"verilog", normgen::cli::command_verilog, "synthesizable Verilog of the device, read from the pin-level model (docs/rtl.md)"},
 };
 
 void print_usage(std::ostream& out) {

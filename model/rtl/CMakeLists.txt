@@ -1,0 +1,18 @@
+# Verilog of the pin-level device, read from its elaborated SystemC hierarchy (docs/rtl.md).
+add_library(normgen_rtl STATIC device_harness.cpp leaf_block.cpp verilog_blocks.cpp verilog_netlist.cpp)
+target_include_directories(normgen_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(normgen_rtl PUBLIC normgen_pin)
+
+# The RTL tests, the Verilated model and synthesis need these; a missing one stops the configure
+# rather than leaving those parts silently out (tools/setup.sh installs them).
+option(NORMGEN_RTL "RTL tests, --model rtl and synthesis (verilator, iverilog, yosys)" ON)
+if(NORMGEN_RTL)
+  foreach(tool verilator iverilog vvp yosys)
+    string(TOUPPER ${tool} var)
+    find_program(${var}_EXECUTABLE ${tool})
+    if(NOT ${var}_EXECUTABLE)
+      message(FATAL_ERROR "${tool} not found: run tools/setup.sh (apt-get install verilator iverilog yosys), "
+                          "or configure with -DNORMGEN_RTL=OFF to build without the RTL parts")
+    endif()
+  endforeach()
+endif()
