@@ -13,3 +13,22 @@ add_test(NAME rtl_lint_patent_literal
 add_test(NAME rtl_lint_widest
   COMMAND ${lint} $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/lint_widest --width 48 --cos-width 48 --counter-width 32)
 set_tests_properties(rtl_lint_corrected rtl_lint_patent_literal rtl_lint_widest PROPERTIES LABELS "integration")
+
+# name simulator W rounding lines max-pixels label
+function(rtl_equivalence name simulator width rounding lines pixels label)
+  add_test(NAME rtl_equivalence_${name}
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/rtl_equivalence.py --normgen $<TARGET_FILE:normgen>
+            --simulator ${simulator} --width ${width} --cos-width ${width} --rounding ${rounding} --lines ${lines}
+            --max-pixels ${pixels} --seed ${width} --work ${CMAKE_CURRENT_BINARY_DIR}/equivalence_${name})
+  set_tests_properties(rtl_equivalence_${name} PROPERTIES LABELS ${label})
+endfunction()
+rtl_equivalence(icarus_w16_truncate icarus 16 truncate 20 64 integration)
+rtl_equivalence(icarus_w16_nearest icarus 16 nearest 20 64 integration)
+rtl_equivalence(verilator_w16_nearest verilator 16 nearest 20 64 integration)
+foreach(simulator icarus verilator)
+  foreach(width 24 32)
+    foreach(rounding truncate nearest)
+      rtl_equivalence(${simulator}_w${width}_${rounding} ${simulator} ${width} ${rounding} 300 1024 regression)
+    endforeach()
+  endforeach()
+endforeach()
