@@ -23,6 +23,14 @@ add_test(NAME explore_plots_smoke
           ${PROJECT_SOURCE_DIR}/tools/plots ${CMAKE_CURRENT_BINARY_DIR}/plots_smoke)
 set_tests_properties(explore_plots_smoke PROPERTIES LABELS "integration")
 
+# tools/cluster_sweep.py on a 2-worker Dask LocalCluster against one normgen process.
+foreach(mode identical bad-input worker-killed)
+  add_test(NAME cluster_sweep_${mode}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster_sweep_test.sh $<TARGET_FILE:normgen> ${PROJECT_SOURCE_DIR}/.venv/bin/python
+            ${PROJECT_SOURCE_DIR}/tools/cluster_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/cluster_sweep_${mode} ${mode})
+  set_tests_properties(cluster_sweep_${mode} PROPERTIES LABELS "integration" TIMEOUT 120)
+endforeach()
+
 # The certified-widths engine: the bound against measured errors, the chooser against scans.
 add_executable(bound_tests error_bound_test.cpp new_forms_test.cpp width_chooser_test.cpp)
 target_link_libraries(bound_tests PRIVATE normgen_explore GTest::gtest_main)
