@@ -1,6 +1,6 @@
 add_library(normgen_cli STATIC device_options.cpp options.cpp)
 target_include_directories(normgen_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(normgen_cli PUBLIC normgen_ref)
+target_link_libraries(normgen_cli PUBLIC normgen_ref normgen_explore)
 
 add_executable(normgen main.cpp command_compare.cpp command_netlist.cpp command_ref.cpp command_render.cpp command_run.cpp command_sweep.cpp command_verilog.cpp command_widths.cpp
   delay_options.cpp literal_notes.cpp misuse_options.cpp run_tlm.cpp simulated_spans.cpp thin_cli.cpp timing_report.cpp)

@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "csv_writer.hpp"
 #include "device_options.hpp"
+#include "input_error.hpp"
 #include "output_set.hpp"
 #include "text_report.hpp"
 
@@ -13,31 +14,37 @@ namespace {
 const char* const help =
     "usage: normgen ref [options]\n"
     "Computes one line with the bit-accurate reference arithmetic (what the datapath computes)\n"
-    "and prints every normal against the ideal slerp.\n";
+    "and prints every normal against the ideal slerp; with --lines FILE, every line of FILE.\n";
 }
 
 int command_ref(const Args& args) {
-    const Options o(args, merge({device_value_options, line_value_options, {"--csv", "--rows"}}), {"--help"});
+    const Options o(args, merge({device_value_options, line_value_options, {"--csv", "--rows", "--lines"}}), {"--help"});
     if (o.flag("--help")) {
         std::cout << help << device_options_help << line_options_help
-                  << "  --csv FILE                   per-pixel CSV (docs/csv-format.md)\n"
+                  << "  --lines FILE                 lines, one row 'ax,ay,az bx,by,bz' each (# comments), of --pixels\n"
+                     "                               pixels, instead of --na/--nb\n"
+                     "  --csv FILE                   per-pixel CSV of the (first) line (docs/csv-format.md)\n"
                      "  --rows R                     rows printed, 0 for none (default 40)\n";
         return 0;
     }
+    if (o.has("--lines") && !lines_from_file(o)) throw InputError("--lines takes a FILE of lines (write ./" + *o.value("--lines") + " for a file of that name)");
     const DeviceConfig config = parse_device_config(o);
-    const LineRequest line = parse_line(o, config);
+    const std::vector<ref::LineSetup> setups = parse_line_setups(o, config);
     const auto rows = static_cast<std::size_t>(o.integer("--rows", 40, 0, 1LL << 40));
     output::OutputSet outputs;
     output::AtomicFile* csv = o.has("--csv") ? &outputs.add(*o.value("--csv"), "--csv") : nullptr;
 
-    const ref::LineSetup setup = ref::setup_line(line.na, line.nb, line.pixels, config);
-    const long long strobes = config.variant.strobes_per_line(line.pixels);
-    const auto record = report::make_record("ref", config, setup, ref::reference_line(setup, config.arith, strobes));
-    report::print_setup(std::cout, record);
-    if (rows > 0) report::print_normals(std::cout, record, rows);
-    report::print_accuracy(std::cout, record);
+    std::vector<report::LineRecord> records;
+    for (const ref::LineSetup& setup : setups) {
+        const long long strobes = config.variant.strobes_per_line(setup.pixels);
+        records.push_back(report::make_record("ref", config, setup, ref::reference_line(setup, config.arith, strobes)));
+    }
+    report::print_setup(std::cout, records.front());
+    if (rows > 0) report::print_normals(std::cout, records.front(), rows);
+    report::print_accuracy(std::cout, records.front());
+    if (lines_from_file(o)) report::print_line_table(std::cout, records);
     if (csv) {
-        report::write_line_csv(csv->stream(), record);
+        report::write_line_csv(csv->stream(), records.front());
         outputs.commit();
     }
     return 0;

@@ -68,6 +68,9 @@ int command_run(const Args& args) {
                   << "  --clock-ns P                 period of clock 32 in ns, a multiple of 0.002 (default 100)\n"
                      "  --lines K                    run the line K times back to back, no reset between (default 1;\n"
                      "                               at most 4194304 normals per run, a line counting 16 more)\n"
+                     "  --lines FILE                 instead of --na/--nb: every line of FILE back to back, one row\n"
+                     "                               'ax,ay,az bx,by,bz' each (# comments), of --pixels pixels; a value\n"
+                     "                               of digits only is K (write ./K for a file named K)\n"
                      "  --vcd FILE                   VCD of every pin, net and block output (timescale 1 ps),\n"
                      "                               and FILE.gtkw, a GTKWave session: gtkwave FILE.vcd FILE.gtkw\n"
                      "  --csv FILE                   per-pixel CSV of the first line (docs/csv-format.md)\n"
@@ -79,23 +82,35 @@ int command_run(const Args& args) {
     const LineRequest line = parse_line(o, config);
     const double clock_ns = parse_clock_ns(o);
     const long long strobes = config.variant.strobes_per_line(line.pixels);
+    const bool file = lines_from_file(o);
+    for (const char* option : {"--misuse", "--reset-after"})
+        if (file && o.has(option)) throw InputError(std::string(option) + " applies to one line (--na/--nb), not to --lines FILE");
     const long long reset_after =
         o.integer("--reset-after", -1, 0, strobes - 1, "the line has " + std::to_string(strobes) + " strobes");
     // A line's record weighs about as much as 16 normals (measured: 2.7 kB a line of 3 pixels).
     const long long line_cost = line.pixels + 16;
-    const long long lines =
-        o.integer("--lines", 1, 1, std::max(1LL, max_recorded_normals / line_cost - (reset_after >= 0)),
-                  "at most " + std::to_string(max_recorded_normals) + " normals per run, a line counting 16 more");
+    const long long repeats =
+        file ? 1
+             : o.integer("--lines", 1, 1, std::max(1LL, max_recorded_normals / line_cost - (reset_after >= 0)),
+                         "at most " + std::to_string(max_recorded_normals) + " normals per run, a line counting 16 more");
     const auto rows = static_cast<std::size_t>(o.integer("--rows", 40, 0, 1LL << 40));
-    const ref::LineSetup setup = ref::setup_line(line.na, line.nb, line.pixels, config);
+    const std::vector<ref::LineSetup> setups = parse_line_setups(o, config);
+    const ref::LineSetup& setup = setups.front();
     const Model model = parse_model(o);
     if (model == Model::tlm && o.has("--misuse"))
         throw InputError("--misuse applies to --model pin only (the TLM model has no pins); --reset-after works on both");
-    const MisusePlan plan = plan_misuse(o, tb::LineJob{setup, strobes}, lines, config);
+    MisusePlan plan = plan_misuse(o, tb::LineJob{setup, strobes}, repeats, config);
+    if (file) {
+        plan.jobs.clear();
+        for (const ref::LineSetup& s : setups) plan.jobs.push_back({s, strobes});
+    }
     // Every output is checked and its temporary created before the simulation starts.
     output::OutputSet outputs;
     output::AtomicFile* csv = o.has("--csv") ? &outputs.add(*o.value("--csv"), "--csv") : nullptr;
-    if (model == Model::tlm) return run_tlm(o, {config, setup, clock_ns, lines, reset_after, rows}, csv);
+    if (model == Model::tlm) {
+        const std::vector<ref::LineSetup> sequence = file ? setups : std::vector<ref::LineSetup>(static_cast<std::size_t>(repeats), setup);
+        return run_tlm(o, {config, sequence, clock_ns, reset_after, rows, file}, csv);
+    }
 
     tb::TestbenchOptions options;
     options.config = config;
@@ -125,6 +140,7 @@ int command_run(const Args& args) {
         if (rows > 0) report::print_normals(std::cout, records[shown], rows);
         report::print_accuracy(std::cout, records[shown]);
     }
+    if (file) report::print_line_table(std::cout, records);
     print_handshake(std::cout, bench->checker(), config.variant, line.pixels);
     print_timing(std::cout, *bench->timing_checker());
     const auto& s = sb.summary();

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "input_error.hpp"
+#include "line_file.hpp"
+
 namespace normgen::cli {
 
 const std::set<std::string> device_value_options = {
@@ -59,6 +62,32 @@ LineRequest parse_line(const Options& o, const DeviceConfig& config) {
                                               : "the per-run record limit of normgen";
     line.pixels = o.integer("--pixels", 16, 3, max, why);
     return line;
+}
+
+bool lines_from_file(const Options& o) {
+    const auto value = o.value("--lines");
+    return value && value->find_first_not_of("0123456789") != std::string::npos;
+}
+
+std::vector<ref::LineSetup> parse_line_setups(const Options& o, const DeviceConfig& config) {
+    const LineRequest line = parse_line(o, config);
+    if (!lines_from_file(o)) return {ref::setup_line(line.na, line.nb, line.pixels, config)};
+    for (const char* option : {"--na", "--nb"})
+        if (o.has(option)) throw InputError(std::string(option) + " and --lines FILE exclude each other: give one");
+    const auto ends = explore::read_line_file(*o.value("--lines"), "--lines");
+    if (static_cast<long double>(ends.size()) * static_cast<long double>(line.pixels + 16) > max_recorded_normals)
+        throw InputError("--lines: " + std::to_string(ends.size()) + " lines of " + std::to_string(line.pixels) +
+                         " pixels are more than the per-run record limit of " + std::to_string(max_recorded_normals) +
+                         " normals (a line counting 16 more)");
+    std::vector<ref::LineSetup> setups;
+    for (std::size_t k = 0; k < ends.size(); ++k) {
+        try {
+            setups.push_back(ref::setup_line(ends[k].first, ends[k].second, line.pixels, config));
+        } catch (const InputError& e) {
+            throw InputError("--lines line " + std::to_string(k + 1) + ": " + e.what());
+        }
+    }
+    return setups;
 }
 
 std::set<std::string> merge(std::initializer_list<std::set<std::string>> sets) {

@@ -3,8 +3,10 @@
 // per-open-point switches) and the line (N_A, N_B, pixel count).
 #include <set>
 #include <string>
+#include <vector>
 
 #include "device_config.hpp"
+#include "line_setup.hpp"
 #include "options.hpp"
 #include "vec3.hpp"
 
@@ -27,6 +29,12 @@ struct LineRequest {
 };
 // --pixels in [3, the largest count counter 14 holds, at most max_recorded_normals].
 LineRequest parse_line(const Options& options, const DeviceConfig& config);
+
+// The lines of `run` and `ref`: --lines FILE (one row `ax,ay,az bx,by,bz` each, --pixels
+// pixels, excluding --na/--nb), else the line of --na/--nb. A --lines value of digits only is not
+// a file: `run` reads it as a repeat count (write ./K for a file named K).
+bool lines_from_file(const Options& options);
+std::vector<ref::LineSetup> parse_line_setups(const Options& options, const DeviceConfig& config);
 
 std::set<std::string> merge(std::initializer_list<std::set<std::string>> sets);
 

@@ -44,10 +44,21 @@ void reject_pin_only_options(const Options& o) {
 sc_time reset_offset(const RunRequest& r, const tlm_model::SequenceTiming& timing, sc_time period) {
     const tlm_model::ClockTimeline clock(period);
     const tlm_model::LineTimes l = tlm_model::line_times(sc_core::SC_ZERO_TIME, timing, r.config.variant.start_edge,
-                                                         clock, r.setup.counter + 1);
+                                                         clock, r.setups.front().counter + 1);
     const sc_time at = (r.reset_after == 0 ? l.busy_rise : l.strobe(r.reset_after - 1)) + clock.cycle() / 4;
     const sc_time start_done = tlm_model::start_command_duration(timing);
     return at > start_done ? at - start_done : sc_core::SC_ZERO_TIME;
+}
+// The strobed codes of one line with the reference's ideals and flags beside them.
+std::vector<ref::ReferenceNormal> as_strobes(const tb::TlmLineOutcome& line, const std::vector<ref::ReferenceNormal>& reference) {
+    std::vector<ref::ReferenceNormal> strobes;
+    for (std::size_t k = 0; k < line.normals.size(); ++k) {
+        ref::ReferenceNormal n = k < reference.size() ? reference[k] : ref::ReferenceNormal{};
+        n.t = line.normals[k].entry.t;
+        n.code = line.normals[k].entry.code;
+        strobes.push_back(n);
+    }
+    return strobes;
 }
 }  // namespace
 
@@ -58,9 +69,9 @@ int run_tlm(const Options& o, const RunRequest& r, output::AtomicFile* csv) {
     options.clock_period = sc_time(r.clock_ns, sc_core::SC_NS);
     if (o.has("--quantum-ns")) options.quantum = parse_quantum(o);
     tb::TlmBench bench("tb", options, {tb::TlmTarget::tlm_model});
-    const long long expected = r.config.variant.strobes_per_line(r.setup.pixels);
-    if (r.reset_after >= 0) bench.add_line({r.setup, {}, {}, reset_offset(r, options.timing, options.clock_period), {}});
-    for (long long k = 0; k < r.lines; ++k) bench.add_line({r.setup, {}, {}, {}, {}});
+    const long long expected = r.config.variant.strobes_per_line(r.setups.front().pixels);
+    if (r.reset_after >= 0) bench.add_line({r.setups.front(), {}, {}, reset_offset(r, options.timing, options.clock_period), {}});
+    for (const ref::LineSetup& setup : r.setups) bench.add_line({setup, {}, {}, {}, {}});
 
     print_literal_notes(std::cout, r.config);
     const bool finished = bench.run();
@@ -68,13 +79,17 @@ int run_tlm(const Options& o, const RunRequest& r, output::AtomicFile* csv) {
     long long errors = initiator.bus_errors() + (finished ? 0 : 1);
     if (!finished) SC_REPORT_ERROR("normgen/tlm-run", "simulation time budget spent before the initiator finished");
 
-    const auto reference = ref::reference_line(r.setup, r.config.arith, expected);
     long long normals = 0, mismatches = 0, wrong_counts = 0;
     const tb::TlmLineOutcome* shown = nullptr;
+    std::vector<report::LineRecord> records;
+    std::size_t next_setup = 0;
     for (const auto& line : initiator.outcomes()) {
         if (line.status & error_bits) ++errors;
         if (line.reset) continue;
         if (!shown) shown = &line;
+        const ref::LineSetup& setup = r.setups[std::min(next_setup++, r.setups.size() - 1)];
+        const auto reference = ref::reference_line(setup, r.config.arith, expected);
+        records.push_back(report::make_record("tlm", r.config, setup, as_strobes(line, reference)));
         normals += static_cast<long long>(line.normals.size());
         if (static_cast<long long>(line.normals.size()) != expected || line.strobes != line.normals.size()) ++wrong_counts;
         for (std::size_t k = 0; k < line.normals.size() && k < reference.size(); ++k)
@@ -83,14 +98,7 @@ int run_tlm(const Options& o, const RunRequest& r, output::AtomicFile* csv) {
     errors += mismatches + wrong_counts;
 
     if (shown) {
-        std::vector<ref::ReferenceNormal> strobes;
-        for (std::size_t k = 0; k < shown->normals.size(); ++k) {
-            ref::ReferenceNormal n = k < reference.size() ? reference[k] : ref::ReferenceNormal{};
-            n.t = shown->normals[k].entry.t;
-            n.code = shown->normals[k].entry.code;
-            strobes.push_back(n);
-        }
-        const report::LineRecord record = report::make_record("tlm", r.config, r.setup, strobes);
+        const report::LineRecord& record = records.front();
         report::print_setup(std::cout, record);
         if (r.rows > 0) report::print_normals(std::cout, record, r.rows);
         report::print_accuracy(std::cout, record);
@@ -104,6 +112,7 @@ int run_tlm(const Options& o, const RunRequest& r, output::AtomicFile* csv) {
             report::write_line_csv(csv->stream(), record, {{"clock_ns", std::to_string(r.clock_ns)}});
             csv->commit();
         }
+        if (r.line_table) report::print_line_table(std::cout, records);
     }
     std::cout << "tlm: " << initiator.outcomes().size() << " line(s), " << normals << " normals (" << expected
               << " expected per line), " << mismatches << " mismatches against the reference, " << wrong_counts

@@ -3,6 +3,7 @@
 // TLM-2.0 model and the TLM test sequence (docs/tlm.md).
 #include <set>
 #include <string>
+#include <vector>
 
 #include "device_config.hpp"
 #include "line_setup.hpp"
@@ -19,11 +20,11 @@ Model parse_model(const Options& options);
 
 struct RunRequest {
     DeviceConfig config;
-    ref::LineSetup setup;
+    std::vector<ref::LineSetup> setups;  // the lines, in order (the same one again for a repeat count)
     double clock_ns = 100;
-    long long lines = 1;
     long long reset_after = -1;  // strobes of the first line before a reset, or -1
     std::size_t rows = 40;
+    bool line_table = false;  // print one row per line (--lines FILE)
 };
 
 int run_tlm(const Options& options, const RunRequest& request, output::AtomicFile* csv);

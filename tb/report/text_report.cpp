@@ -54,4 +54,14 @@ void print_accuracy(std::ostream& out, const LineRecord& rec) {
                   rec.max_angle_deg(), rec.rms_angle_deg(), rec.max_lsb(), rec.max_norm_error(), rec.overflow_count());
 }
 
+void print_line_table(std::ostream& out, const std::vector<LineRecord>& records) {
+    out << "lines: " << records.size() << "\n  line  psi_deg      max_angle_deg  max_lsb    N_A -> N_B\n";
+    for (std::size_t k = 0; k < records.size(); ++k) {
+        const LineRecord& r = records[k];
+        const ref::Vec3 a = r.setup.na, b = r.setup.nb;
+        out << format("  %-5zu %-12.6g %-14.3e %-10.2f %.6g,%.6g,%.6g -> %.6g,%.6g,%.6g\n", k + 1, r.setup.psi * 180 / M_PI,
+                      r.max_angle_deg(), r.max_lsb(), a.x, a.y, a.z, b.x, b.y, b.z);
+    }
+}
+
 }  // namespace normgen::report

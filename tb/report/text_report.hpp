@@ -10,5 +10,7 @@ void print_setup(std::ostream& out, const LineRecord& record);
 // One line per pixel, up to `max_rows` (the first and last halves when longer).
 void print_normals(std::ostream& out, const LineRecord& record, std::size_t max_rows);
 void print_accuracy(std::ostream& out, const LineRecord& record);
+// One row per line: its ends, psi and accuracy (runs of several lines, --lines FILE).
+void print_line_table(std::ostream& out, const std::vector<LineRecord>& records);
 
 }  // namespace normgen::report
