@@ -2,15 +2,14 @@
 
 #include <cmath>
 
+#include "setup_unit_cost.hpp"
+
 namespace normgen::explore {
 
+// The form is an exact-normal unit at one normal per clock: priced as the external unit of
+// setup_unit_cost (CORDIC sin/cos, six products), so its trigonometry is counted too.
 Cost SlerpForm::cost(const ref::ArithConfig& arith, long long) const {
-    Cost c;
-    c.multipliers = 6;  // N_A cos(t phi) + N_K sin(t phi)
-    c.adders = 4;       // three sums and the phase accumulator
-    c.multiplier_cells = 6LL * arith.width * arith.width;  // the sin/cos generator is not counted
-    c.adder_bits = 4LL * arith.width;
-    c.register_bits = 7LL * arith.width;  // N_A, N_K, phase
+    Cost c = setup_unit_cost(arith.width, 1, 1);
     c.pipeline_stages = 3;  // sin/cos, multiply, add
     c.setup_normals = 2;    // N_A, N_K
     return c;
