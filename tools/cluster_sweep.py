@@ -10,6 +10,7 @@ reach the normgen binary at the same path (a shared file system on a cluster). E
 bad input (normgen's one-line message), 3 when a shard fails on every attempt.
 """
 import argparse
+import logging
 import os
 import re
 import subprocess
@@ -77,6 +78,9 @@ def write_output(path, data):
     target = Path(path)
     with tempfile.NamedTemporaryFile(dir=target.parent, prefix=target.name + ".partial-", delete=False) as tmp:
         tmp.write(data)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp.name, 0o666 & ~umask)  # as an ordinary new file, not the temporary's 0600
     os.replace(tmp.name, target)
 
 
@@ -106,7 +110,14 @@ def parse_args(argv):
             parser.error(f"{name} must be at least {least}, got {value}")
     own = [a for a in args.sweep_args if a.split("=")[0] in OWN_OPTIONS]
     if own:
-        parser.error(f"{own[0]} is set by cluster_sweep.py: give --csv, --per-pixel-csv, --no-progress before --")
+        parser.error(f"{own[0]} after --: cluster_sweep.py sets it (--shards N, and --csv, --per-pixel-csv, "
+                     "--no-progress before --)")
+    # Outputs checked before the work, as normgen does, not after an hour on the cluster.
+    for name, path in (("--csv", args.csv), ("--per-pixel-csv", args.per_pixel_csv)):
+        if path is not None and not os.access(Path(path).resolve().parent, os.W_OK):
+            parser.error(f"{name}: cannot write '{path}': its directory is missing or not writable")
+    if args.csv is not None and args.per_pixel_csv is not None and Path(args.csv).resolve() == Path(args.per_pixel_csv).resolve():
+        parser.error("--csv and --per-pixel-csv name the same file")
     if not os.access(args.normgen, os.X_OK):
         parser.error(f"--normgen: '{args.normgen}' is not an executable (build it, or give its path)")
     if "--threads" not in args.sweep_args:
@@ -163,7 +174,9 @@ def main(argv):
         if args.scheduler:
             with Client(args.scheduler) as client:
                 return run(args, client, command_line)
-        with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+        # Dask warnings (an event loop slowed by a busy machine) would drown the one-line errors.
+        with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                          silence_logs=logging.ERROR) as cluster, \
                 Client(cluster) as client:
             return run(args, client, command_line)
 

@@ -3,7 +3,8 @@
 # must equal the single-process ones byte for byte but for the `# command=` line.
 # Usage: cluster_sweep_test.sh NORMGEN PYTHON TOOL WORK_DIR identical|bad-input|worker-killed
 #   identical      summary and per-pixel CSVs in 7 shards (most end inside a point's lines)
-#   bad-input      bad sweep options exit 2 with normgen's one line, no CSV written
+#   bad-input      bad sweep options exit 2 with normgen's one line, no CSV written; so do bad
+#                  options of the tool, before any cluster starts
 #   worker-killed  the first attempt at shard 2 SIGKILLs the Dask worker running it; the shard is
 #                  rescheduled and the output is still identical
 set -euo pipefail
@@ -33,6 +34,13 @@ bad-input)
   set -e
   [[ $code == 2 && $(wc -l <bad.err) == 1 && ! -e bad.csv ]] && grep -q -- "--widths must list integers in \[6, 48\], got 5" bad.err ||
     { echo "bad input: exit $code, stderr:"; cat bad.err; exit 1; }
+  for bad in "--shards 0 --" "-- --shard 1/2" "--csv /nonexistent-dir/x.csv --"; do
+    set +e
+    "$python" "$tool" --normgen "$normgen" $bad --pixels 10 2>bad.err
+    code=$?
+    set -e
+    [[ $code == 2 ]] && grep -q "^cluster_sweep.py: error: " bad.err || { echo "$bad: exit $code:"; cat bad.err; exit 1; }
+  done
   echo "cluster sweep: bad input exits 2 with one line" ;;
 worker-killed)
   # The worker runs normgen through this wrapper, so the wrapper's parent is the worker process.
