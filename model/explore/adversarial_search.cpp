@@ -29,12 +29,14 @@ std::vector<Plane> search_planes() {
     const ref::Vec3 sweep_start = psi_line_start();
     const ref::Vec3 sweep_axis = unit(psi_line_end(90) - ref::dot(psi_line_end(90), sweep_start) * sweep_start);
     const ref::Vec3 diagonal = unit({1, 1, 1});
-    return {{sweep_start, sweep_axis},
+    // The diagonal first: all three components round alike there, the worst case of the bound,
+    // so a search that stops at the first break ends soonest.
+    return {{diagonal, unit({1, -1, 0})},
+            {sweep_start, sweep_axis},
+            {unit({0, 0.6, 0.8}), unit({1, 0, 0})},
             {{1, 0, 0}, {0, 1, 0}},
             {{0, 1, 0}, {0, 0, 1}},
-            {{0, 0, 1}, {1, 0, 0}},
-            {diagonal, unit({1, -1, 0})},
-            {unit({0, 0.6, 0.8}), unit({1, 0, 0})}};
+            {{0, 0, 1}, {1, 0, 0}}};
 }
 
 // Angles, degrees: fine where the patent's error peaks (small psi), coarser above.
@@ -60,6 +62,21 @@ std::vector<double> dense_angles(PsiRange psi, double density) {
 // Rotates `v` by `angle` towards `direction` (orthogonal to v).
 ref::Vec3 turn(ref::Vec3 v, ref::Vec3 direction, double angle) {
     return unit(std::cos(angle) * v + std::sin(angle) * direction);
+}
+
+// The same lines, coarse to fine: every 1024th first, then the ones between, and so on, so that a
+// search stopping at the first break samples every angle band early.
+std::vector<TestLine> coarse_to_fine(const std::vector<TestLine>& lines) {
+    std::vector<TestLine> ordered;
+    ordered.reserve(lines.size());
+    std::vector<bool> taken(lines.size(), false);
+    for (std::size_t stride = 1024; stride >= 1; stride /= 2)
+        for (std::size_t i = 0; i < lines.size(); i += stride)
+            if (!taken[i]) {
+                taken[i] = true;
+                ordered.push_back(lines[i]);
+            }
+    return ordered;
 }
 
 void merge_into(SearchResult& total, const SearchResult& part, const SearchTarget& target) {
@@ -197,7 +214,8 @@ SearchResult adversarial_search(const Form& form, const ref::ArithConfig& arith,
         merge_into(total, r, options.target);
         return options.stop_at_break && total.broken;
     };
-    if (merge(worst_of(form, arith, pixels, dense_lines(options.psi, options.density), options))) return total;
+    const std::vector<TestLine> dense = dense_lines(options.psi, options.density);
+    if (merge(worst_of(form, arith, pixels, options.stop_at_break ? coarse_to_fine(dense) : dense, options))) return total;
     if (merge(worst_of(form, arith, pixels, random_small_psi_lines(options.random_pairs, options.seed, options.psi), options)))
         return total;
 
