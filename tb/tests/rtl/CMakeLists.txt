@@ -32,3 +32,14 @@ foreach(simulator icarus verilator)
     endforeach()
   endforeach()
 endforeach()
+
+# Yosys (tools/synth.py): a small configuration by default; docs/rtl.md's table is the regression.
+add_test(NAME rtl_synth_small
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/synth_test.sh $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/synth_small ${Python3_EXECUTABLE})
+set_tests_properties(rtl_synth_small PROPERTIES LABELS "integration")
+add_test(NAME rtl_synth_table
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/synth.py --normgen $<TARGET_FILE:normgen>
+          --config 8,8,nearest --config 12,12,nearest --config 16,16,truncate --config 16,16,nearest
+          --config 16,24,nearest --config 24,24,nearest --config 32,32,nearest
+          --work ${CMAKE_CURRENT_BINARY_DIR}/synth_table --csv ${CMAKE_CURRENT_BINARY_DIR}/synth_table.csv)
+set_tests_properties(rtl_synth_table PROPERTIES LABELS "regression")
