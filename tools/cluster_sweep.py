@@ -52,32 +52,37 @@ def run_shard(normgen, sweep_args, shard, count, per_pixel):
 
 
 def split_csv(data):
-    """(header lines up to and including the column line, rows) of one shard's CSV."""
-    lines = data.splitlines(keepends=True)
-    columns = next(i for i, line in enumerate(lines) if not line.startswith(b"# "))
-    return lines[: columns + 1], b"".join(lines[columns + 1 :])
+    """(header lines: `# ` comments and the column line, rows) of one shard's CSV."""
+    end = 0
+    while data.startswith(b"# ", end):
+        end = data.index(b"\n", end) + 1
+    end = data.index(b"\n", end) + 1
+    return data[:end].splitlines(keepends=True), memoryview(data)[end:]
 
 
 def merge(parts, command_line):
-    """Shard 1's header with this run's command line, then every shard's rows in shard order."""
+    """Shard 1's header with this run's command line, then every shard's rows in shard order, as
+    chunks to write (a merged copy of gigabytes of rows is not needed)."""
     headers, bodies = zip(*(split_csv(part) for part in parts))
     keys = [[line for line in header if not line.startswith(b"# command=")] for header in headers]
     if any(k != keys[0] for k in keys):
-        raise RuntimeError("the shards' headers differ: do all workers run the same normgen?")
+        raise ValueError("the shards' headers differ: do all workers run the same normgen?")
     header = [b"# command=" + command_line.encode() + b"\n" if line.startswith(b"# command=") else line
               for line in headers[0]]
-    return b"".join(header) + b"".join(bodies)
+    return [b"".join(header), *bodies]
 
 
-def write_output(path, data):
+def write_output(path, chunks):
     """To standard output, or atomically to path (a temporary beside it, renamed)."""
     if path is None:
-        sys.stdout.buffer.write(data)
+        for chunk in chunks:
+            sys.stdout.buffer.write(chunk)
         sys.stdout.flush()
         return
     target = Path(path)
     with tempfile.NamedTemporaryFile(dir=target.parent, prefix=target.name + ".partial-", delete=False) as tmp:
-        tmp.write(data)
+        for chunk in chunks:
+            tmp.write(chunk)
     umask = os.umask(0)
     os.umask(umask)
     os.chmod(tmp.name, 0o666 & ~umask)  # as an ordinary new file, not the temporary's 0600
@@ -92,7 +97,7 @@ def parse_args(argv):
     parser.add_argument("--normgen", default=str(default_normgen), help="normgen binary (default: %(default)s)")
     parser.add_argument("--scheduler", help="address of a running Dask scheduler (default: a LocalCluster)")
     parser.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default: 2)")
-    parser.add_argument("--shards", type=int, help="shards (default: 4 per worker thread, for load balance)")
+    parser.add_argument("--shards", type=int, help="shards (default: 8 per worker thread, so that workers finish together)")
     parser.add_argument("--threads-per-shard", type=int, default=1,
                         help="normgen --threads of each shard, unless SWEEP_OPTIONS give it (default: 1)")
     parser.add_argument("--retries", type=int, default=3,
@@ -131,7 +136,7 @@ def progress(enabled, text):
 
 
 def run(args, client, command_line):
-    count = args.shards or 4 * sum(client.nthreads().values())
+    count = args.shards or 8 * sum(client.nthreads().values())
     show = not args.no_progress
     progress(show, f"{count} shards on {len(client.nthreads())} workers ({client.scheduler.address})")
     run_id = uuid.uuid4().hex[:8]  # keys name the shard in Dask's messages, unique per run
@@ -156,9 +161,15 @@ def run(args, client, command_line):
         progress(show, f"{len(results)}/{count} shards, {normals:.3g} normals in {seconds:.1f} s "
                        f"({normals / seconds:.3g} normals/s)")
     ordered = [results[k] for k in range(1, count + 1)]
-    write_output(args.csv, merge([r["summary"] for r in ordered], command_line))
-    if args.per_pixel_csv:
-        write_output(args.per_pixel_csv, merge([r["pixels"] for r in ordered], command_line))
+    try:
+        merged = [(args.csv, merge([r["summary"] for r in ordered], command_line))]
+        if args.per_pixel_csv:
+            merged.append((args.per_pixel_csv, merge([r["pixels"] for r in ordered], command_line)))
+    except ValueError as error:
+        print(f"cluster_sweep: error: {error}", file=sys.stderr)
+        return 3
+    for path, chunks in merged:
+        write_output(path, chunks)
     seconds = time.monotonic() - start
     progress(show, f"{sum(r['grid_points'] for r in ordered)} grid points, {normals} normals in {seconds:.2f} s "
                    f"({normals / seconds:.3g} normals/s)")
