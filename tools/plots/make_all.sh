@@ -15,9 +15,6 @@ forms=patent,reinsch,restart:16,restart:64,lyon,deering:256,deering:4096,linear-
 # The main grid: every form, W and C of 8..44 bits, 4 line lengths, 12 seeded random pairs.
 "$normgen" sweep --forms $forms --widths 8..44 --cos-widths 8..44 --rounding truncate,nearest --carry-in 0,1 \
   --pixels 64,256,1024,4096 --random-pairs 12 --seed 1 --csv "$data/main.csv"
-# Small angles, where interpolate-and-normalise prior art is meant to work.
-"$normgen" sweep --forms $forms --widths 8..44 --cos-widths 8..44 --rounding truncate,nearest --carry-in 0,1 \
-  --pixels 64,256,1024,4096 --psi-deg 1,3,10 --csv "$data/small_angles.csv"
 # The (W, C) plane of the patent form on one line.
 "$normgen" sweep --forms patent --widths 8..44 --cos-widths 8..44 --rounding nearest --carry-in 1 \
   --pixels 256 --psi-deg 45 --csv "$data/heatmap.csv"
@@ -34,5 +31,7 @@ forms=patent,reinsch,restart:16,restart:64,lyon,deering:256,deering:4096,linear-
 # Which widths: certified by the bound, unbroken by the adversarial search (docs/error-bound.md).
 "$normgen" widths --pixels 64,256,512,1024,4096 --csv docs/figures/widths.csv
 "$python" tools/plots/plot_widths.py docs/figures/widths.csv docs/figures/widths_bound_vs_n.png docs/figures/widths_cost_vs_n.png
-"$python" tools/plots/cheapest.py "$data/small_angles.csv" > docs/figures/cheapest_small_angles.md
+# Small angles, where interpolate-and-normalise prior art is meant to work.
+"$normgen" widths --pixels 64,256,1024 --forms patent,reinsch-scaled:12,lyon,deering:256,linear-renorm --psi-max-deg 10 \
+  --csv docs/figures/widths_small_angles.csv
 echo "make_all: data in $data, figures and tables in docs/figures"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The plotting scripts on tiny sweeps: every figure must be written (non-empty PNG) and the
-# cheapest-configuration table printed. Usage: plots_smoke_test.sh NORMGEN PYTHON PLOTS_DIR WORK_DIR
+# widths table printed. Usage: plots_smoke_test.sh NORMGEN PYTHON PLOTS_DIR WORK_DIR
 set -euo pipefail
 normgen=$1 python=$2 plots=$3 work=$4
 rm -rf "$work" && mkdir -p "$work"
@@ -16,11 +16,11 @@ for png in error_along_line heatmap_w_c error_vs_pixels literal_corrected_reinsc
   [[ -s "$work/figures/$png.png" ]] || { echo "missing figure $png.png"; exit 1; }
   [[ $(head -c 8 "$work/figures/$png.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] || { echo "$png.png is not a PNG"; exit 1; }
 done
-table=$("$python" "$plots/cheapest.py" "$work/main.csv")
-grep -q "^| slerp | 64 | 14 |" <<<"$table" || { echo "cheapest table lacks the slerp row:"; echo "$table"; exit 1; }
 "$normgen" widths --no-progress --pixels 16,32 --forms patent,reinsch --psi-max-deg 30 --csv "$work/widths.csv"
 "$python" "$plots/plot_widths.py" "$work/widths.csv" "$work/figures/widths_bound_vs_n.png" "$work/figures/widths_cost_vs_n.png"
 for png in widths_bound_vs_n widths_cost_vs_n; do
   [[ $(head -c 8 "$work/figures/$png.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] || { echo "$png.png is not a PNG"; exit 1; }
 done
-echo "plots smoke test: 7 figures and the cheapest table"
+table=$("$python" "$plots/widths_table.py" "$work/widths.csv")
+grep -q "^| reinsch | 32 | certified | " <<<"$table" || { echo "widths table lacks the certified reinsch row:"; echo "$table"; exit 1; }
+echo "plots smoke test: 7 figures and the widths table"
