@@ -136,8 +136,11 @@ def progress(enabled, text):
 
 
 def run(args, client, command_line):
-    count = args.shards or 8 * sum(client.nthreads().values())
     show = not args.no_progress
+    if not client.nthreads():  # batch jobs of a scheduler may still be queued
+        progress(show, f"waiting for a worker at {client.scheduler.address}")
+        client.wait_for_workers(1)
+    count = args.shards or 8 * sum(client.nthreads().values())
     progress(show, f"{count} shards on {len(client.nthreads())} workers ({client.scheduler.address})")
     run_id = uuid.uuid4().hex[:8]  # keys name the shard in Dask's messages, unique per run
     futures = [client.submit(run_shard, args.normgen, args.sweep_args, k, count, args.per_pixel_csv is not None,
