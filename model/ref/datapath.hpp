@@ -80,4 +80,55 @@ inline StepResult slice_step_narrow(code_t prev, code_t cur, code_t cos_code, co
     return {next, product_overflow, adder_overflow, result_overflow};
 }
 
+// The hot path: N(t+1) of one slice as a code alone, no overflow flags. Equal to slice_step's
+// `next` on every input: the adder's inputs ~N(t-1) and the product cut are taken modulo 2^W and so
+// is its sum, so N(t+1) = (floor((2 N(t) cos + r) / 2^cut) - N(t-1) - 1 + cin) mod 2^W, sign-extended
+// (tests CodeStep.*). The product is 64-bit where narrow_step_exact holds, 128-bit otherwise; the
+// cut itself always fits 64 bits (|kept| < 2^(W+2)). Everything that depends on the configuration
+// alone is fixed once, at construction.
+class CodeStep {
+public:
+    explicit CodeStep(const ArithConfig& cfg)
+        : cut_(cfg.cos_frac_bits()),
+          shift_(64 - cfg.width),
+          round_(cfg.rounding == Rounding::nearest ? std::int64_t{1} << (cfg.cos_frac_bits() - 1) : 0),
+          offset_(cfg.carry_in - 1),
+          narrow_(narrow_step_exact(cfg)) {}
+
+    bool narrow() const { return narrow_; }
+
+    // The W-bit code of any integer, sign-extended (wrap_signed without the mask and the xor).
+    code_t sign_extend(std::uint64_t v) const {
+        return static_cast<code_t>(v << shift_) >> shift_;
+    }
+    code_t next_narrow(code_t prev, code_t cur, code_t cos_code) const {
+        const std::int64_t kept = (cos_code * (cur * 2) + round_) >> cut_;
+        return sign_extend(static_cast<std::uint64_t>(kept) - static_cast<std::uint64_t>(prev) +
+                           static_cast<std::uint64_t>(offset_));
+    }
+    code_t next_wide(code_t prev, code_t cur, code_t cos_code) const {
+        const auto kept = static_cast<std::int64_t>((static_cast<wide_t>(cos_code) * (cur * 2) + round_) >> cut_);
+        return sign_extend(static_cast<std::uint64_t>(kept) - static_cast<std::uint64_t>(prev) +
+                           static_cast<std::uint64_t>(offset_));
+    }
+    code_t next(code_t prev, code_t cur, code_t cos_code) const {
+        return narrow_ ? next_narrow(prev, cur, cos_code) : next_wide(prev, cur, cos_code);
+    }
+    // The same code, and whether multiplier or adder wrapped (StepResult's product_overflow ||
+    // adder_overflow) in the same pass: two compares more. Narrow configurations only.
+    code_t next_narrow_wrapped(code_t prev, code_t cur, code_t cos_code, bool& wrapped) const {
+        const std::int64_t kept = (cos_code * (cur * 2) + round_) >> cut_;
+        const code_t product = sign_extend(static_cast<std::uint64_t>(kept));
+        const std::int64_t sum = ~prev + product + (offset_ + 1);
+        const code_t next = sign_extend(static_cast<std::uint64_t>(sum));
+        wrapped |= (product != kept) | (next != sum);
+        return next;
+    }
+
+private:
+    int cut_, shift_;
+    std::int64_t round_, offset_;
+    bool narrow_;
+};
+
 }  // namespace normgen::ref

@@ -5,9 +5,6 @@
 
 namespace normgen::ref {
 
-ReferenceDatapath::ReferenceDatapath(const LineSetup& setup, const ArithConfig& arith)
-    : arith_(arith), cos_code_(setup.cos_code), prev_(setup.n0), cur_(setup.n1) {}
-
 ReferenceNormal ReferenceDatapath::output() const {
     ReferenceNormal out;
     out.t = t_;
@@ -17,13 +14,6 @@ ReferenceNormal ReferenceDatapath::output() const {
         out.overflow[i] = {r.product_overflow, r.adder_overflow, r.result_overflow};
     }
     return out;
-}
-
-void ReferenceDatapath::clock() {
-    const ReferenceNormal next = output();
-    prev_ = cur_;
-    cur_ = next.code;
-    ++t_;
 }
 
 std::vector<ReferenceNormal> reference_line(const LineSetup& setup, const ArithConfig& arith, long long count) {

@@ -21,18 +21,56 @@ struct ReferenceNormal {
     std::array<OverflowFlags, 3> overflow{};
 };
 
-// The three registers pairs of the datapath, stepped one clock at a time.
+// The three registers pairs of the datapath, stepped one clock at a time. One step per clock:
+// clock() computes the codes the adders show next, once, and codes() hands them out; the overflow
+// flags are computed only when asked (output(), or wrapped() when tracking wraps).
 class ReferenceDatapath {
 public:
-    ReferenceDatapath(const LineSetup& setup, const ArithConfig& arith);
-    ReferenceNormal output() const;   // what the adders show now (N(t+1))
-    void clock();                     // 36 rises: N(t-1) <- N(t), N(t) <- adder
+    // track_wraps: clock() also notes whether a multiplier or an adder wrapped (wrapped()), in the
+    // same pass (64-bit configurations; 128-bit ones ask slice_step).
+    ReferenceDatapath(const LineSetup& setup, const ArithConfig& arith, bool track_wraps = false)
+        : arith_(arith), code_step_(arith), cos_code_(setup.cos_code), track_wraps_(track_wraps), prev_(setup.n0),
+          cur_(setup.n1) {
+        step();
+    }
+    const std::array<code_t, 3>& codes() const { return next_; }  // what the adders show now (N(t+1))
+    ReferenceNormal output() const;   // codes() with every block's overflow flags (computed here)
+    bool wrapped() const { return wrapped_; }  // some block of codes() wrapped (track_wraps only)
+    void clock() {                    // 36 rises: N(t-1) <- N(t), N(t) <- adder
+        prev_ = cur_;
+        cur_ = next_;
+        ++t_;
+        step();
+    }
     long long t() const { return t_; }
 
 private:
+    void step() {
+        if (track_wraps_) return step_tracking_wraps();
+        if (code_step_.narrow())
+            for (int i = 0; i < 3; ++i) next_[i] = code_step_.next_narrow(prev_[i], cur_[i], cos_code_);
+        else
+            for (int i = 0; i < 3; ++i) next_[i] = code_step_.next_wide(prev_[i], cur_[i], cos_code_);
+    }
+    void step_tracking_wraps() {
+        wrapped_ = false;
+        if (code_step_.narrow()) {
+            for (int i = 0; i < 3; ++i) next_[i] = code_step_.next_narrow_wrapped(prev_[i], cur_[i], cos_code_, wrapped_);
+            return;
+        }
+        for (int i = 0; i < 3; ++i) {
+            const StepResult r = slice_step(prev_[i], cur_[i], cos_code_, arith_);
+            next_[i] = r.next;
+            wrapped_ |= r.product_overflow || r.adder_overflow;
+        }
+    }
+
     ArithConfig arith_;
+    CodeStep code_step_;
     code_t cos_code_;
-    std::array<code_t, 3> prev_{}, cur_{};
+    bool track_wraps_;
+    bool wrapped_ = false;
+    std::array<code_t, 3> prev_{}, cur_{}, next_{};
     long long t_ = 2;
 };
 

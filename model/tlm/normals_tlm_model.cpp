@@ -20,7 +20,7 @@ void NormalsTlmModel::advance_to(sc_time t) {
     if (!line_) return;
     Line& l = *line_;
     for (; l.delivered < l.times.strobes && seen(l.times.strobe(l.delivered)); ++l.delivered) {
-        push_result(l.datapath.output().code);
+        push_result(l.datapath.codes());
         l.datapath.clock();
     }
     if (seen(l.times.busy_fall)) line_.reset();

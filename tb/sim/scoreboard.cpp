@@ -19,7 +19,7 @@ Scoreboard::Scoreboard(const DeviceConfig& config, bool keep_records) : config_(
 
 void Scoreboard::begin_line(const LineJob& job) {
     job_ = job;
-    reference_ = std::make_unique<ref::ReferenceDatapath>(job.setup, config_.arith);
+    reference_ = std::make_unique<ref::ReferenceDatapath>(job.setup, config_.arith, /*track_wraps=*/true);
     observed_.clear();
 }
 
@@ -53,22 +53,28 @@ void Scoreboard::on_strobe(const Strobe& strobe) {
         errors_.error("strobe-outside-line", "pin 34 strobed at " + strobe.time.to_string() + " with no line started");
         return;
     }
-    const ref::ReferenceNormal expected = reference_->output();
-    reference_->clock();
-    ref::ReferenceNormal got = expected;
+    // One reference step per strobe: the codes were computed by the clock before; the overflow
+    // flags only when some block wrapped.
+    ref::ReferenceNormal got;
+    got.t = reference_->t();
+    const std::array<ref::code_t, 3>& expected = reference_->codes();
     const int w = config_.arith.width;
     for (int i = 0; i < 3; ++i) got.code[i] = ref::wrap_signed(strobe.code[i], w);
     ++summary_.normals;
-    if (got.code != expected.code) {
+    if (got.code != expected) {
         ++summary_.mismatches;
-        errors_.error("mismatch", "pixel t=" + std::to_string(expected.t) + " at " + strobe.time.to_string() +
-                                      ": pins 24-26 = " + codes(got.code, w) + ", reference = " +
-                                      codes(expected.code, w));
+        errors_.error("mismatch", "pixel t=" + std::to_string(got.t) + " at " + strobe.time.to_string() +
+                                      ": pins 24-26 = " + codes(got.code, w) + ", reference = " + codes(expected, w));
     }
-    check_overflow(expected);
+    if (reference_->wrapped()) {
+        const ref::ReferenceNormal flagged = reference_->output();
+        check_overflow(flagged);
+        got.overflow = flagged.overflow;
+    }
+    reference_->clock();
     const auto& setup = job_->setup;
-    if (expected.t < setup.pixels) {
-        const ref::NormalError e = ref::measure_error(got.code, setup.ideal(expected.t), config_.arith);
+    if (got.t < setup.pixels) {
+        const ref::NormalError e = ref::measure_error(got.code, setup.ideal(got.t), config_.arith);
         summary_.max_angle_deg = std::max(summary_.max_angle_deg, e.angle_deg);
         summary_.max_lsb = std::max(summary_.max_lsb, e.max_lsb);
         summary_.max_norm_error = std::max(summary_.max_norm_error, std::fabs(e.norm_error));
