@@ -2,5 +2,5 @@
 add_executable(sweep_bench sweep_bench.cpp)
 target_link_libraries(sweep_bench PRIVATE normgen_explore)
 add_executable(sim_bench sim_bench.cpp sim_bench_cases.cpp bench_lines.cpp bench_json.cpp bench_report.cpp
-                         child_process.cpp)
+                         child_process.cpp scalar_limit.cpp)
 target_link_libraries(sim_bench PRIVATE normgen_cli normgen_tb normgen_tlm_tb normgen::systemc)

@@ -98,6 +98,21 @@ void print_targets(std::ostream& out, const BenchResults& r) {
         << "; with quantum keeper " << tlm_qk / pin << "x -> " << verdict(tlm_qk >= 100 * pin) << '\n';
 }
 
+// Issue 14's targets, as ratios of medians of the same run.
+void print_ratios(std::ostream& out, const BenchResults& r) {
+    const Fields f = ratios(r);
+    const auto get = [&f](const char* key) { return number(f, key).value_or(NAN); };
+    out << std::fixed << std::setprecision(3) << "targets (issue 14; ratios of medians in this run, reported, not asserted):\n"
+        << "  native >= 0.5 x limit: " << get("native_over_limit") << " -> " << verdict(get("native_over_limit") >= 0.5)
+        << '\n'
+        << std::setprecision(1) << "  tlm >= 100 x pin: " << get("tlm_over_pin") << " -> " << verdict(get("tlm_over_pin") >= 100)
+        << "; tlm_qk " << get("tlm_qk_over_pin") << " -> " << verdict(get("tlm_qk_over_pin") >= 100) << '\n'
+        << "  pin >= limit / 180: limit / pin = " << 1 / get("pin_over_limit") << " -> "
+        << verdict(get("pin_over_limit") >= 1.0 / 180) << '\n'
+        << std::setprecision(3) << "  pin_vcd >= 0.2 x pin: " << get("pin_vcd_over_pin") << " -> "
+        << verdict(get("pin_vcd_over_pin") >= 0.2) << '\n';
+}
+
 void print_scaling(std::ostream& out, const BenchResults& r, const std::string& group, const char* key) {
     const auto rows = group_rows(r, group);
     if (rows.empty()) return;
@@ -123,9 +138,21 @@ void print_scaling(std::ostream& out, const BenchResults& r, const std::string& 
 }
 }  // namespace
 
+Fields ratios(const BenchResults& r) {
+    const auto median = [&r](const char* name) { return throughput(r, name, "normals_per_s").median; };
+    const double limit = median("limit"), native = median("native"), tlm = median("tlm"), tlm_qk = median("tlm_qk");
+    const double pin = median("pin"), vcd = median("pin_vcd"), delays = median("pin_delays");
+    const auto ratio = [](double a, double b) { return json_number(a / b); };
+    return {{"native_over_limit", ratio(native, limit)}, {"tlm_over_native", ratio(tlm, native)},
+            {"tlm_qk_over_native", ratio(tlm_qk, native)}, {"tlm_over_pin", ratio(tlm, pin)},
+            {"tlm_qk_over_pin", ratio(tlm_qk, pin)},       {"pin_over_limit", ratio(pin, limit)},
+            {"pin_over_native", ratio(pin, native)},       {"pin_vcd_over_pin", ratio(vcd, pin)},
+            {"pin_delays_over_pin", ratio(delays, pin)}};
+}
+
 void write_results(const std::filesystem::path& dir, const BenchResults& r) {
     std::ofstream json(dir / "sim_bench.json");
-    json << "{\"machine\": " << to_json(r.machine) << ",\n \"runs\": [\n";
+    json << "{\"machine\": " << to_json(r.machine) << ",\n \"ratios\": " << to_json(ratios(r)) << ",\n \"runs\": [\n";
     for (std::size_t i = 0; i < r.rows.size(); ++i) json << "  " << to_json(r.rows[i]) << (i + 1 < r.rows.size() ? ",\n" : "\n");
     json << " ]}\n";
     std::ofstream csv(dir / "sim_bench.csv");
@@ -143,6 +170,7 @@ void write_results(const std::filesystem::path& dir, const BenchResults& r) {
 void print_summary(std::ostream& out, const BenchResults& r) {
     print_throughput(out, r);
     print_targets(out, r);
+    print_ratios(out, r);
     print_scaling(out, r, "scale_pixels", "pixels");
     print_scaling(out, r, "scale_lines", "lines");
 }

@@ -14,6 +14,8 @@ struct BenchResults {
     std::vector<Fields> rows;  // one per child: its JSON fields plus group, repeat, peak RSS, exit
 };
 
+// Ratios of the throughput medians of one run (limit, native, TLM, pin level), as in sim_bench.json.
+Fields ratios(const BenchResults& results);
 void write_results(const std::filesystem::path& dir, const BenchResults& results);
 void print_summary(std::ostream& out, const BenchResults& results);
 

@@ -28,9 +28,10 @@ namespace {
 const char* const help =
     "usage: sim_bench [--out DIR] [--pixels N] [--lines K] [--vcd-lines K] [--repeat R] [--seed S]\n"
     "                 [--quantum-ns Q] [--no-scaling] [--max-scaling-lines K]\n"
-    "Measures normals/s of the native reference, the TLM model (without and with a quantum\n"
-    "keeper) and the pin-level testbench (plain, with VCD, with typical delays) on the same seeded\n"
-    "lines, then the pin-level run's time and peak memory for n = 3 .. 65,536 and 1 .. 10^4 lines.\n"
+    "Measures normals/s of the scalar limit (a plain loop of the recurrence, no project code), the\n"
+    "native reference, the TLM model (without and with a quantum keeper) and the pin-level\n"
+    "testbench (plain, with VCD, with typical delays) on the same seeded lines, then the pin-level\n"
+    "run's time and peak memory for n = 3 .. 65,536 and 1 .. 10^4 lines.\n"
     "Each measurement is a child process of its own; every case checks its normals bit-exactly.\n"
     "  --out DIR          where sim_bench.json, sim_bench.csv (and the VCD while it runs) go\n"
     "                     (default out/bench)\n"
@@ -43,7 +44,7 @@ const char* const help =
     "  --quantum-ns Q     global quantum of the tlm_qk case, ns, 0 < Q <= 1e9 (default 10000)\n"
     "  --no-scaling       throughput cases only\n"
     "  --max-scaling-lines K  largest line count of the line scaling, 1 .. 1000000 (default 10000)\n"
-    "  --case NAME        (internal) run one case and print its JSON line: native, tlm, tlm_qk,\n"
+    "  --case NAME        (internal) run one case and print its JSON line: limit, native, tlm, tlm_qk,\n"
     "                     pin, pin_vcd, pin_delays\n"
     "Exit status: 0 every case ran clean and bit-exact, 1 a case failed, 2 bad input.\n";
 
@@ -66,7 +67,7 @@ int run_child_case(const cli::Options& o) {
     r.name = o.text("--case", "");
     const auto& names = case_names();
     if (std::find(names.begin(), names.end(), r.name) == names.end())
-        throw InputError("--case must be one of native, tlm, tlm_qk, pin, pin_vcd, pin_delays, got '" + r.name + "'");
+        throw InputError("--case must be one of limit, native, tlm, tlm_qk, pin, pin_vcd, pin_delays, got '" + r.name + "'");
     const CaseResult c = run_case(r);
     const auto num = [](double v) { return json_number(v); };
     const auto per = [](double count, double s) { return json_number(s > 0 ? count / s : NAN); };
@@ -77,6 +78,7 @@ int run_child_case(const cli::Options& o) {
                         {"expected_normals", num(static_cast<double>(c.expected_normals))},
                         {"errors", num(static_cast<double>(c.errors))},
                         {"digest", c.digest ? json_string(std::to_string(c.digest)) : "null"},
+                        {"checksum", c.checksum ? json_string(std::to_string(c.checksum)) : "null"},
                         {"cycles", num(static_cast<double>(c.cycles))},
                         {"elaborate_s", num(c.elaborate_s)},
                         {"run_s", num(c.run_s)},

@@ -4,9 +4,12 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
+#include <tuple>
 
 #include "bench_lines.hpp"
 #include "reference_line.hpp"
+#include "scalar_limit.hpp"
 #include "testbench.hpp"
 #include "tlm_bench.hpp"
 
@@ -34,7 +37,7 @@ private:
 };
 
 // The normals of `lines` computed by the reference datapath, as the TLM model and the scoreboard
-// step it: output(), then clock().
+// step it: codes(), then clock().
 std::pair<long long, unsigned long long> reference_pass(const DeviceConfig& config,
                                                         const std::vector<ref::LineSetup>& lines) {
     NormalDigest digest;
@@ -42,24 +45,66 @@ std::pair<long long, unsigned long long> reference_pass(const DeviceConfig& conf
     for (const auto& line : lines) {
         ref::ReferenceDatapath datapath(line, config.arith);
         for (long long k = config.variant.strobes_per_line(line.pixels); k > 0; --k, ++normals) {
-            digest.add(datapath.output().code);
+            digest.add(datapath.codes());
             datapath.clock();
         }
     }
     return {normals, digest.value()};
 }
 
+// The native reference's timed loop: the datapath's codes folded into a checksum (one add a
+// normal, the same consumer as the limit case), the digest taken afterwards, untimed.
+std::uint64_t reference_checksum(const DeviceConfig& config, const std::vector<ref::LineSetup>& lines) {
+    std::uint64_t sum = 0;
+    for (const auto& line : lines) {
+        ref::ReferenceDatapath datapath(line, config.arith);
+        for (long long k = config.variant.strobes_per_line(line.pixels); k > 0; --k) {
+            const auto& c = datapath.codes();
+            sum = fold_codes(sum, c[0], c[1], c[2]);
+            datapath.clock();
+        }
+    }
+    return sum;
+}
+
 void run_native(const CaseRequest& r, const DeviceConfig& config, const std::vector<ref::LineSetup>& lines,
                 CaseResult& out) {
     long long passes = 0;
+    std::uint64_t checksum = 0;
     const Stopwatch watch;
     do {
-        const auto [normals, digest] = reference_pass(config, lines);
-        out.normals = normals;
-        out.digest = digest;
+        checksum = reference_checksum(config, lines);
         ++passes;
     } while (watch.wall_s() < r.min_seconds);
     watch.stop(out, static_cast<double>(passes));
+    std::tie(out.normals, out.digest) = reference_pass(config, lines);
+    out.checksum = checksum;
+}
+
+// The scalar limit: the plain loop of scalar_limit.cpp on the same lines, its checksum and digest
+// against the reference datapath's (taken after the clock stops).
+void run_limit(const CaseRequest& r, const DeviceConfig& config, const std::vector<ref::LineSetup>& lines,
+               CaseResult& out) {
+    const ref::ArithConfig& a = config.arith;
+    if (!ref::narrow_step_exact(a)) throw std::runtime_error("the limit case needs W + C <= 61");
+    const PlainFormat format{a.width, a.cos_width, a.rounding == ref::Rounding::nearest, a.carry_in};
+    std::vector<PlainLine> plain;
+    for (const auto& line : lines)
+        plain.push_back({line.n0, line.n1, line.cos_code, config.variant.strobes_per_line(line.pixels)});
+    long long passes = 0;
+    PlainPass pass;
+    const Stopwatch watch;
+    do {
+        pass = plain_pass(plain, format, false);
+        ++passes;
+    } while (watch.wall_s() < r.min_seconds);
+    watch.stop(out, static_cast<double>(passes));
+    out.normals = pass.normals;
+    out.checksum = pass.checksum;
+    out.digest = plain_pass(plain, format, true).digest;
+    const auto [normals, digest] = reference_pass(config, lines);
+    out.errors += (digest == out.digest ? 0 : 1) + (reference_checksum(config, lines) == pass.checksum ? 0 : 1) +
+                  (normals == out.normals ? 0 : 1);
 }
 
 void run_tlm(const CaseRequest& r, const DeviceConfig& config, const std::vector<ref::LineSetup>& lines,
@@ -135,7 +180,7 @@ void run_pin(const CaseRequest& r, const DeviceConfig& config, const std::vector
 }  // namespace
 
 const std::vector<std::string>& case_names() {
-    static const std::vector<std::string> names{"native", "tlm", "tlm_qk", "pin", "pin_vcd", "pin_delays"};
+    static const std::vector<std::string> names{"limit", "native", "tlm", "tlm_qk", "pin", "pin_vcd", "pin_delays"};
     return names;
 }
 
@@ -144,7 +189,9 @@ CaseResult run_case(const CaseRequest& r) {
     const std::vector<ref::LineSetup> lines = seeded_lines(config, r.lines, r.pixels, r.seed);
     CaseResult out;
     out.expected_normals = expected_normals(config, lines);
-    if (r.name == "native")
+    if (r.name == "limit")
+        run_limit(r, config, lines, out);
+    else if (r.name == "native")
         run_native(r, config, lines, out);
     else if (r.name == "tlm" || r.name == "tlm_qk")
         run_tlm(r, config, lines, out);

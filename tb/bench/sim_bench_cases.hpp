@@ -1,7 +1,8 @@
 #pragma once
 // One measured configuration of the simulation-speed benchmark, run in a process of its own
-// (SystemC elaborates once per process): the native reference arithmetic, the TLM model (with
-// or without a quantum keeper) or the pin-level testbench (plain, with VCD, with typical delays).
+// (SystemC elaborates once per process): the scalar limit (a plain loop, scalar_limit.hpp), the
+// native reference arithmetic, the TLM model (with or without a quantum keeper) or the pin-level
+// testbench (plain, with VCD, with typical delays).
 #include <string>
 #include <vector>
 
@@ -13,7 +14,7 @@ struct CaseRequest {
     long long lines = 1;
     unsigned long long seed = 1;
     double quantum_ns = 10000;    // tlm_qk: the global quantum
-    double min_seconds = 0.3;     // native: repeat the lines until this much time has passed
+    double min_seconds = 0.3;     // limit, native: repeat the lines until this much time has passed
     std::string vcd_base;         // pin_vcd: the VCD is vcd_base + ".vcd" (removed once its size is taken)
 };
 
@@ -23,6 +24,7 @@ struct CaseResult {
     long long errors = 0;             // scoreboard / protocol / bus findings; 0 = bit-exact and clean
     unsigned long long digest = 0;    // NormalDigest of the normals (native, TLM); 0 for the pin level,
                                       // whose scoreboard checks every normal against the reference
+    unsigned long long checksum = 0;  // limit, native: fold_codes over the timed loop's normals
     unsigned long long cycles = 0;    // rising edges of clock 32 (pin-level)
     double elaborate_s = 0;           // constructing the model and the lines' jobs
     double run_s = 0;                 // simulating (or computing) one pass, wall clock
