@@ -32,4 +32,7 @@ if [[ "${NORMGEN_SETUP_NO_DEMO:-0}" != 1 ]]; then
   mkdir -p out
   ./build/normgen run --vcd out/demo.vcd --csv out/demo.csv --rows 20
   .venv/bin/python tools/plot_line.py out/demo.csv out/demo.png
+  # A shaded sphere, every span through the device at the default widths (docs/render.md).
+  ./build/normgen render --surface sphere --size 256 --csv out/render.csv
+  .venv/bin/python tools/render.py out/render.csv out/render.png
 fi
