@@ -43,6 +43,29 @@ public:
         step();
     }
     long long t() const { return t_; }
+    // `count` strobes at once: consume(codes()) then clock(), `count` times, with the registers in
+    // locals (no store and reload of the state between steps). The same codes as the loop.
+    template <typename Consume>
+    void run(long long count, Consume&& consume) {
+        if (track_wraps_ || !code_step_.narrow()) {
+            for (; count > 0; --count) {
+                consume(next_);
+                clock();
+            }
+            return;
+        }
+        const CodeStep step = code_step_;
+        const code_t cos = cos_code_;
+        std::array<code_t, 3> prev = prev_, cur = cur_, next = next_;
+        for (; count > 0; --count) {
+            consume(static_cast<const std::array<code_t, 3>&>(next));
+            prev = cur;
+            cur = next;
+            for (int i = 0; i < 3; ++i) next[i] = step.next_narrow(prev[i], cur[i], cos);
+            ++t_;
+        }
+        prev_ = prev, cur_ = cur, next_ = next;
+    }
 
 private:
     void step() {

@@ -1,5 +1,7 @@
 #include "normals_tlm_model.hpp"
 
+#include <algorithm>
+
 #include "supported_config.hpp"
 
 namespace normgen::tlm_model {
@@ -19,11 +21,24 @@ void NormalsTlmModel::advance_to(sc_time t) {
     if (t > now_) now_ = t;  // a transaction older than the last one (several initiators) is taken as the last
     if (!line_) return;
     Line& l = *line_;
-    for (; l.delivered < l.times.strobes && seen(l.times.strobe(l.delivered)); ++l.delivered) {
-        push_result(l.datapath.codes());
-        l.datapath.clock();
+    const long long seen_strobes = strobes_seen(l.times);
+    if (seen_strobes > l.delivered) {
+        l.datapath.run(seen_strobes - l.delivered, [this](const std::array<ref::code_t, 3>& codes) { push_result(codes); });
+        l.delivered = seen_strobes;
     }
     if (seen(l.times.busy_fall)) line_.reset();
+}
+
+// How many of the line's strobes seen() holds for, in closed form: strobe k is at first + k P, and
+// seen() is monotone in time, so they are a prefix: those before now_ and those at or before
+// horizon_. Integer arithmetic on sc_time values, exactly as LineTimes::strobe computes them.
+long long NormalsTlmModel::strobes_seen(const LineTimes& times) const {
+    const sc_time::value_type first = times.first_strobe.value(), period = times.strobe_period.value();
+    const sc_time::value_type now = now_.value(), horizon = horizon_.value();
+    const sc_time::value_type before_now = now > first ? (now - first + period - 1) / period : 0;
+    const sc_time::value_type up_to_horizon = horizon >= first ? (horizon - first) / period + 1 : 0;
+    const sc_time::value_type seen = std::max(before_now, up_to_horizon);
+    return seen < static_cast<sc_time::value_type>(times.strobes) ? static_cast<long long>(seen) : times.strobes;
 }
 
 void NormalsTlmModel::synchronise(sc_time& delay) { advance_to(sc_time_stamp() + delay); }

@@ -36,6 +36,7 @@ private:
 
     bool seen(sc_core::sc_time event) const { return event < now_ || event <= horizon_; }
     void advance_to(sc_core::sc_time t);
+    long long strobes_seen(const LineTimes& times) const;  // the k with seen(times.strobe(k)), a prefix
     void stall_until(sc_core::sc_time event, sc_core::sc_time& delay);
 
     ClockTimeline clock_;

@@ -1,5 +1,7 @@
 #include "register_target.hpp"
 
+#include <cstring>
+
 #include "register_map.hpp"
 #include "supported_config.hpp"
 
@@ -34,6 +36,15 @@ std::uint32_t load_le(const unsigned char* p) {
 }
 void store_le(unsigned char* p, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) p[i] = static_cast<unsigned char>(v >> (8 * i));
+}
+// Bits 31:0 then 63:32, each little-endian: the 64-bit value little-endian (one store on such a host).
+void store_le64(unsigned char* p, std::uint64_t v) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    std::memcpy(p, &v, sizeof v);
+#else
+    store_le(p, half_of(v, 0));
+    store_le(p + 4, half_of(v, 1));
+#endif
 }
 }  // namespace
 
@@ -132,12 +143,9 @@ tlm_response_status RegisterTarget::read_block(unsigned char* data, unsigned int
         const ResultEntry& e = fifo_[i];
         const std::uint64_t fields[] = {static_cast<std::uint64_t>(e.code[0]), static_cast<std::uint64_t>(e.code[1]),
                                         static_cast<std::uint64_t>(e.code[2]), static_cast<std::uint64_t>(e.t)};
-        for (int f = 0; f < 4; ++f) {
-            store_le(data + 8 * f, half_of(fields[f], 0));
-            store_le(data + 8 * f + 4, half_of(fields[f], 1));
-        }
+        for (int f = 0; f < 4; ++f) store_le64(data + 8 * f, fields[f]);
     }
-    fifo_.erase(fifo_.begin(), fifo_.begin() + static_cast<std::ptrdiff_t>(k));
+    fifo_.pop_front(k);
     return tlm::TLM_OK_RESPONSE;
 }
 
@@ -245,15 +253,6 @@ std::uint32_t RegisterTarget::peek(std::uint32_t a) const {
         case reg::count: return static_cast<std::uint32_t>(in.counter);
         default: return 0;
     }
-}
-
-void RegisterTarget::push_result(const std::array<ref::code_t, 3>& code) {
-    const long long t = 2 + strobes_++;
-    if (fifo_.size() >= fifo_depth_) {
-        sticky_ |= status_bits::fifo_overflow;
-        return;
-    }
-    fifo_.push_back({t, code});
 }
 
 }  // namespace normgen::tlm_model

@@ -9,17 +9,48 @@
 
 #include <array>
 #include <cstdint>
-#include <deque>
+#include <vector>
 #include <string>
 
 #include "device_config.hpp"
 #include "line_setup.hpp"
+#include "register_map.hpp"
 
 namespace normgen::tlm_model {
 
 struct ResultEntry {
     long long t = 0;                       // pixel index: the first strobe of a line is N(2)
     std::array<ref::code_t, 3> code{};     // pins 24-26 at 34's rising edge
+};
+
+// The result FIFO: a vector read from a moving head, so a push is a store and a pop an increment
+// (a std::deque cost about 40 instructions a push). The read part is dropped when the FIFO
+// empties, or compacted once it is most of the storage, so the storage stays within twice the
+// largest level.
+class ResultFifo {
+public:
+    bool empty() const { return head_ == entries_.size(); }
+    std::size_t size() const { return entries_.size() - head_; }
+    const ResultEntry& operator[](std::size_t i) const { return entries_[head_ + i]; }
+    const ResultEntry& front() const { return entries_[head_]; }
+    void push_back(const ResultEntry& e) { entries_.push_back(e); }
+    void pop_front(std::size_t k = 1) {
+        head_ += k;
+        if (head_ == entries_.size()) {
+            clear();
+        } else if (head_ >= 1024 && 2 * head_ >= entries_.size()) {
+            entries_.erase(entries_.begin(), entries_.begin() + static_cast<std::ptrdiff_t>(head_));
+            head_ = 0;
+        }
+    }
+    void clear() {
+        entries_.clear();
+        head_ = 0;
+    }
+
+private:
+    std::vector<ResultEntry> entries_;
+    std::size_t head_ = 0;
 };
 
 class RegisterTarget : public sc_core::sc_module {
@@ -47,7 +78,14 @@ protected:
     virtual bool timed_out() const { return false; }
     virtual void synchronise_debug() {}  // debug reads: bring the state up to sc_time_stamp()
 
-    void push_result(const std::array<ref::code_t, 3>& code);  // a strobe on 34 (FIFO may overflow)
+    void push_result(const std::array<ref::code_t, 3>& code) {  // a strobe on 34 (FIFO may overflow)
+        const long long t = 2 + strobes_++;
+        if (fifo_.size() >= fifo_depth_) {
+            sticky_ |= status_bits::fifo_overflow;
+            return;
+        }
+        fifo_.push_back({t, code});
+    }
     long long strobes_in_line() const { return strobes_; }
     bool fifo_empty() const { return fifo_.empty(); }
 
@@ -71,7 +109,7 @@ private:
     std::array<std::uint64_t, 3> n0_{}, n1_{};
     std::uint64_t cos_ = 0;
     std::uint32_t count_ = 0;
-    std::deque<ResultEntry> fifo_;
+    ResultFifo fifo_;
     long long strobes_ = 0;
     std::uint32_t sticky_ = 0;
 };

@@ -1,6 +1,7 @@
 #include "line_initiator.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #include "line_timing.hpp"
 #include "register_map.hpp"
@@ -137,10 +138,15 @@ void LineInitiator::read_blocks(std::uint32_t count, TlmLineOutcome& out) {
     constexpr std::uint32_t per_burst = reg::block_size / reg::block_record;
     auto field = [](const unsigned char* p) {
         std::uint64_t v = 0;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+        std::memcpy(&v, p, sizeof v);  // little-endian on the bus and here: one load
+#else
         for (int i = 7; i >= 0; --i) v = v << 8 | p[i];
+#endif
         return v;
     };
     block_.resize(reg::block_size);
+    out.normals.reserve(out.normals.size() + count);
     for (std::uint32_t got = 0; got < count;) {
         const std::uint32_t k = std::min(count - got, per_burst);
         tlm::tlm_generic_payload tx;
@@ -152,9 +158,10 @@ void LineInitiator::read_blocks(std::uint32_t count, TlmLineOutcome& out) {
         tx.set_byte_enable_ptr(nullptr);
         transport(tx);
         if (tx.is_response_error()) return;
+        const sc_time done = now();  // every normal of the burst arrived with it
         for (std::uint32_t i = 0; i < k; ++i) {
             const unsigned char* r = block_.data() + i * reg::block_record;
-            TlmNormal n{{static_cast<long long>(field(r + 24)), {}}, now()};
+            TlmNormal n{{static_cast<long long>(field(r + 24)), {}}, done};
             for (int c = 0; c < 3; ++c) n.entry.code[c] = static_cast<ref::code_t>(field(r + 8 * c));
             out.normals.push_back(n);
         }
@@ -167,6 +174,7 @@ void LineInitiator::run() {
         fifo_depth_ = read(reg::fifo_depth);
         counter_width_ = static_cast<int>(read(reg::config_widths) >> 16 & 0xFF);
     }
+    outcomes_.reserve(outcomes_.size() + lines_.size());  // no copy of the outcomes kept so far
     for (const TlmLine& line : lines_) {
         advance(line.gap);
         outcomes_.emplace_back();

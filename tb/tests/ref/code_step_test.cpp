@@ -122,3 +122,27 @@ TEST(CodeStep, ReferenceLineKeepsEveryFlag) {
     }
     EXPECT_GT(flagged, 0);
 }
+
+// run(count, consume): the same codes and state as count rounds of codes() and clock(), in pieces.
+TEST(CodeStep, RunEqualsCodesAndClock) {
+    for (const auto& [w, c] : {std::pair{24, 24}, std::pair{16, 12}, std::pair{40, 30}})
+        for (bool track : {false, true}) {
+            DeviceConfig config = DeviceConfig::preset("corrected");
+            config.arith.width = w;
+            config.arith.cos_width = c;
+            const LineSetup s = setup_line({0, 0.6, 0.8}, {0.36, 0.48, -0.8}, 1000, config);
+            ReferenceDatapath stepped(s, config.arith, track), batched(s, config.arith, track);
+            std::vector<std::array<code_t, 3>> by_step, by_run;
+            for (int k = 0; k < 998; ++k) {
+                by_step.push_back(stepped.codes());
+                stepped.clock();
+            }
+            for (long long piece : {0LL, 1LL, 300LL, 2LL, 695LL}) {
+                batched.run(piece, [&](const std::array<code_t, 3>& codes) { by_run.push_back(codes); });
+                ASSERT_EQ(batched.t(), 2 + static_cast<long long>(by_run.size()));
+            }
+            EXPECT_EQ(by_run, by_step) << "W=" << w << " C=" << c;
+            EXPECT_EQ(batched.codes(), stepped.codes());
+            EXPECT_EQ(batched.output().code, stepped.output().code);
+        }
+}
