@@ -6,3 +6,4 @@ add_executable(normgen main.cpp command_compare.cpp command_netlist.cpp command_
   delay_options.cpp literal_notes.cpp misuse_options.cpp run_tlm.cpp simulated_spans.cpp thin_cli.cpp timing_report.cpp)
 target_link_libraries(normgen PRIVATE normgen_cli normgen_explore normgen_output normgen_render normgen_report normgen_rtl normgen_tb normgen_tlm_tb normgen::systemc)
 set_target_properties(normgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(normgen PRIVATE NORMGEN_VERSION="${PROJECT_VERSION}")

@@ -1,10 +1,13 @@
 // normgen: the command-line front end. libsystemc provides main() and calls sc_main().
 #include <systemc>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "error_line.hpp"
@@ -31,12 +34,26 @@ const Command commands[] = {
 void print_usage(std::ostream& out) {
     out << "usage: normgen COMMAND [options]   (normgen COMMAND --help for its options)\n\ncommands:\n";
     for (const auto& c : commands) out << "  " << c.name << std::string(10 - std::strlen(c.name), ' ') << c.summary << '\n';
+    out << "\nnormgen help COMMAND, normgen COMMAND -h: its options; normgen --version\n";
 }
+
+bool is_help(const char* arg) { return std::strcmp(arg, "--help") == 0 || std::strcmp(arg, "-h") == 0; }
 }  // namespace
 
 int sc_main(int argc, char* argv[]) {
     (void)banner_disabled;
-    if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "help") == 0) {
+    if (argc >= 2 && (std::strcmp(argv[1], "--version") == 0 || std::strcmp(argv[1], "-V") == 0)) {
+        std::cout << "normgen " << NORMGEN_VERSION << " (SystemC " << sc_core::sc_release() << ")\n";
+        return 0;
+    }
+    // `help CMD` is `CMD --help`.
+    std::vector<std::string> rest(argv + std::min(argc, 2), argv + argc);
+    const char* command = argc >= 2 ? argv[1] : "";
+    if (argc >= 3 && std::strcmp(argv[1], "help") == 0) {
+        command = argv[2];
+        rest = {"--help"};
+    }
+    if (argc < 2 || is_help(argv[1]) || (std::strcmp(argv[1], "help") == 0 && argc == 2)) {
         print_usage(argc < 2 ? std::cerr : std::cout);
         if (argc < 2) return 2;
         try {
@@ -47,9 +64,10 @@ int sc_main(int argc, char* argv[]) {
         }
         return 0;
     }
-    const normgen::cli::Args args(argv + 2, argv + argc);
+    normgen::cli::Args args;
+    for (const std::string& a : rest) args.push_back(a == "-h" ? "--help" : a);
     for (const auto& c : commands) {
-        if (std::strcmp(argv[1], c.name) != 0) continue;
+        if (std::strcmp(command, c.name) != 0) continue;
         try {
             const int code = c.run(args);
             normgen::output::finish_standard_output();  // a lost report is not a success
@@ -63,7 +81,7 @@ int sc_main(int argc, char* argv[]) {
             return 3;
         }
     }
-    std::cerr << "normgen: error: unknown command '" << normgen::cli::one_line(argv[1]) << "'\n";
+    std::cerr << "normgen: error: unknown command '" << normgen::cli::one_line(command) << "'\n";
     print_usage(std::cerr);
     return 2;
 }
