@@ -32,13 +32,15 @@ Vec3 decode_normal(const std::array<code_t, 3>& code, const ArithConfig& arith) 
 }
 
 NormalError measure_error(const std::array<code_t, 3>& code, Vec3 ideal, const ArithConfig& arith) {
-    const Vec3 got = decode_normal(code, arith);
+    // decode_normal with one ldexp: code * 2^-(W-2) is exact in a double (|code| < 2^47), as ldexp is.
+    const double lsb = arith.lsb();
+    const Vec3 got{static_cast<double>(code[0]) * lsb, static_cast<double>(code[1]) * lsb,
+                   static_cast<double>(code[2]) * lsb};
     NormalError e;
     const double length = norm(got);
     e.angle_deg = length > 0 ? angle_degrees(got, ideal) : 180.0;
     e.norm_error = length - 1.0;
-    for (int i = 0; i < 3; ++i)
-        e.max_lsb = std::max(e.max_lsb, std::fabs(component(got, i) - component(ideal, i)) / arith.lsb());
+    for (int i = 0; i < 3; ++i) e.max_lsb = std::max(e.max_lsb, std::fabs(component(got, i) - component(ideal, i)) / lsb);
     return e;
 }
 
