@@ -116,6 +116,11 @@ int command_run(const Args& args) {
     options.config = config;
     options.clock_period = sc_core::sc_time(clock_ns, sc_core::SC_NS);
     apply_delay_options(o, config.arith.width, options);
+    // Rows only for the line shown below (and the one after a reset); every other line summarised.
+    const long long shown_first = std::max(0LL, static_cast<long long>(plan.misused_line));
+    options.keep_rows = [shown_first, after = reset_after >= 0](long long k) {
+        return k == shown_first || (after && k == shown_first + 1);
+    };
     std::optional<output::VcdCapture> vcd;  // outlives the bench: its tracer writes into it
     if (auto path = o.value("--vcd")) {
         output::AtomicFile& file = add_vcd_file(outputs, *path, report::vcd_path_for(*path));

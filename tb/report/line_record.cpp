@@ -46,22 +46,40 @@ LineRecord make_record(const std::string& model, const DeviceConfig& config, con
     rec.rows.reserve(strobes.size() + 2);
     rec.rows.push_back(row(0, setup.n0, config, setup));
     rec.rows.push_back(row(1, setup.n1, config, setup));
-    for (const auto& s : strobes) {
-        PixelRow r = row(s.t, s.code, config, setup);
-        r.overflow = s.overflow;
-        for (const auto& f : s.overflow) r.result_overflow |= f.result;
-        rec.rows.push_back(r);
-    }
+    for (const auto& s : strobes) rec.rows.push_back(make_row(config, setup, s));
     return rec;
 }
 
-double LineRecord::max_angle_deg() const { return max_over(*this, [](const PixelRow& r) { return r.error.angle_deg; }); }
-double LineRecord::max_lsb() const { return max_over(*this, [](const PixelRow& r) { return r.error.max_lsb; }); }
+PixelRow make_row(const DeviceConfig& config, const ref::LineSetup& setup, const ref::ReferenceNormal& s) {
+    PixelRow r = row(s.t, s.code, config, setup);
+    r.overflow = s.overflow;
+    for (const auto& f : s.overflow) r.result_overflow |= f.result;
+    return r;
+}
+
+void LineStats::add(const PixelRow& r) {
+    overflows += r.result_overflow;
+    if (r.t < 2 || !r.in_line) return;
+    max_angle_deg = std::max(max_angle_deg, r.error.angle_deg);
+    max_lsb = std::max(max_lsb, r.error.max_lsb);
+    max_norm_error = std::max(max_norm_error, std::fabs(r.error.norm_error));
+    sum_angle2 += r.error.angle_deg * r.error.angle_deg;
+    ++in_line;
+}
+
+double LineRecord::max_angle_deg() const {
+    return summarised ? stats.max_angle_deg : max_over(*this, [](const PixelRow& r) { return r.error.angle_deg; });
+}
+double LineRecord::max_lsb() const {
+    return summarised ? stats.max_lsb : max_over(*this, [](const PixelRow& r) { return r.error.max_lsb; });
+}
 double LineRecord::max_norm_error() const {
-    return max_over(*this, [](const PixelRow& r) { return std::fabs(r.error.norm_error); });
+    return summarised ? stats.max_norm_error
+                      : max_over(*this, [](const PixelRow& r) { return std::fabs(r.error.norm_error); });
 }
 
 double LineRecord::rms_angle_deg() const {
+    if (summarised) return stats.in_line ? std::sqrt(stats.sum_angle2 / static_cast<double>(stats.in_line)) : 0.0;
     double sum = 0;
     long long count = 0;
     for (const auto& r : rows)
@@ -73,6 +91,7 @@ double LineRecord::rms_angle_deg() const {
 }
 
 long long LineRecord::overflow_count() const {
+    if (summarised) return stats.overflows;
     return std::count_if(rows.begin(), rows.end(), [](const PixelRow& r) { return r.result_overflow; });
 }
 

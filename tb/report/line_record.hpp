@@ -20,11 +20,23 @@ struct PixelRow {
     bool in_line = true;                 // false for strobes past pixel n-1 (literal counter)
 };
 
+// The summary of LineRecord, accumulated one strobe at a time in the order of the rows: the same
+// values the rows give (a summarised record keeps it instead of its rows).
+struct LineStats {
+    double max_angle_deg = 0, sum_angle2 = 0, max_lsb = 0, max_norm_error = 0;
+    long long in_line = 0;     // strobes t >= 2 inside the line
+    long long overflows = 0;   // strobes whose normal wrapped (result_overflow), in the line or past it
+    void add(const PixelRow& row);
+};
+
 struct LineRecord {
     std::string model;                   // "ref", "pin", "tlm"
     DeviceConfig config;
     ref::LineSetup setup;
     std::vector<PixelRow> rows;          // t = 0, 1 (loaded), then one per strobe
+    // Summarised: rows dropped (a line that is neither printed nor written), the summary kept.
+    bool summarised = false;
+    LineStats stats;                     // valid when summarised
 
     // Summary over the in-line strobed normals (t >= 2).
     double max_angle_deg() const;
@@ -38,6 +50,9 @@ struct LineRecord {
 // "multiplier_2;adder_1;adder_9"; empty when none did. A multiplier wrap the adder's wrap undoes
 // leaves the normal right (result_overflow false); the blocks are named all the same.
 std::string overflow_blocks(const std::array<ref::OverflowFlags, 3>& flags, char separator = ';');
+
+// One strobe's row as make_record makes it (the error against the ideal slerp, the flags).
+PixelRow make_row(const DeviceConfig& config, const ref::LineSetup& setup, const ref::ReferenceNormal& strobe);
 
 // Rows t = 0 and 1 from the set-up, then `strobes` as given.
 LineRecord make_record(const std::string& model, const DeviceConfig& config, const ref::LineSetup& setup,

@@ -15,12 +15,17 @@ std::string codes(const std::array<ref::code_t, 3>& c, int width) {
 }
 }  // namespace
 
-Scoreboard::Scoreboard(const DeviceConfig& config, bool keep_records) : config_(config), keep_records_(keep_records) {}
+Scoreboard::Scoreboard(const DeviceConfig& config, bool keep_records, RowFilter keep_rows)
+    : config_(config), keep_records_(keep_records), keep_rows_(std::move(keep_rows)) {}
 
 void Scoreboard::begin_line(const LineJob& job) {
     job_ = job;
     reference_ = std::make_unique<ref::ReferenceDatapath>(job.setup, config_.arith, /*track_wraps=*/true);
-    observed_.clear();
+    if (!keep_records_) return;
+    // Rows t = 0 and 1 as make_record makes them; the strobes' rows (or their summary) follow.
+    current_ = report::make_record("pin", config_, job.setup, {});
+    current_.summarised = keep_rows_ && !keep_rows_(static_cast<long long>(records_.size()));
+    if (current_.summarised) current_.rows = {};
 }
 
 // The model keeps the hardware's wrap (the pin model and the reference wrap alike, so no
@@ -72,20 +77,28 @@ void Scoreboard::on_strobe(const Strobe& strobe) {
         got.overflow = flagged.overflow;
     }
     reference_->clock();
-    const auto& setup = job_->setup;
-    if (got.t < setup.pixels) {
-        const ref::NormalError e = ref::measure_error(got.code, setup.ideal(got.t), config_.arith);
-        summary_.max_angle_deg = std::max(summary_.max_angle_deg, e.angle_deg);
-        summary_.max_lsb = std::max(summary_.max_lsb, e.max_lsb);
-        summary_.max_norm_error = std::max(summary_.max_norm_error, std::fabs(e.norm_error));
+    // The strobe's row, as make_record would make it: the error against the slerp, computed once
+    // for the summary and the record.
+    const report::PixelRow row = report::make_row(config_, job_->setup, got);
+    if (row.in_line) {
+        summary_.max_angle_deg = std::max(summary_.max_angle_deg, row.error.angle_deg);
+        summary_.max_lsb = std::max(summary_.max_lsb, row.error.max_lsb);
+        summary_.max_norm_error = std::max(summary_.max_norm_error, std::fabs(row.error.norm_error));
     }
-    if (keep_records_) observed_.push_back(got);
+    if (!keep_records_) return;
+    if (current_.summarised)
+        current_.stats.add(row);
+    else
+        current_.rows.push_back(row);
 }
 
 void Scoreboard::end_line(LineEnd) {
     if (!job_) return;
     ++summary_.lines;
-    if (keep_records_) records_.push_back(report::make_record("pin", config_, job_->setup, observed_));
+    if (keep_records_) {
+        records_.push_back(std::move(current_));
+        current_ = {};
+    }
     job_.reset();
     reference_.reset();
 }

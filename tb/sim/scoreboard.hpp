@@ -1,6 +1,7 @@
 #pragma once
 // Compares every strobed normal, raw code for raw code, with the reference arithmetic of the
 // same configuration run in lock-step, and measures it against the ideal slerp.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,7 +28,11 @@ struct ScoreboardSummary {
 
 class Scoreboard : public LineListener, public StrobeListener {
 public:
-    Scoreboard(const DeviceConfig& config, bool keep_records);
+    // keep_rows: which lines (0, 1, ... in the order they run) keep their per-pixel rows; the
+    // others keep a summarised record (LineRecord::summarised). Empty: every line. Only with
+    // keep_records.
+    using RowFilter = std::function<bool(long long line)>;
+    Scoreboard(const DeviceConfig& config, bool keep_records, RowFilter keep_rows = {});
 
     void begin_line(const LineJob& job) override;
     void end_line(LineEnd how) override;
@@ -43,8 +48,9 @@ private:
     DeviceConfig config_;
     bool keep_records_;
     std::optional<LineJob> job_;
+    RowFilter keep_rows_;
     std::unique_ptr<ref::ReferenceDatapath> reference_;
-    std::vector<ref::ReferenceNormal> observed_;
+    report::LineRecord current_;  // the running line's record, rows or summary
     std::vector<report::LineRecord> records_;
     ScoreboardSummary summary_;
     ErrorLog errors_{"scoreboard"};

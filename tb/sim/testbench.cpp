@@ -22,7 +22,7 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
       monitor_("monitor"),
       checker_("handshake_checker"),
       protocol_checker_("protocol_checker", o.clock_period),
-      scoreboard_(o.config, o.keep_records) {
+      scoreboard_(o.config, o.keep_records, o.keep_rows) {
     pin::BusIn* dev_buses[] = {&device_.pin_16_x_n0, &device_.pin_17_x_n1, &device_.pin_18_y_n0, &device_.pin_19_y_n1,
                                &device_.pin_20_z_n0, &device_.pin_21_z_n1, &device_.pin_22_cos, &device_.pin_23_count};
     pin::BusOut* drv_buses[] = {&driver_.pin_16_x_n0, &driver_.pin_17_x_n1, &driver_.pin_18_y_n0, &driver_.pin_19_y_n1,

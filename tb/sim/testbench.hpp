@@ -22,6 +22,8 @@ struct TestbenchOptions {
     pin::DelayProfile delays;
     std::string vcd_path;        // empty: no VCD
     bool keep_records = true;    // per-pixel records for CSV / print (off for long benchmarks)
+    Scoreboard::RowFilter keep_rows;  // with keep_records: the lines that keep their rows (empty: all);
+                                      // the others are summarised (LineRecord::summarised)
     std::optional<TimingLimits> timing_checks;  // set: run the timing checker with these limits
 };
 

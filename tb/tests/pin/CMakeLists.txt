@@ -1,5 +1,5 @@
 add_executable(pin_tests handshake_test.cpp netlist_test.cpp open_points_test.cpp random_lines_test.cpp
-  sweep_crosscheck_test.cpp misuse_test.cpp)
+  sweep_crosscheck_test.cpp misuse_test.cpp summarised_records_test.cpp)
 target_link_libraries(pin_tests PRIVATE normgen_test_support normgen_sc_gtest_main normgen_explore)
 target_compile_definitions(pin_tests PRIVATE NORMGEN_NETLIST_TABLE="${PROJECT_SOURCE_DIR}/model/pin/netlist.txt")
 gtest_discover_tests(pin_tests TEST_FILTER "-Regression*" PROPERTIES LABELS "integration")
