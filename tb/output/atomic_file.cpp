@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <random>
 
 #include "input_error.hpp"
@@ -29,7 +30,8 @@ std::string random_suffix() {
 
 AtomicFile::AtomicFile(OutputTarget target) : target_(std::move(target)) {
     if (target_.special) {
-        fd_ = open(target_.path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+        // `-` shares fd 1's file offset with std::cout (a new open of /dev/stdout would not).
+        fd_ = target_.path == "-" ? fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 0) : open(target_.path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
         if (fd_ < 0) fail("cannot write '" + target_.path + "'", errno);
     } else {
         const std::string dir = directory_of(target_.resolved);
@@ -48,6 +50,9 @@ AtomicFile::AtomicFile(OutputTarget target) : target_(std::move(target)) {
     }
     buffer_ = std::make_unique<FdStreamBuf>(fd_);
     stream_.rdbuf(buffer_.get());
+    // Written in place, `-` or /dev/stdout shares its terminal, pipe or file with std::cout:
+    // tied, the report printed before a CSV stays before it.
+    if (target_.special) stream_.tie(&std::cout);
 }
 
 AtomicFile::~AtomicFile() {

@@ -12,7 +12,8 @@ namespace normgen::output {
 
 class OutputSet {
 public:
-    // InputError if `path` cannot be written or is the same file as an output added before.
+    // InputError if `path` cannot be written or is the same file as an output added before;
+    // `-` is standard output.
     AtomicFile& add(const std::string& path, const std::string& option);
     void discard(const AtomicFile& file);  // not written after all: its temporary is removed
     void commit();

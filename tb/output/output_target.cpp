@@ -34,6 +34,14 @@ OutputTarget check_target(const std::string& path, const std::string& option) {
     OutputTarget t{option, path, "", false, false, 0, 0};
     const std::string cannot = option + ": cannot write '" + path + "': ";
     struct stat s {};
+    if (path == "-") {  // standard output itself, whatever it is: written in place through fd 1
+        if (fstat(STDOUT_FILENO, &s) != 0) throw InputError(cannot + "standard output is closed");
+        t.exists = t.special = true;
+        t.resolved = path;
+        t.dev = s.st_dev;
+        t.ino = s.st_ino;
+        return t;
+    }
     if (stat(path.c_str(), &s) == 0) {
         if (S_ISDIR(s.st_mode)) throw InputError(option + ": '" + path + "' is a directory, not a file name");
         t.exists = true;

@@ -19,7 +19,7 @@ struct OutputTarget {
     ino_t ino = 0;
 };
 
-// InputError naming `option` unless `path` can be created or replaced.
+// InputError naming `option` unless `path` can be created or replaced; `-` is standard output.
 OutputTarget check_target(const std::string& path, const std::string& option);
 
 bool same_file(const OutputTarget& a, const OutputTarget& b);

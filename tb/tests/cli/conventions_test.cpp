@@ -25,4 +25,18 @@ TEST(Conventions, HelpCommandIsTheCommandsHelpAndDashHIsHelp) {
     EXPECT_EQ(unknown.exit_code, 2);
     EXPECT_NE(unknown.err.find("unknown command 'bogus'"), std::string::npos);
 }
+
+TEST(Conventions, DashIsStandardOutputAfterTheReport) {
+    const auto sweep = run_normgen("sweep --no-progress --psi-deg 10 --csv -");
+    ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+    const auto plain = run_normgen("sweep --no-progress --psi-deg 10");
+    EXPECT_EQ(sweep.out.substr(sweep.out.find('\n', sweep.out.find("# command="))),
+              plain.out.substr(plain.out.find('\n', plain.out.find("# command="))));
+    const auto ref = run_normgen("ref --pixels 6 --rows 0 --csv -");
+    ASSERT_EQ(ref.exit_code, 0) << ref.err;
+    const auto report = ref.out.find("accuracy vs ideal slerp"), csv = ref.out.find("# normgen line csv");
+    ASSERT_NE(report, std::string::npos);
+    ASSERT_NE(csv, std::string::npos);
+    EXPECT_LT(report, csv);
+}
 }  // namespace
