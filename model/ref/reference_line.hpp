@@ -44,9 +44,11 @@ public:
     }
     long long t() const { return t_; }
     // `count` strobes at once: consume(codes()) then clock(), `count` times, with the registers in
-    // locals (no store and reload of the state between steps). The same codes as the loop.
+    // locals (no store and reload of the state between steps). The same codes as the loop; consume
+    // must not use this datapath (its state is updated at the end).
     template <typename Consume>
     void run(long long count, Consume&& consume) {
+        if (count <= 0) return;
         if (track_wraps_ || !code_step_.narrow()) {
             for (; count > 0; --count) {
                 consume(next_);
@@ -57,12 +59,12 @@ public:
         const CodeStep step = code_step_;
         const code_t cos = cos_code_;
         std::array<code_t, 3> prev = prev_, cur = cur_, next = next_;
+        t_ += count;
         for (; count > 0; --count) {
             consume(static_cast<const std::array<code_t, 3>&>(next));
             prev = cur;
             cur = next;
             for (int i = 0; i < 3; ++i) next[i] = step.next_narrow(prev[i], cur[i], cos);
-            ++t_;
         }
         prev_ = prev, cur_ = cur, next_ = next;
     }

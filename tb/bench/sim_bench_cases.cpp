@@ -117,19 +117,18 @@ void run_tlm(const CaseRequest& r, const DeviceConfig& config, const std::vector
     // The block path: DONE, then the line's normals in RESULT_BLOCK bursts (docs/tlm.md).
     tb::TlmBench bench("tb", options, {{tb::TlmTarget::tlm_model, tb::ReadPath::block}});
     for (const auto& line : lines) bench.add_line({line, {}, {}, {}, {}});
+    // Streaming, as the pin case runs without records: each normal read is digested, none stored.
+    NormalDigest digest;
+    tb::LineInitiator& initiator = bench.initiator(0);
+    initiator.stream_normals([&digest, &out](const tb::TlmNormal& normal) {
+        digest.add(normal.entry.code);
+        ++out.normals;
+    });
     out.elaborate_s = seconds_since(start);
     const Stopwatch watch;
     const bool finished = bench.run();
     watch.stop(out);
     out.simulated_ns = sc_core::sc_time_stamp().to_seconds() * 1e9;
-
-    const tb::LineInitiator& initiator = bench.initiator(0);
-    NormalDigest digest;
-    for (const auto& line : initiator.outcomes())
-        for (const auto& normal : line.normals) {
-            digest.add(normal.entry.code);
-            ++out.normals;
-        }
     out.digest = digest.value();
     // Bit-exact: the TLM model's normals, in order, against the reference's.
     out.errors = initiator.bus_errors() + (finished ? 0 : 1) + (digest.value() == reference_pass(config, lines).second ? 0 : 1);

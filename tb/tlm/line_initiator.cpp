@@ -130,7 +130,7 @@ void LineInitiator::read_words(TlmLineOutcome& out) {
             n.entry.code[i] = static_cast<ref::code_t>(lo | hi << 32);
         }
         write(reg::control, tlm_model::control_bits::pop);
-        out.normals.push_back(n);
+        keep(n, out);
     }
 }
 
@@ -146,7 +146,7 @@ void LineInitiator::read_blocks(std::uint32_t count, TlmLineOutcome& out) {
         return v;
     };
     block_.resize(reg::block_size);
-    out.normals.reserve(out.normals.size() + count);
+    if (!sink_) out.normals.reserve(out.normals.size() + count);
     for (std::uint32_t got = 0; got < count;) {
         const std::uint32_t k = std::min(count - got, per_burst);
         tlm::tlm_generic_payload tx;
@@ -163,7 +163,7 @@ void LineInitiator::read_blocks(std::uint32_t count, TlmLineOutcome& out) {
             const unsigned char* r = block_.data() + i * reg::block_record;
             TlmNormal n{{static_cast<long long>(field(r + 24)), {}}, done};
             for (int c = 0; c < 3; ++c) n.entry.code[c] = static_cast<ref::code_t>(field(r + 8 * c));
-            out.normals.push_back(n);
+            keep(n, out);
         }
         got += k;
     }

@@ -62,6 +62,9 @@ public:
 
     void add_line(const TlmLine& line) { lines_.push_back(line); }
     void on_finished(std::function<void()> callback) { on_finished_ = std::move(callback); }
+    // Streaming: every normal goes to `sink` as it is read, none is kept in outcomes() (their
+    // `normals` stay empty; the rest of each outcome is kept). For long runs (sim_bench).
+    void stream_normals(std::function<void(const TlmNormal&)> sink) { sink_ = std::move(sink); }
     bool finished() const { return finished_; }
     const std::vector<TlmLineOutcome>& outcomes() const { return outcomes_; }
     long long bus_errors() const { return bus_errors_; }
@@ -71,6 +74,12 @@ private:
     void run_line(const TlmLine& line, TlmLineOutcome& out);
     void read_words(TlmLineOutcome& out);
     void read_blocks(std::uint32_t count, TlmLineOutcome& out);
+    void keep(const TlmNormal& n, TlmLineOutcome& out) {  // to the sink, or into the outcome
+        if (sink_)
+            sink_(n);
+        else
+            out.normals.push_back(n);
+    }
     std::uint32_t read(std::uint32_t address);
     tlm::tlm_response_status write(std::uint32_t address, std::uint32_t value);
     tlm::tlm_response_status access(tlm::tlm_command command, std::uint32_t address, std::uint32_t& value);
@@ -88,6 +97,7 @@ private:
     std::vector<TlmLine> lines_;
     std::vector<TlmLineOutcome> outcomes_;
     std::function<void()> on_finished_;
+    std::function<void(const TlmNormal&)> sink_;
     bool finished_ = false;
     long long bus_errors_ = 0;
 };

@@ -38,6 +38,7 @@ public:
 
     std::size_t targets() const { return initiators_.size(); }
     const LineInitiator& initiator(std::size_t i) const { return *initiators_[i]; }
+    LineInitiator& initiator(std::size_t i) { return *initiators_[i]; }
     const tlm_model::RegisterTarget& target(std::size_t i) const { return *targets_[i]; }
 
 private:
