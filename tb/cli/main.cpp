@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "error_line.hpp"
 #include "input_error.hpp"
+#include "report_handler.hpp"
 #include "standard_output.hpp"
 
 namespace {
@@ -64,6 +65,7 @@ int sc_main(int argc, char* argv[]) {
         }
         return 0;
     }
+    normgen::cli::install_report_handler();
     normgen::cli::Args args;
     for (const std::string& a : rest) args.push_back(a == "-h" ? "--help" : a);
     for (const auto& c : commands) {

@@ -10,7 +10,11 @@ namespace {
 void expect_run(const std::string& args, int exit_code, const std::vector<std::string>& fragments) {
     const auto r = run_normgen("run --pixels 30 --rows 0 " + args);
     EXPECT_EQ(r.exit_code, exit_code) << args << "\n" << r.out << r.err;
-    for (const auto& f : fragments) EXPECT_NE(r.out.find(f), std::string::npos) << args << ": no '" << f << "'\n" << r.out;
+    // The checkers' findings are on standard error, the report on standard output.
+    for (const auto& f : fragments) {
+        const std::string& stream = f.rfind("normgen/", 0) == 0 ? r.err : r.out;
+        EXPECT_NE(stream.find(f), std::string::npos) << args << ": no '" << f << "'\n" << r.out << r.err;
+    }
 }
 }  // namespace
 

@@ -63,10 +63,15 @@ normgen::test::ProcessResult run_with_file_limit(const std::string& args, rlim_t
     return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_file(out), read_file(err)};
 }
 
+// One error line, the last one on stderr (the checkers' findings of a simulation that ran may
+// come before it, one line each).
 void expect_one_error_line(const normgen::test::ProcessResult& r, const std::string& fragment) {
     EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
+    std::size_t errors = 0;
+    for (std::size_t at = r.err.find(": error: "); at != std::string::npos; at = r.err.find(": error: ", at + 1)) ++errors;
+    EXPECT_EQ(errors, 1u) << r.err;
+    const std::size_t last_line = r.err.rfind('\n', r.err.size() - 2);
+    EXPECT_NE(r.err.substr(last_line == std::string::npos ? 0 : last_line).find(fragment), std::string::npos) << r.err;
 }
 }  // namespace
 

@@ -87,7 +87,7 @@ TEST(OverflowReport, NamesThePixelAndTheBlockInTheReportAndTheCsv) {
     EXPECT_NE(r.out.find(first), std::string::npos) << first << "\n" << r.out;
     const std::string warning =
         "overflow: pixel t=" + std::to_string(first_wrong->t) + ": " + with_commas(first_wrong->blocks) + " wrapped at W=8";
-    EXPECT_NE(r.out.find(warning), std::string::npos) << warning;
+    EXPECT_NE(r.err.find(warning), std::string::npos) << warning;  // findings are on stderr
     EXPECT_NE(r.out.find("OVERFLOW " + with_commas(first_wrong->blocks)), std::string::npos)
         << "the printed rows mark the wrong normal with its blocks";
 }

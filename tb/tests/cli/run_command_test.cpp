@@ -27,9 +27,11 @@ TEST(RunCommand, PatentVariantFailsWithTheCheckersFindings) {
     const auto r = run_normgen("run --variant patent --pixels 8 --rows 0");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.out.find("result: FAIL"), std::string::npos);
-    // SystemC reports go to stdout, with the report
-    EXPECT_NE(r.out.find("busy-through-reset"), std::string::npos);
-    EXPECT_NE(r.out.find("stuck-busy"), std::string::npos);
+    // The checkers' findings go to stderr, one line each, without SystemC's source location.
+    EXPECT_NE(r.err.find("Error: normgen/handshake: busy-through-reset"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("stuck-busy"), std::string::npos);
+    EXPECT_EQ(r.err.find("In file:"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("stuck-busy"), std::string::npos) << "findings are not mixed into the report";
     EXPECT_NE(r.out.find("note: OP3"), std::string::npos);
 }
 
