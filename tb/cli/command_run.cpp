@@ -122,9 +122,10 @@ int command_run(const Args& args) {
         return k == shown_first || (after && k == shown_first + 1);
     };
     std::optional<output::VcdCapture> vcd;  // outlives the bench: its tracer writes into it
+    output::AtomicFile* gtkw = nullptr;     // written after the run: the session zooms to its length
     if (auto path = o.value("--vcd")) {
         output::AtomicFile& file = add_vcd_file(outputs, *path, report::vcd_path_for(*path));
-        add_vcd_file(outputs, *path, report::gtkw_path_for(*path)).stream() << report::gtkw_session(*path, config);
+        gtkw = &add_vcd_file(outputs, *path, report::gtkw_path_for(*path));
         vcd.emplace(file);
         options.vcd_path = vcd->tracer_path();
     }
@@ -164,6 +165,8 @@ int command_run(const Args& args) {
     }
     bench.reset();  // closes the tracer
     if (vcd) vcd->finish();
+    if (gtkw) gtkw->stream() << report::gtkw_session(*o.value("--vcd"), config, 
+                                        static_cast<std::uint64_t>(result.end_time / sc_core::sc_time(1, sc_core::SC_PS)));
     outputs.commit();
     return result.errors == 0 ? 0 : 1;
 }

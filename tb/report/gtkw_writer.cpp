@@ -1,72 +1,109 @@
 #include "gtkw_writer.hpp"
 
+#include <cmath>
+#include <cstdint>
 #include <sstream>
 
 namespace normgen::report {
 
 namespace {
-// GTKWave trace flags (gtkwave's TR_* bits): right-justified binary, decimal, signed, groups.
-constexpr unsigned flag_binary = 0x28, flag_decimal = 0x24, flag_signed_decimal = 0x424;
-constexpr unsigned flag_group_open = 0x800200, flag_group_closed = 0xC00200, flag_group_end = 0x1000200;
+// GTKWave trace flags (the TR_* bits of gtkwave's analyzer.h).
+constexpr std::uint64_t tr_dec = 1u << 2, tr_bin = 1u << 3, tr_rjustify = 1u << 5, tr_blank = 1u << 9,
+                        tr_signed = 1u << 10, tr_analog_step = 1u << 15, tr_analog_blank_stretch = 1u << 17,
+                        tr_closed = 1u << 22, tr_grp_begin = 1u << 23, tr_grp_end = 1u << 24,
+                        tr_fpdecshift = 1u << 30;
+// GTKWave 3.3 builds the fraction mask as the int 1 << shift: wider fractions would show garbage.
+constexpr int max_fraction_bits = 30;
+// Analog traces get this many extra rows of height.
+constexpr int analog_rows = 4;
+// Window layout written below; the zoom fits the run into the wave pane that remains (about 800
+// pixels, measured under GTKWave 3.3.118).
+constexpr int window_width = 1600, sst_width = 200, signals_width = 440, wave_pane_px = 760;
+// GTKWave draws 2^-zoom time units in a frame of 200 pixels (calczoom's pixelsperframe).
+constexpr double pixels_per_frame = 200;
 
-// The names device_trace.cpp gives, under the VCD's top scope "SystemC".
+// How a bus's code reads (docs/number-formats.md): a count, or fixed point with `fraction` bits.
+struct Format {
+    bool is_signed;
+    int fraction;  // 0: an integer
+};
+
+// The names device_trace.cpp gives, under the VCD's top scope "SystemC", each shown under an
+// alias that says which patent block and quantity it is (without dots: GTKWave would show only
+// what follows the last one).
 class Session {
 public:
     explicit Session(const DeviceConfig& c) : config_(c) {}
+    Format normal() const { return {true, config_.arith.width - 2}; }
     void group(const std::string& name, bool open) {
-        flags(open ? flag_group_open : flag_group_closed);
+        flags(tr_grp_begin | tr_blank | (open ? 0 : tr_closed));
         text_ << '-' << name << '\n';
     }
     void end_group(const std::string& name) {
-        flags(flag_group_end);
+        flags(tr_grp_end | tr_blank);
         text_ << '-' << name << '\n';
     }
-    void wire(const std::string& name) {
-        flags(flag_binary);
-        text_ << "SystemC.device." << name << '\n';
+    void wire(const std::string& name, const std::string& alias) {
+        flags(tr_bin | tr_rjustify);
+        trace(name, alias);
     }
-    void bus(const std::string& name, int width, bool is_signed) {
-        flags(is_signed ? flag_signed_decimal : flag_decimal);
-        text_ << "SystemC.device." << name << '[' << width - 1 << ":0]\n";
+    void bus(const std::string& name, const std::string& alias, int width, Format f, bool analog = false) {
+        const bool fixed = f.fraction > 0 && f.fraction <= max_fraction_bits;
+        flags(tr_dec | tr_rjustify | (f.is_signed ? tr_signed : 0) | (fixed ? tr_fpdecshift : 0) |
+              (analog ? tr_analog_step : 0));
+        if (fixed) text_ << "[fpshift_count] " << f.fraction << '\n';
+        trace(name + '[' + std::to_string(width - 1) + ":0]", alias);
+        if (!analog) return;
+        flags(tr_analog_blank_stretch);
+        for (int i = 0; i < analog_rows; ++i) text_ << "-\n";
     }
     void slice(char axis, int first_number, int pin_n0, int pin_out);
     std::string str() const { return text_.str(); }
 
 private:
-    void flags(unsigned f) {
+    void trace(const std::string& name, const std::string& alias) {
+        text_ << "+{" << alias << "} SystemC.device." << name << '\n';
+    }
+    void flags(std::uint64_t f) {
         if (f != last_flags_) text_ << '@' << std::hex << f << std::dec << '\n';
         last_flags_ = f;
     }
     const DeviceConfig& config_;
     std::ostringstream text_;
-    unsigned last_flags_ = 0;
+    std::uint64_t last_flags_ = 0;
 };
 
-// A slice of Fig. 1: adder (first_number), multiplier (+1), register N(t-1) (+2, Fig. 3),
-// register N(t) (+3, Fig. 4).
+// A slice of Fig. 1: adder (first_number), multiplier (+1), register N(t-1) (+2, Fig. 3: mux 44,
+// AND 45, register 46), register N(t) (+3, Fig. 4: mux 47, AND 48, register 49).
 void Session::slice(char axis, int first, int pin_n0, int pin_out) {
     const int w = config_.arith.width;
+    const auto number = [](int n) { return std::to_string(n); };
     const std::string scope = std::string("slice_") + axis + ".";
-    const std::string reg_prev = scope + "register_" + std::to_string(first + 2);
-    const std::string reg_cur = scope + "register_" + std::to_string(first + 3);
+    const std::string prev = number(first + 2), cur = number(first + 3), mul = number(first + 1);
+    const std::string reg_prev = scope + "register_" + prev, reg_cur = scope + "register_" + cur;
+    const std::string x = std::string(" ") + axis;
     const std::string upper(1, static_cast<char>(axis - 'a' + 'A'));
-    group(upper + " slice: adder " + std::to_string(first) + ", multiplier " + std::to_string(first + 1) +
-              ", registers " + std::to_string(first + 2) + "/" + std::to_string(first + 3),
+    group(upper + " slice: adder " + number(first) + ", multiplier " + mul + ", registers " + prev + "/" + cur,
           axis == 'x');
-    bus("pin_" + std::to_string(pin_n0) + "_" + axis + "_n0", w, true);
-    bus("pin_" + std::to_string(pin_n0 + 1) + "_" + axis + "_n1", w, true);
-    bus(reg_prev + ".mux_44.out", w, true);
-    wire(reg_prev + ".and_45.out");
-    bus(reg_prev + ".register_46.stored", w, true);
-    bus(reg_prev + ".out_n", w, true);
-    bus(reg_cur + ".mux_47.out", w, true);
-    wire(reg_cur + ".and_48.out");
-    bus(reg_cur + ".register_49.stored", w, true);
-    bus(reg_cur + ".out", w, true);
-    bus(scope + "shift_wiring_" + std::to_string(first + 1) + ".out", w + 1, true);
-    bus(scope + "multiplier_" + std::to_string(first + 1) + ".out", w, true);
-    bus("pin_" + std::to_string(pin_out) + "_" + axis, w, true);
+    bus("pin_" + number(pin_n0) + "_" + axis + "_n0", number(pin_n0) + " N(0)" + x, w, normal());
+    bus("pin_" + number(pin_n0 + 1) + "_" + axis + "_n1", number(pin_n0 + 1) + " N(1)" + x, w, normal());
+    bus(reg_prev + ".mux_44.out", "mux 44 of " + prev, w, normal());
+    wire(reg_prev + ".and_45.out", "AND 45 of " + prev + " (write)");
+    bus(reg_prev + ".register_46.stored", "register 46 of " + prev + ": N(t-1)" + x, w, normal());
+    bus(reg_prev + ".out_n", "register " + prev + " /Q: ~N(t-1)" + x, w, normal());
+    bus(reg_cur + ".mux_47.out", "mux 47 of " + cur, w, normal());
+    wire(reg_cur + ".and_48.out", "AND 48 of " + cur + " (write)");
+    bus(reg_cur + ".register_49.stored", "register 49 of " + cur + ": N(t)" + x, w, normal());
+    bus(reg_cur + ".out", "register " + cur + " Q: N(t)" + x, w, normal());
+    bus(scope + "shift_wiring_" + mul + ".out", "x2 wiring: 2 N(t)" + x, w + 1, normal());
+    bus(scope + "multiplier_" + mul + ".out", "multiplier " + mul + ": 2 cos phi N(t)" + x, w, normal());
+    bus("pin_" + number(pin_out) + "_" + axis, number(pin_out) + " adder " + number(first) + ": N(t+1)" + x, w,
+        normal());
     end_group(upper + " slice");
+}
+
+double zoom_to_fit(std::uint64_t end_ps) {
+    return end_ps == 0 ? 0.0 : -std::log2(static_cast<double>(end_ps) / wave_pane_px * pixels_per_frame);
 }
 }  // namespace
 
@@ -81,34 +118,49 @@ std::string gtkw_path_for(const std::string& vcd_path) {
     return base + ".gtkw";
 }
 
-std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config) {
+std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config, std::uint64_t end_ps) {
     const std::string vcd = vcd_path_for(vcd_path);
+    const Format count{false, 0}, cos_phi{false, config.arith.cos_width - 1};
+    const int w = config.arith.width, k = config.counter_width;
     Session s(config);
     s.group("Pins 31-35 (Fig. 1: Start, clock, reset, data valid, End)", true);
-    for (const char* pin : {"pin_33_reset_n", "pin_31_start_n", "pin_32_clock", "pin_35_busy", "pin_34_valid"})
-        s.wire(pin);
+    s.wire("pin_33_reset_n", "33 initial reset (low)");
+    s.wire("pin_31_start_n", "31 Start (low)");
+    s.wire("pin_32_clock", "32 clock");
+    s.wire("pin_35_busy", "35 End (1 = busy)");
+    s.wire("pin_34_valid", "34 data valid");
     s.end_group("Pins 31-35");
     s.group("Load pins 22, 23, 27-30", true);
-    for (const char* pin : {"pin_27_write_n0", "pin_28_write_n1", "pin_29_write_cos", "pin_30_load_n"}) s.wire(pin);
-    s.bus("pin_22_cos", config.arith.cos_width, false);
-    s.bus("pin_23_count", config.counter_width, false);
+    s.wire("pin_27_write_n0", "27 write N(0)");
+    s.wire("pin_28_write_n1", "28 write N(1)");
+    s.wire("pin_29_write_cos", "29 write cos phi");
+    s.wire("pin_30_load_n", "30 load counter 14 (low)");
+    s.bus("pin_22_cos", "22 cos phi", config.arith.cos_width, cos_phi);
+    s.bus("pin_23_count", "23 pixel count", k, count);
     s.end_group("Load pins");
     s.group("Control unit 15 (Fig. 2) and counter 14", true);
-    s.wire("control_unit_15.and_38.out");
-    s.wire("control_unit_15.dff_39.q");
-    s.wire("control_unit_15.inverter_40.out");
-    s.wire("pin_35_busy");
-    s.wire("pin_34_valid");
-    s.wire("net_36");
-    s.wire("net_37");
-    s.bus("counter_14.count", config.counter_width, false);
+    s.wire("control_unit_15.and_38.out", "AND 38: reset of flip-flop 39");
+    s.wire("control_unit_15.dff_39.q", "flip-flop 39 Q");
+    s.wire("control_unit_15.inverter_40.out", "inverter 40: clock of flip-flop 41");
+    s.wire("pin_35_busy", "35 flip-flop 41 Q (End)");
+    s.wire("pin_34_valid", "34 AND 42 (data valid)");
+    s.wire("net_36", "36 inverter 43 (write)");
+    s.wire("net_37", "37 borrow of counter 14");
+    s.bus("counter_14.count", "counter 14 count", k, count);
     s.end_group("Control unit 15");
     s.group("Register 13 (cos phi)", false);
-    s.bus("register_13.out", config.arith.cos_width, false);
+    s.bus("register_13.out", "register 13 Q: cos phi", config.arith.cos_width, cos_phi);
     s.end_group("Register 13");
     s.group("Outputs 24-26", true);
-    for (const char* pin : {"pin_24_x", "pin_25_y", "pin_26_z"}) s.bus(pin, config.arith.width, true);
+    s.bus("pin_24_x", "24 N(t+1) x", w, s.normal());
+    s.bus("pin_25_y", "25 N(t+1) y", w, s.normal());
+    s.bus("pin_26_z", "26 N(t+1) z", w, s.normal());
     s.end_group("Outputs 24-26");
+    s.group("Outputs 24-26, analog", true);
+    s.bus("pin_24_x", "24 N(t+1) x analog", w, s.normal(), true);
+    s.bus("pin_25_y", "25 N(t+1) y analog", w, s.normal(), true);
+    s.bus("pin_26_z", "26 N(t+1) z analog", w, s.normal(), true);
+    s.end_group("Outputs 24-26, analog");
     s.slice('x', 1, 16, 24);
     s.slice('y', 5, 18, 25);
     s.slice('z', 9, 20, 26);
@@ -118,12 +170,15 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
         << "[dumpfile] \"" << vcd << "\"\n"
         << "[savefile] \"" << gtkw_path_for(vcd_path) << "\"\n"
         << "[timestart] 0\n"
-        << "[size] 1600 1000\n"
+        << "[size] " << window_width << " 1000\n"
         << "[pos] -1 -1\n"
-        << "[treeopen] SystemC.\n"
+        << '*' << std::fixed << zoom_to_fit(end_ps) << std::defaultfloat << " -1";
+    for (int i = 0; i < 26; ++i) out << " -1";  // no marker, no named markers
+    out << "\n[treeopen] SystemC.\n"
         << "[treeopen] SystemC.device.\n"
+        << "[sst_width] " << sst_width << "\n"
+        << "[signals_width] " << signals_width << "\n"
         << "[sst_expanded] 1\n"
-        << "[signals_width] 420\n"
         << s.str() << "[pattern_trace] 1\n[pattern_trace] 0\n";
     return out.str();
 }

@@ -1,7 +1,9 @@
 #pragma once
 // A GTKWave save file for the VCD of `normgen run --vcd`: the signals grouped as in Fig. 1 and
-// Fig. 2 (pins, control unit 15 with counter 14, register 13, the X / Y / Z slices), data buses
-// in signed decimal, so `gtkwave run.vcd run.gtkw` opens a ready review.
+// Fig. 2 (pins, control unit 15 with counter 14, register 13, the X / Y / Z slices) under aliases
+// with the patent's names, normals and cos phi in fixed point, pins 24-26 also as analog traces,
+// zoomed to the whole run, so `gtkwave run.vcd run.gtkw` opens a ready review.
+#include <cstdint>
 #include <string>
 
 #include "device_config.hpp"
@@ -14,7 +16,7 @@ std::string vcd_path_for(const std::string& vcd_option);
 // FILE.vcd -> FILE.gtkw (any other name gets ".gtkw" appended after removing a ".vcd").
 std::string gtkw_path_for(const std::string& vcd_path);
 
-// The save-file text for a VCD of a device with this configuration.
-std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config);
+// The save-file text for a VCD of a device with this configuration whose run ended at end_ps.
+std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config, std::uint64_t end_ps);
 
 }  // namespace normgen::report

@@ -1,5 +1,6 @@
 """tools/vcd on a small VCD of `normgen run` (n = 6): the edges and the Fig. 5 diagram's data
-agree with the run's own record (its CSV), and the .gtkw session names only signals the VCD has."""
+agree with the run's own record (its CSV), the .gtkw session names only signals the VCD has (under
+patent aliases, in fixed point, zoomed to the run), and the WaveDrom export follows the VCD."""
 import csv
 import json
 import os
@@ -86,16 +87,63 @@ class VcdTools(unittest.TestCase):
         with open(self.gtkw_path) as f:
             text = f.read()
         self.assertIn('[dumpfile] "%s"' % self.vcd_path, text)
-        names = [l for l in text.splitlines() if l.startswith("SystemC.")]
-        self.assertGreater(len(names), 40)
-        self.assertEqual(sorted(set(names) - set(self.vcd.vcd.signals)), [])
-        # data buses of the slices in signed decimal (flag 0x424), wires in binary (0x28)
-        self.assertRegex(text, re.compile(r"@424\nSystemC\.device\.pin_16_x_n0\[", re.M))
-        groups = [l for l in text.splitlines() if l.startswith("-")]
+        traces = re.findall(r"^\+\{(.+)\} (SystemC\.\S+)$", text, re.M)
+        self.assertGreater(len(traces), 40)
+        self.assertEqual(sorted({name for _, name in traces} - set(self.vcd.vcd.signals)), [])
+        # every trace under an alias that names its patent block, none a bare leaf like "out" or "q",
+        # and without dots (GTKWave shows an alias from its last dot on)
+        for alias, name in traces:
+            self.assertRegex(alias, r"^[^.]*\d[^.]*$", name)
+        groups = [l for l in text.splitlines() if l.startswith("-") and len(l) > 1]
         self.assertTrue(any(g.startswith("-Control unit 15") for g in groups))
         for axis in "XYZ":
             self.assertTrue(any(g.startswith("-%s slice" % axis) for g in groups))
 
+    def test_gtkw_session_shows_normals_in_fixed_point_and_analog(self):
+        with open(self.gtkw_path) as f:
+            text = f.read()
+        fraction = int(self.header["width"]) - 2
+        # signed decimal with GTKWave's fixed-point shift (flag 0x40000424), W - 2 fraction bits
+        self.assertRegex(text, r"@40000424\n\[fpshift_count\] %d\n\+\{16 N\(0\) x\} SystemC\.device\.pin_16_x_n0\[" % fraction)
+        for pin, axis in (("24", "x"), ("25", "y"), ("26", "z")):
+            # analog step (0x8000) and the blank-stretch rows (0x20000) that give it height
+            self.assertRegex(text, r"@40008424\n\[fpshift_count\] %d\n\+\{%s N\(t\+1\) %s analog\} "
+                                   r"SystemC\.device\.pin_%s_%s\[[^\n]*\n@20000\n-\n" % (fraction, pin, axis, pin, axis))
+
+    def test_gtkw_session_opens_zoomed_to_the_run(self):
+        with open(self.gtkw_path) as f:
+            zoom = float(re.search(r"^\*(-?[\d.]+) ", f.read(), re.M).group(1))
+        # GTKWave draws 2^-zoom ps in 200 pixels: the whole run fits its wave pane (about 800 pixels)
+        pixels = self.vcd.end_ps / 2 ** -zoom * 200
+        self.assertTrue(600 <= pixels <= 800, pixels)
+
+    def test_wavedrom_export_follows_the_vcd(self):
+        json_path, svg_path = os.path.join(OUT, "vcd_tools_fig5.wavedrom.json"), os.path.join(OUT, "vcd_tools_fig5.svg")
+        for path in (json_path, svg_path):
+            if os.path.exists(path):
+                os.remove(path)
+        subprocess.run([sys.executable, os.path.join(TOOLS, "fig5_wavedrom.py"), self.vcd_path, "--json", json_path,
+                        "--svg", svg_path], check=True, stdout=subprocess.DEVNULL)
+        with open(json_path) as f:
+            groups = [g for g in json.load(f)["signal"] if g]
+        waves = {s["name"]: s for g in groups for s in g[1:]}
+        self.assertEqual(len({len(s["wave"]) for s in waves.values()}), 1, "one slot count for every signal")
+        # the default step divides every edge: each strobe on 34 is its own rising '1'
+        strobe = next(s for n, s in waves.items() if n.startswith("34 "))["wave"]
+        self.assertEqual(strobe.count("1"), len(self.strobed_rows()))
+        # register 4 (X) shows the normals in fixed point: N(1).x, ..., as the CSV's codes over 2^(W-2)
+        scale = 2 ** (int(self.header["width"]) - 2)
+        reg4 = next(s for n, s in waves.items() if n.startswith("register 4"))["data"]
+        self.assertEqual(reg4[1:PIXELS - 1], ["%.4f" % (int(r["x_code"]) / scale) for r in self.rows[1:PIXELS - 1]])
+        with open(svg_path) as f:
+            self.assertIn("<svg", f.read(200))
+
+    def test_wavedrom_export_refuses_too_many_slots(self):
+        result = subprocess.run([sys.executable, os.path.join(TOOLS, "fig5_wavedrom.py"), self.vcd_path, "--json",
+                                 os.path.join(OUT, "vcd_tools_refused.json"), "--step", "0.001"],
+                                capture_output=True, text=True)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("--step", result.stderr)
 
 if __name__ == "__main__":
     unittest.main()
