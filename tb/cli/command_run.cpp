@@ -65,7 +65,8 @@ int command_run(const Args& args) {
                     {"--help"});
     if (o.flag("--help")) {
         std::cout << help << device_options_help << line_options_help
-                  << "  --clock-ns P                 period of clock 32 in ns, a multiple of 0.002 (default 100)\n"
+                  << "  --clock-ns P                 period of clock 32 in ns, a multiple of 0.002 (default 100; with\n"
+                     "                               --delays/--delay, the shortest period their paths allow)\n"
                      "  --lines K                    run the line K times back to back, no reset between (default 1;\n"
                      "                               at most 4194304 normals per run, a line counting 16 more)\n"
                      "  --lines FILE                 instead of --na/--nb: every line of FILE back to back, one row\n"
@@ -80,7 +81,7 @@ int command_run(const Args& args) {
     }
     const DeviceConfig config = parse_device_config(o);
     const LineRequest line = parse_line(o, config);
-    const double clock_ns = parse_clock_ns(o);
+    const double clock_ns = run_clock_ns(o, config.arith.width);
     const long long strobes = config.variant.strobes_per_line(line.pixels);
     const bool file = lines_from_file(o);
     for (const char* option : {"--misuse", "--reset-after"})

@@ -1,11 +1,13 @@
 #include "delay_options.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
 
 #include "input_error.hpp"
+#include "timing_paths.hpp"
 
 namespace normgen::cli {
 
@@ -118,6 +120,17 @@ tb::TimingLimits parse_timing_limits(const Options& o, const pin::DelayProfile& 
         });
     }
     return limits;
+}
+
+double run_clock_ns(const Options& o, int width) {
+    if (o.has("--clock-ns")) return parse_clock_ns(o);
+    const pin::DelayProfile delays = parse_delay_profile(o, width);
+    if (delays.is_zero()) return parse_clock_ns(o);
+    const tb::TimingLimits limits = parse_timing_limits(o, delays);
+    double period = 0;
+    for (const tb::TimingPath& p : tb::clocked_paths(delays, sc_core::sc_time(100, sc_core::SC_NS), limits.setup))
+        period = std::max(period, p.min_period_ns);
+    return std::ceil(period);
 }
 
 void apply_delay_options(const Options& o, int width, tb::TestbenchOptions& bench) {

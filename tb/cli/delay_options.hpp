@@ -17,6 +17,11 @@ extern const char* const delay_options_help;
 // --clock-ns: a period in (0, 1e9] ns that is a whole number of 2 ps, so both half periods of
 // clock 32 are whole 1 ps resolution units (otherwise the simulated clock differs from the one asked).
 double parse_clock_ns(const Options& options);
+
+// The clock of `run`: --clock-ns if given; with non-zero delays and no --clock-ns, the shortest
+// period the device's clocked paths allow (tb::clocked_paths, docs/timing.md), rounded up to
+// whole ns; else 100 ns.
+double run_clock_ns(const Options& options, int width);
 // --quantum-ns: the initiator's global quantum, at least the 1 ps resolution.
 sc_core::sc_time parse_quantum(const Options& options);
 

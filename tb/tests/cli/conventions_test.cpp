@@ -26,6 +26,14 @@ TEST(Conventions, HelpCommandIsTheCommandsHelpAndDashHIsHelp) {
     EXPECT_NE(unknown.err.find("unknown command 'bogus'"), std::string::npos);
 }
 
+// --delays typical without --clock-ns runs at the shortest period docs/timing.md derives, and passes.
+TEST(Conventions, TypicalDelaysChooseAClockThatWorks) {
+    const auto r = run_normgen("run --delays typical --pixels 8 --rows 0");
+    EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("at a clock period of 498 ns"), std::string::npos) << r.out;
+    EXPECT_EQ(run_normgen("run --delays typical --clock-ns 100 --pixels 8 --rows 0").exit_code, 1);
+}
+
 TEST(Conventions, DashIsStandardOutputAfterTheReport) {
     const auto sweep = run_normgen("sweep --no-progress --psi-deg 10 --csv -");
     ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
