@@ -8,14 +8,15 @@ truth, each with its maximum in the title.
 Several CSVs (e.g. one surface at several widths): one column each, the device's shade above its
 error against exact slerp."""
 import argparse
-import math
+import os
 import sys
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "plots"))
+import style  # noqa: E402
 
 SHADES = [
     ("shade_truth", "truth (analytic normal)"),
@@ -36,24 +37,18 @@ ERRORS = [
 
 def read_render_csv(path):
     """Header keys and a dict of column -> float array (empty fields are NaN)."""
-    header, rows, names = {}, [], None
     with open(path) as f:
-        for line in f:
-            line = line.rstrip("\n")
-            if line.startswith("# "):
-                key, _, value = line[2:].partition("=")
-                header[key] = value
-            elif names is None:
-                names = line.split(",")
-            elif line:
-                rows.append([float(v) if v else math.nan for v in line.split(",")])
-    if names is None or not rows:
+        header = dict(line[2:].rstrip("\n").partition("=")[::2] for line in f if line.startswith("# "))
+    try:
+        table = pd.read_csv(path, comment="#", dtype=float)
+    except pd.errors.EmptyDataError:
+        table = pd.DataFrame()
+    if table.empty:
         raise ValueError(f"{path}: no rows")
     for required in ("px", "py", "shade_exact", "shade_device", "err_shade8_lsb"):
-        if required not in names:
+        if required not in table.columns:
             raise ValueError(f"{path}: no column {required}")
-    table = np.array(rows)
-    return header, {name: table[:, i] for i, name in enumerate(names)}
+    return header, {name: table[name].to_numpy() for name in table.columns}
 
 
 def to_image(columns, size, values):
@@ -71,11 +66,7 @@ def configuration(header):
 
 
 def colour_maps():
-    grey = plt.get_cmap("gray").copy()
-    grey.set_bad("midnightblue")
-    heat = plt.get_cmap("inferno").copy()
-    heat.set_bad("midnightblue")
-    return grey, heat
+    return style.colour_map(style.SHADE_CMAP), style.colour_map(style.ERROR_CMAP)
 
 
 def draw_error(fig, axis, image, title, heat):
@@ -127,6 +118,7 @@ def main(argv=None):
     parser.add_argument("csv", nargs="+", help="per-pixel CSVs written by normgen render --csv")
     parser.add_argument("output", help="image to write (.png or .svg)")
     args = parser.parse_args(argv)
+    style.use()
     try:
         renders = [read_render_csv(path) for path in args.csv]
         for header, _ in renders:
@@ -139,7 +131,7 @@ def main(argv=None):
         axis.set_xticks([])
         axis.set_yticks([])
     fig.tight_layout()
-    fig.savefig(args.output, dpi=100)
+    fig.savefig(args.output, dpi=100)  # the panels are many: a smaller raster than style.DPI
     print(f"render: wrote {args.output}")
     return 0
 

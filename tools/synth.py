@@ -81,9 +81,9 @@ def synthesise(args, w, c, rounding):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__)
-    p.add_argument("--normgen", required=True)
+    p.add_argument("--normgen", required=True, help="the normgen binary")
     p.add_argument("--config", action="append", required=True, help="W,C,rounding (repeatable)")
-    p.add_argument("--work", required=True)
+    p.add_argument("--work", required=True, help="directory for the generated Verilog and Yosys scripts")
     p.add_argument("--csv", help="the CSV (default: standard output)")
     p.add_argument("--no-fpga", action="store_true", help="generic gates only")
     args = p.parse_args()

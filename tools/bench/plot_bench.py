@@ -1,19 +1,18 @@
 #!/usr/bin/env python3
 """Plots of sim_bench's results (tb/bench/sim_bench.cpp): throughput of every case against the
 native reference, and the pin-level run's time and peak memory against line length and count.
-
-usage: plot_bench.py out/bench/sim_bench.json --out-prefix docs/figures/performance
-writes PREFIX-throughput.png and PREFIX-scaling.png
+Writes PREFIX-throughput.png and PREFIX-scaling.png (docs/performance.md).
 """
 import argparse
 import json
+import os
 import statistics
 import sys
 
-import matplotlib
+import matplotlib.pyplot as plt
 
-matplotlib.use("Agg")  # files only, no display
-import matplotlib.pyplot as plt  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "plots"))
+import style  # noqa: E402
 
 LABELS = {
     "native": "native reference\n(ref::ReferenceDatapath)",
@@ -37,14 +36,15 @@ def plot_throughput(data, out):
     medians = [statistics.median(values[c]) for c in cases]
     native = medians[cases.index("native")] if "native" in cases else None
     fig, ax = plt.subplots(figsize=(9, 4.5))
-    bars = ax.bar(range(len(cases)), medians, color=["#555555", "#1f77b4", "#1f77b4", "#d62728", "#d62728", "#d62728"][: len(cases)])
+    bars = ax.bar(range(len(cases)), medians, color=[style.model_colour(c) for c in cases])
     for i, c in enumerate(cases):  # every run as a dot: the spread on a shared machine
         ax.plot([i] * len(values[c]), values[c], "k.", markersize=4)
     for bar, m in zip(bars, medians):
         note = f"{m:.3g}" + (f"\n{m / native:.3g}x native" if native else "")
         ax.annotate(note, (bar.get_x() + bar.get_width() / 2, m), ha="center", va="bottom", fontsize=8)
-    ax.axhline(1e6, color="#d62728", linestyle=":", linewidth=1)
-    ax.annotate("pin-level target 1e6", (len(cases) - 0.5, 1e6), ha="right", va="bottom", fontsize=8, color="#d62728")
+    pin = style.model_colour("pin")
+    ax.axhline(1e6, color=pin, linestyle=":", linewidth=1)
+    ax.annotate("pin-level target 1e6", (len(cases) - 0.5, 1e6), ha="right", va="bottom", fontsize=8, color=pin)
     ax.set_yscale("log")
     ax.set_xticks(range(len(cases)), [LABELS[c] for c in cases], fontsize=8)
     ax.set_ylabel("normals / s (wall clock)")
@@ -69,7 +69,7 @@ def plot_scaling(data, out):
         axes[0][col].set_ylabel("time, s")
         axes[0][col].legend(fontsize=8)
         axes[0][col].grid(True, which="both", alpha=0.3)
-        axes[1][col].semilogx(x, [r["max_rss_kb"] / 1024 for r in rows], "o-", color="#2ca02c")
+        axes[1][col].semilogx(x, [r["max_rss_kb"] / 1024 for r in rows], "o-", color=style.model_colour("pin"))
         axes[1][col].set_ylabel("peak RSS of the run, MiB")
         axes[1][col].set_ylim(bottom=0)
         axes[1][col].set_xlabel(xlabel)
@@ -80,10 +80,12 @@ def plot_scaling(data, out):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("json", help="sim_bench.json from tb/bench/sim_bench")
-    parser.add_argument("--out-prefix", default="docs/figures/performance")
+    parser.add_argument("--out-prefix", default="docs/figures/performance",
+                        help="path prefix of the two PNGs (default docs/figures/performance)")
     args = parser.parse_args()
+    style.use()
     try:
         data = load(args.json)
     except (OSError, ValueError) as e:

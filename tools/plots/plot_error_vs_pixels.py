@@ -1,6 +1,11 @@
-"""Max error (worst over the lines' angles) against line length, one curve per form."""
-import matplotlib.pyplot as plt
+"""Max error (worst over the lines' angles) against line length, one curve per form. A module of
+make_figures.py."""
+import sys
 
+import matplotlib.pyplot as plt
+import pandas as pd
+
+import style
 import sweep_csv
 
 
@@ -10,22 +15,24 @@ def plot(rows, out_path, rounding="nearest", small_psi=10.0):
         _panel(ax, rows, rounding, max_psi)
     axes[0].legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(out_path, dpi=110)
+    fig.savefig(out_path)
     plt.close(fig)
 
 
 def _panel(ax, rows, rounding, max_psi):
-    curves = {}
-    for r in sweep_csv.worst_over_lines(rows, max_psi=max_psi):
-        if r["rounding"] not in (rounding, None):
-            continue
-        curves.setdefault((r["form"], r["carry_in"], r["width"], r["cos_width"]), []).append((r["pixels"], r["max_err_shade8_lsb"]))
-    for (form, cin, w, c), points in sorted(curves.items(), key=lambda kv: (kv[0][0], kv[0][1] or 0)):
-        points.sort()
-        ax.loglog([n for n, _ in points], [max(e, sweep_csv.FLOOR) for _, e in points], marker="o", ms=3,
-                  label=f"{sweep_csv.label(form, cin)} W={w}" + (f" C={c}" if c else ""))
-    ax.axhline(0.5, color="k", ls="--", lw=0.8)
+    worst = sweep_csv.worst_over_lines(rows, max_psi=max_psi)
+    worst = worst[worst["rounding"].isna() | (worst["rounding"] == rounding)]
+    for (form, cin, w, c), curve in worst.groupby(["form", "carry_in", "width", "cos_width"], dropna=False):
+        curve = curve.sort_values("pixels")
+        ax.loglog(curve["pixels"], sweep_csv.floored(curve["max_err_shade8_lsb"]), marker="o", ms=3,
+                  label=f"{sweep_csv.label(form, cin)} W={w}" + ("" if pd.isna(c) else f" C={c}"),
+                  **style.form_line(form, cin))
+    ax.axhline(0.5, **style.TARGET_LINE)
     angles = "every angle" if max_psi is None else f"psi <= {max_psi:g} deg"
     ax.set(xlabel="pixels per line n", ylabel="max error, 8-bit shade LSB (worst line)",
            title=f"error against line length ({rounding}, {angles})")
-    ax.grid(True, which="both", alpha=0.3)
+    ax.grid(True, which="both")
+
+
+if __name__ == "__main__":
+    sys.exit("plot_error_vs_pixels.py is a module of make_figures.py, not a command: see make_figures.py --help")

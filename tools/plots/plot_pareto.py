@@ -1,6 +1,11 @@
-"""Accuracy against cost (register + table bits): every configuration, and the Pareto front."""
-import matplotlib.pyplot as plt
+"""Accuracy against cost (register + table bits): each form's own Pareto front over a grey cloud of
+every configuration, and the front of all forms. A module of make_figures.py."""
+import sys
 
+import matplotlib.pyplot as plt
+from matplotlib.lines import Line2D
+
+import style
 import sweep_csv
 
 
@@ -15,24 +20,38 @@ def pareto_front(points):
 
 
 def plot(rows, out_path, pixel_counts=(64, 256, 1024, 4096)):
-    fig, axes = plt.subplots(2, 2, figsize=(10, 7.5), sharey=True)
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8.5), sharey=True)
+    forms = list(dict.fromkeys(rows["form"]))
     for ax, n in zip(axes.flat, pixel_counts):
         configs = sweep_csv.worst_over_lines(rows, pixels=n)
-        by_form = {}
-        for r in configs:
-            if r["overflow_count"] == 0:
-                by_form.setdefault(r["form"], []).append((r["register_bits"] + r["table_bits"], max(r["max_err_shade8_lsb"], sweep_csv.FLOOR)))
-        for form, points in sorted(by_form.items()):
-            ax.scatter([c for c, _ in points], [e for _, e in points], s=4, alpha=0.5, label=form)
-        front = pareto_front([p for points in by_form.values() for p in points])
-        if front:
-            ax.step([c for c, _ in front], [e for _, e in front], where="post", color="k", lw=1, label="Pareto front")
-        ax.axhline(0.5, color="k", ls="--", lw=0.8)
+        configs = configs[configs["overflow_count"] == 0]
+        cost = configs["register_bits"] + configs["table_bits"]
+        error = sweep_csv.floored(configs["max_err_shade8_lsb"])
+        # Every configuration as a small grey dot: where the fronts sit in the space.
+        ax.scatter(cost, error, s=3, color="0.8", rasterized=True, zorder=1)
+        for form in forms:
+            mine = configs["form"] == form
+            front = pareto_front(zip(cost[mine], error[mine]))
+            if front:
+                ax.step(*zip(*front), where="post", marker="o", ms=2.5, lw=1.2, color=style.form_colour(form),
+                        zorder=2)
+        overall = pareto_front(zip(cost, error))
+        if overall:
+            ax.step(*zip(*overall), where="post", color="0.6", lw=4, alpha=0.6, zorder=1.5)  # under the forms
+        ax.axhline(0.5, **style.TARGET_LINE)
         ax.set(xscale="log", yscale="log", title=f"n = {n}", xlabel="register + table bits",
                ylabel="max error, 8-bit shade LSB")
-        ax.grid(True, which="both", alpha=0.3)
-    axes.flat[0].legend(fontsize=6, markerscale=3)
+        ax.grid(True, which="both")
+    handles = [Line2D([], [], color=style.form_colour(f), marker="o", ms=4, label=f"{f}: its Pareto front") for f in forms]
+    handles += [Line2D([], [], color="0.6", lw=4, alpha=0.6, label="Pareto front of all forms"),
+                Line2D([], [], color="0.8", marker="o", ls="", label="every configuration"),
+                Line2D([], [], **style.TARGET_LINE, label="0.5 shade LSB")]
+    fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=9, frameon=False)
     fig.suptitle("accuracy against cost (worst over the lines' angles; configurations with overflows left out)")
-    fig.tight_layout()
-    fig.savefig(out_path, dpi=110)
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
+    fig.savefig(out_path)
     plt.close(fig)
+
+
+if __name__ == "__main__":
+    sys.exit("plot_pareto.py is a module of make_figures.py, not a command: see make_figures.py --help")

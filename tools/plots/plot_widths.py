@@ -1,68 +1,81 @@
 #!/usr/bin/env python3
-"""Figures of a `normgen widths` CSV.
-
-Usage: plot_widths.py WIDTHS.csv BOUND.png [COST.png]
+"""Figures of a `normgen widths` CSV (docs/error-bound.md).
 
 BOUND.png: each form's certified configuration drawn twice against n, its proven bound (solid)
 and the worst error the adversarial search found on it (dashed); the gap is how tight the bound
 is. COST.png: cost_ge of each form's certified configuration against n.
 """
-import csv
+import argparse
+import os
 import sys
 
-import matplotlib
+import matplotlib.pyplot as plt
+import pandas as pd
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import style  # noqa: E402
 
 
-def read_rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+def certified(path):
+    """The certified rows with a bound, in the CSV's form order, by n."""
+    rows = pd.read_csv(path, comment="#", dtype={"form": "string", "kind": "string"})
+    rows = rows[(rows["kind"] == "certified") & rows["bound_shade8_lsb"].notna()]
+    return rows.sort_values("pixels", kind="stable")
 
 
 def by_form(rows):
-    for form in dict.fromkeys(r["form"] for r in rows):
-        yield form, sorted((r for r in rows if r["form"] == form), key=lambda r: int(r["pixels"]))
+    for form in dict.fromkeys(rows["form"]):
+        yield form, rows[rows["form"] == form]
 
 
 def plot_cost(rows, path):
     fig, ax = plt.subplots(figsize=(7, 4.2))
     for form, mine in by_form(rows):
-        ax.plot([int(r["pixels"]) for r in mine], [float(r["cost_ge"]) for r in mine], marker="o", label=form)
+        ax.plot(mine["pixels"], mine["cost_ge"], marker="o", color=style.form_colour(form), label=form)
     ax.set_xscale("log", base=2)
     ax.set_xlabel("pixels per line n")
     ax.set_ylabel("cost_ge of the certified configuration (GE)")
-    ax.set_title(f"Cheapest certified device for {rows[0]['target_shade8_lsb']} shade LSB")
-    ax.legend(fontsize=8)
+    ax.set_title(f"Cheapest certified device for {rows['target_shade8_lsb'].iloc[0]} shade LSB")
+    ax.legend()
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path)
+    plt.close(fig)
 
 
-def main():
-    if len(sys.argv) not in (3, 4):
-        sys.exit(__doc__)
-    rows = [r for r in read_rows(sys.argv[1]) if r["kind"] == "certified" and r["bound_shade8_lsb"]]
-    if not rows:
-        sys.exit("plot_widths: no certified row with a bound in " + sys.argv[1])
-    if len(sys.argv) == 4:
-        plot_cost(rows, sys.argv[3])
+def plot_bound(rows, path):
     fig, ax = plt.subplots(figsize=(7, 4.2))
     for form, mine in by_form(rows):
-        n = [int(r["pixels"]) for r in mine]
-        line, = ax.plot(n, [float(r["bound_shade8_lsb"]) for r in mine], marker="o", label=f"{form}: bound")
-        ax.plot(n, [float(r["worst_found_shade8_lsb"]) for r in mine], marker="x", linestyle="--",
-                color=line.get_color(), label=f"{form}: worst found")
-    target = float(rows[0]["target_shade8_lsb"])
-    ax.axhline(target, color="grey", linewidth=0.8)
+        colour = style.form_colour(form)
+        ax.plot(mine["pixels"], mine["bound_shade8_lsb"], marker="o", color=colour, label=f"{form}: bound")
+        ax.plot(mine["pixels"], mine["worst_found_shade8_lsb"], marker="x", linestyle="--", color=colour,
+                label=f"{form}: worst found")
+    ax.axhline(float(rows["target_shade8_lsb"].iloc[0]), color="grey", linewidth=0.8)
     ax.set_xscale("log", base=2)
     ax.set_xlabel("pixels per line n")
     ax.set_ylabel("max 255 |N - ideal| (8-bit shade LSB)")
     ax.set_title("Certified configurations: proven bound and worst line found")
     ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
-    fig.savefig(sys.argv[2], dpi=110)
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("csv", help="the CSV normgen widths --csv wrote")
+    parser.add_argument("bound_png", metavar="BOUND.png", help="bound and worst line found against n")
+    parser.add_argument("cost_png", metavar="COST.png", nargs="?", help="cost_ge against n (optional)")
+    args = parser.parse_args(argv)
+    style.use()
+    rows = certified(args.csv)
+    if rows.empty:
+        print("plot_widths: error: no certified row with a bound in " + args.csv, file=sys.stderr)
+        return 1
+    if args.cost_png:
+        plot_cost(rows, args.cost_png)
+    plot_bound(rows, args.bound_png)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -1,9 +1,6 @@
 #!/usr/bin/env python3
 """Edges of a normgen VCD as JSON: count and times of the strobes on 34, rises and falls of 35,
-per line. Times in ps.
-
-usage: edges.py RUN.vcd [--out FILE.json]
-"""
+per line. Times in ps."""
 import argparse
 import json
 import sys
@@ -12,8 +9,8 @@ from normgen_vcd import DeviceVcd, handshake_edges
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("vcd")
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("vcd", help="VCD written by normgen run --vcd")
     parser.add_argument("--out", help="write the JSON here instead of stdout")
     args = parser.parse_args(argv)
     text = json.dumps(handshake_edges(DeviceVcd(args.vcd)), indent=1)

@@ -1,9 +1,6 @@
 #!/usr/bin/env python3
 """Fig. 5-style timing diagram of a normgen VCD: pins 31, 32, 33, 34, 35, nets 36, 37, the
-count of counter 14 and the X slice registers, under the patent's names.
-
-usage: fig5.py RUN.vcd --out FIG.png|FIG.svg [--start NS] [--end NS] [--title T] [--json DATA.json]
-"""
+count of counter 14 and the X slice registers, under the patent's names."""
 import argparse
 import json
 import sys
@@ -85,8 +82,8 @@ def render(data: dict, out: str, title: str) -> None:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("vcd")
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("vcd", help="VCD written by normgen run --vcd")
     parser.add_argument("--out", required=True, help="PNG or SVG file")
     parser.add_argument("--start", type=float, default=0.0, help="window start, ns (default 0)")
     parser.add_argument("--end", type=float, help="window end, ns (default: end of the VCD)")

@@ -6,6 +6,8 @@ picoseconds (the VCD's timescale is 1 ps), values integers (buses optionally two
 """
 from __future__ import annotations
 
+import sys
+
 import vcdvcd
 
 DEVICE_SCOPE = "SystemC.device."
@@ -85,3 +87,7 @@ def handshake_edges(vcd: DeviceVcd) -> dict:
         "busy": {"rise_ps": busy_rise, "fall_ps": busy_fall},
         "lines": lines,
     }
+
+
+if __name__ == "__main__":
+    sys.exit("normgen_vcd.py is the VCD reader of fig5.py, fig5_wavedrom.py and edges.py, not a command")
