@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "device_config.hpp"
 #include "form_registry.hpp"
 #include "input_error.hpp"
 #include "list_parse.hpp"
@@ -22,12 +23,14 @@ const char* const help =
     "Measures the accuracy and cost of the patent's recurrence and of the prior art over a grid of\n"
     "bit widths and lines; one CSV row per grid point (columns: docs/exploration.md).\n"
     "Lists are comma-separated; integer lists also take ranges A..B and A..B:STEP.\n"
-    "  --forms LIST           patent, reinsch, restart:K, lyon, deering:T, linear-renorm, slerp\n"
-    "                         (default patent)\n"
-    "  --widths LIST          W, normal registers, bits, 6..48 (default 16)\n"
-    "  --cos-widths LIST      C, register 13 / k register / table entries, bits, 6..48 (default 16)\n"
-    "  --rounding LIST        truncate, nearest (default truncate)\n"
-    "  --carry-in LIST        0 (patent literal), 1 (corrected) (default 0,1)\n"
+    "  --forms LIST           patent, feedback, reinsch, reinsch-scaled:G, restart:K, lyon, deering:T,\n"
+    "                         linear-renorm, slerp (default patent)\n"
+    "  --variant V            corrected or patent: the defaults of --rounding and --carry-in, as in\n"
+    "                         run (default corrected: nearest, 1; patent: truncate, 0)\n"
+    "  --widths LIST          W, normal registers, bits, 6..48 (default 24, as run)\n"
+    "  --cos-widths LIST      C, register 13 / k register / table entries, bits, 6..48 (default 24)\n"
+    "  --rounding LIST        truncate, nearest (default: the variant's)\n"
+    "  --carry-in LIST        0 (patent literal), 1 (corrected) (default: the variant's)\n"
     "  --pixels LIST          n, pixels per line, 3..1048576 (default 256)\n"
     "  --psi-deg LIST         angle between N_A and N_B, degrees, 0..179.9 (default 45)\n"
     "  --random-pairs K       instead of --psi-deg: K seeded random unit pairs, 1..1000000\n"
@@ -62,12 +65,17 @@ SweepRequest parse_request(const Options& o) {
     SweepRequest r;
     explore::SweepGrid& g = r.grid;
     g.forms = explore::parse_forms(o.text("--forms", "patent"));
-    g.widths = int_list<int>(o, "--widths", "16", ref::min_width, ref::max_width);
-    g.cos_widths = int_list<int>(o, "--cos-widths", "16", ref::min_width, ref::max_width);
+    // The same defaults as run: the variant's preset (DeviceConfig::preset).
+    const std::string variant = o.text("--variant", "corrected");
+    if (variant != "corrected" && variant != "patent")
+        throw InputError("--variant must be corrected or patent, got '" + variant + "'");
+    const ref::ArithConfig preset = DeviceConfig::preset(variant).arith;
+    g.widths = int_list<int>(o, "--widths", std::to_string(preset.width), ref::min_width, ref::max_width);
+    g.cos_widths = int_list<int>(o, "--cos-widths", std::to_string(preset.cos_width), ref::min_width, ref::max_width);
     g.roundings.clear();
-    for (const std::string& name : explore::split_list(o.text("--rounding", "truncate"), "--rounding"))
+    for (const std::string& name : explore::split_list(o.text("--rounding", ref::to_string(preset.rounding)), "--rounding"))
         g.roundings.push_back(ref::parse_rounding(name));
-    g.carry_ins = int_list<int>(o, "--carry-in", "0,1", 0, 1);
+    g.carry_ins = int_list<int>(o, "--carry-in", std::to_string(preset.carry_in), 0, 1);
     g.pixels = int_list<long long>(o, "--pixels", "256", 3, explore::max_sweep_pixels);
     if (o.has("--psi-deg") + o.has("--random-pairs") + o.has("--lines") > 1)
         throw InputError("--psi-deg, --random-pairs and --lines exclude each other: give one");
@@ -99,7 +107,7 @@ std::string command_line(const Args& args) {
 
 int command_sweep(const Args& args) {
     const Options o(args,
-                    {"--forms", "--widths", "--cos-widths", "--rounding", "--carry-in", "--pixels", "--psi-deg",
+                    {"--forms", "--variant", "--widths", "--cos-widths", "--rounding", "--carry-in", "--pixels", "--psi-deg",
                      "--random-pairs", "--lines", "--seed", "--threshold-shade8", "--threads", "--shard", "--csv", "--per-pixel-csv"},
                     {"--help", "--no-progress"});
     if (o.flag("--help")) {

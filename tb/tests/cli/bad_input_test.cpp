@@ -311,9 +311,9 @@ TEST(BadInput, LimitsAreCheckedBeforeAnythingIsBuilt) {
     // Once built for 27 s and 1.3 GB before the grid cap, or ended in bad_alloc.
     const auto start = std::chrono::steady_clock::now();
     expect_all_rejected({
-        {"sweep --no-progress --random-pairs 100000 --pixels 3..1000:10", {"the grid has 20000000 points, more than 10000000"}},
-        {"sweep --no-progress --random-pairs 1000000 --pixels 3..3000:100", {"the grid has 60000000 points"}},
-        {"sweep --no-progress --pixels 1000000,1000001 --psi-deg 10,20 --per-pixel-csv " + temp_path("pp.csv"),
+        {"sweep --no-progress --carry-in 0,1 --random-pairs 100000 --pixels 3..1000:10", {"the grid has 20000000 points, more than 10000000"}},
+        {"sweep --no-progress --carry-in 0,1 --random-pairs 1000000 --pixels 3..3000:100", {"the grid has 60000000 points"}},
+        {"sweep --no-progress --carry-in 0,1 --pixels 1000000,1000001 --psi-deg 10,20 --per-pixel-csv " + temp_path("pp.csv"),
          {"--per-pixel-csv: the grid has 8000004 pixel rows"}},
         // 2^22 strobes of the wrapped counter 14 plus the line itself: past the record limit.
         {"run --misuse start-without-load --counter-width 22", {"the run would record", "per-run record limit 4194304"}},

@@ -69,8 +69,8 @@ TEST(SweepCli, EveryInvalidOptionExitsTwoWithOneLineNamingIt) {
         {"--threads 0", "--threads must be an integer in [1, 256], got 0"},
         {"--threshold-shade8 0", "--threshold-shade8 must be a number in (0"},
         {"--csv /nonexistent-dir/x.csv", "--csv: cannot write '/nonexistent-dir/x.csv': directory '/nonexistent-dir' does not exist"},
-        {"--per-pixel-csv /tmp/x.csv --widths 6..48 --pixels 100000", "--per-pixel-csv: the grid has 8600000 pixel rows, more than 5000000"},
-        {"--widths 6..48 --cos-widths 6..48 --rounding truncate,nearest --pixels 3..1000 --psi-deg 1,2,3",
+        {"--per-pixel-csv /tmp/x.csv --widths 6..48 --carry-in 0,1 --pixels 100000", "--per-pixel-csv: the grid has 8600000 pixel rows, more than 5000000"},
+        {"--widths 6..48 --cos-widths 6..48 --rounding truncate,nearest --carry-in 0,1 --pixels 3..1000 --psi-deg 1,2,3",
          "the grid has 22143624 points, more than 10000000"},
         {"--bogus 1", "unknown option '--bogus'"},
         {"--widths", "--widths needs a value"},
@@ -88,7 +88,7 @@ TEST(SweepCli, EveryInvalidOptionExitsTwoWithOneLineNamingIt) {
 TEST(SweepCli, WritesTheCsvAndNoPartialFile) {
     const std::string path = testing::TempDir() + "sweep_cli.csv";
     std::remove(path.c_str());
-    const Outcome o = run_sweep("--forms patent,reinsch --widths 10,12 --pixels 20 --psi-deg 30 --threads 2 --csv " + path);
+    const Outcome o = run_sweep("--forms patent,reinsch --widths 10,12 --carry-in 0,1 --pixels 20 --psi-deg 30 --threads 2 --csv " + path);
     EXPECT_EQ(o.exit_code, 0) << o.stderr_text;
     std::ifstream csv(path);
     ASSERT_TRUE(csv.good());
