@@ -25,6 +25,11 @@ ScaledCoefficient scale_coefficient(double k, int cos_width) {
     return s;
 }
 
+ScaledCoefficient line_coefficient(const ref::LineSetup& setup, int cos_width) {
+    const double half_phi_sin = std::sin(setup.phi / 2);
+    return scale_coefficient(4 * half_phi_sin * half_phi_sin, cos_width);
+}
+
 Cost ReinschForm::cost(const ref::ArithConfig& arith, long long) const {
     Cost c;
     c.multipliers = 3;
@@ -41,8 +46,7 @@ Cost ReinschForm::cost(const ref::ArithConfig& arith, long long) const {
 
 void ReinschForm::run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const {
     const ref::LineSetup s = patent_setup(line.setup, arith);
-    const double half_phi_sin = std::sin(s.phi / 2);
-    const ScaledCoefficient k = scale_coefficient(4 * half_phi_sin * half_phi_sin, arith.cos_width);
+    const ScaledCoefficient k = line_coefficient(s, arith.cos_width);
     const int w = arith.width;
     std::array<ref::code_t, 3> n = s.n1, d{};
     for (int i = 0; i < 3; ++i) d[i] = s.n1[i] - s.n0[i];  // the set-up loads D(1) = N(1) - N(0)

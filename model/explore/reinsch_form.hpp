@@ -14,6 +14,8 @@ struct ScaledCoefficient {
     int frac_bits = 0;         // k = mantissa * 2^-frac_bits
 };
 ScaledCoefficient scale_coefficient(double k, int cos_width);
+// k = 4 sin^2(phi/2) of a line's set-up, scaled: what both Reinsch forms load.
+ScaledCoefficient line_coefficient(const ref::LineSetup& setup, int cos_width);
 
 class ReinschForm : public Form {
 public:

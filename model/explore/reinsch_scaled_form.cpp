@@ -24,8 +24,7 @@ Cost ReinschScaledForm::cost(const ref::ArithConfig& arith, long long) const {
 
 void ReinschScaledForm::run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const {
     const ref::LineSetup s = patent_setup(line.setup, arith);
-    const double half_phi_sin = std::sin(s.phi / 2);
-    const ScaledCoefficient k = scale_coefficient(4 * half_phi_sin * half_phi_sin, arith.cos_width);
+    const ScaledCoefficient k = line_coefficient(s, arith.cos_width);
     const int w = arith.width, d_width = arith.width + guard_bits_;
     std::array<ref::code_t, 3> n = s.n1, d{};
     for (int i = 0; i < 3; ++i) d[i] = (s.n1[i] - s.n0[i]) * (ref::code_t{1} << guard_bits_);  // D(1), exact
