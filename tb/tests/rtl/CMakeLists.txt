@@ -40,6 +40,7 @@ set_tests_properties(rtl_synth_small PROPERTIES LABELS "integration")
 add_test(NAME rtl_synth_table
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/synth.py --normgen $<TARGET_FILE:normgen>
           --config 8,8,nearest --config 12,12,nearest --config 16,16,truncate --config 16,16,nearest
-          --config 16,24,nearest --config 24,24,nearest --config 32,32,nearest
+          --config 16,24,nearest --config 24,24,nearest
           --work ${CMAKE_CURRENT_BINARY_DIR}/synth_table --csv ${CMAKE_CURRENT_BINARY_DIR}/synth_table.csv)
-set_tests_properties(rtl_synth_table PROPERTIES LABELS "regression")
+# The six configurations of docs/rtl.md (32 x 32 runs Yosys for more than an hour here).
+set_tests_properties(rtl_synth_table PROPERTIES LABELS "regression" TIMEOUT 3600)
