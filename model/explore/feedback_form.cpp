@@ -28,7 +28,7 @@ void FeedbackForm::run(const LineInput& line, const ref::ArithConfig& arith, Lin
         for (int i = 0; i < 3; ++i) {
             const ref::wide_t product = ref::wide_t{s.cos_code} * (ref::wide_t{cur[i]} * 2) + residual[i];
             const ref::wide_t kept = (product + half) >> cut;  // floor, or round half up
-            residual[i] = product - (kept << cut);
+            residual[i] = product - kept * (ref::wide_t{1} << cut);  // a left shift of a negative value is UB in C++17
             const ref::wide_t sum = kept - prev[i] - 1 + arith.carry_in;
             overflow |= !ref::fits_signed(sum, w);
             next[i] = ref::wrap_signed(sum, w);

@@ -24,6 +24,7 @@
 using normgen::test::read_file;
 using normgen::test::run_normgen;
 using normgen::test::temp_path;
+using normgen::test::without_asan_stack_notice;
 
 namespace {
 std::string fresh_dir(const std::string& name) {
@@ -60,7 +61,7 @@ normgen::test::ProcessResult run_with_file_limit(const std::string& args, rlim_t
     }
     int status = 0;
     waitpid(pid, &status, 0);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_file(out), read_file(err)};
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_file(out), without_asan_stack_notice(read_file(err))};
 }
 
 // One error line, the last one on stderr (the checkers' findings of a simulation that ran may

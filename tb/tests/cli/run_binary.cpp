@@ -17,8 +17,17 @@ ProcessResult run_normgen(const std::string& args) {
     ProcessResult r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     r.out = read_file(out);
-    r.err = read_file(err);
+    r.err = without_asan_stack_notice(read_file(err));
     return r;
+}
+
+std::string without_asan_stack_notice(const std::string& err) {
+    const std::size_t at = err.find("WARNING: ASan is ignoring requested __asan_handle_no_return");
+    if (at == std::string::npos) return err;
+    const std::size_t begin = err.rfind('\n', at) == std::string::npos ? 0 : err.rfind('\n', at) + 1;
+    const std::string last = "For details see https://github.com/google/sanitizers/issues/189\n";
+    const std::size_t end = err.find(last, at);
+    return end == std::string::npos ? err : err.substr(0, begin) + err.substr(end + last.size());
 }
 
 std::string read_file(const std::string& path) {

@@ -11,6 +11,11 @@ struct ProcessResult {
 };
 
 ProcessResult run_normgen(const std::string& args);
+
+// `err` without AddressSanitizer's notice that it cannot unpoison SystemC's coroutine stacks when
+// an exception is thrown after the kernel ran (printed once per process, ASan builds only): it is
+// the sanitizer's line, not normgen's. Real ASan reports stay.
+std::string without_asan_stack_notice(const std::string& err);
 std::string read_file(const std::string& path);
 std::string temp_path(const std::string& name);  // a fresh path under the test's temp directory
 

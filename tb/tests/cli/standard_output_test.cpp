@@ -14,12 +14,13 @@
 using normgen::test::read_file;
 using normgen::test::run_normgen;
 using normgen::test::temp_path;
+using normgen::test::without_asan_stack_notice;
 
 namespace {
 normgen::test::ProcessResult run_into_dev_full(const std::string& args) {
     const std::string err = temp_path("dev_full_stderr.txt");
     const int status = std::system((std::string(NORMGEN_BINARY) + " " + args + " >/dev/full 2>" + err).c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), "", read_file(err)};
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), "", without_asan_stack_notice(read_file(err))};
 }
 }  // namespace
 
