@@ -10,7 +10,7 @@ import matplotlib
 matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 
-from normgen_vcd import DeviceVcd  # noqa: E402
+from normgen_vcd import DeviceVcd, add_window_arguments, window_ps  # noqa: E402
 
 # (VCD name, label, kind): "wire", "bus" (unsigned) or "signed" (two's complement)
 TRACES = [
@@ -85,16 +85,12 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("vcd", help="VCD written by normgen run --vcd")
     parser.add_argument("--out", required=True, help="PNG or SVG file")
-    parser.add_argument("--start", type=float, default=0.0, help="window start, ns (default 0)")
-    parser.add_argument("--end", type=float, help="window end, ns (default: end of the VCD)")
+    add_window_arguments(parser)
     parser.add_argument("--title", default="", help="figure title (default: the VCD's name)")
     parser.add_argument("--json", help="also write the extracted traces here")
     args = parser.parse_args(argv)
     vcd = DeviceVcd(args.vcd)
-    start = round(args.start * 1000)
-    end = vcd.end_ps if args.end is None else round(args.end * 1000)
-    if not 0 <= start < end:
-        parser.error(f"--start/--end: need 0 <= start < end, got {args.start} and {end / 1000}")
+    start, end = window_ps(parser, args, vcd)
     data = extract(vcd, start, end)
     render(data, args.out, args.title or args.vcd)
     if args.json:

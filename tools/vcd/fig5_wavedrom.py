@@ -15,7 +15,7 @@ import sys
 import wavedrom
 
 import fig5
-from normgen_vcd import DeviceVcd
+from normgen_vcd import DeviceVcd, add_window_arguments, window_ps
 
 # Above this many slots the diagram is unreadable: ask for a window or a coarser step instead.
 MAX_SLOTS = 200
@@ -83,16 +83,12 @@ def main(argv=None) -> int:
     parser.add_argument("vcd", help="VCD written by normgen run --vcd")
     parser.add_argument("--json", required=True, help="WaveDrom JSON to write")
     parser.add_argument("--svg", help="also render the JSON to this SVG file")
-    parser.add_argument("--start", type=float, default=0.0, help="window start, ns (default 0)")
-    parser.add_argument("--end", type=float, help="window end, ns (default: end of the VCD)")
+    add_window_arguments(parser)
     parser.add_argument("--step", type=float, help="time per slot, ns (default: the largest that divides every change)")
     parser.add_argument("--title", default="", help="diagram title (default: the VCD's name)")
     args = parser.parse_args(argv)
     vcd = DeviceVcd(args.vcd)
-    start = round(args.start * 1000)
-    end = vcd.end_ps if args.end is None else round(args.end * 1000)
-    if not 0 <= start < end:
-        parser.error(f"--start/--end: need 0 <= start < end, got {args.start} and {end / 1000}")
+    start, end = window_ps(parser, args, vcd)
     if args.step is not None and args.step <= 0:
         parser.error(f"--step: need a positive time, got {args.step}")
     try:

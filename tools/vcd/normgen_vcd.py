@@ -89,5 +89,20 @@ def handshake_edges(vcd: DeviceVcd) -> dict:
     }
 
 
+def add_window_arguments(parser) -> None:
+    """--start/--end of a time window in ns, as fig5.py and fig5_wavedrom.py take them."""
+    parser.add_argument("--start", type=float, default=0.0, help="window start, ns (default 0)")
+    parser.add_argument("--end", type=float, help="window end, ns (default: end of the VCD)")
+
+
+def window_ps(parser, args, vcd: DeviceVcd) -> tuple[int, int]:
+    """The window of --start/--end in ps; a parser error unless 0 <= start < end."""
+    start = round(args.start * 1000)
+    end = vcd.end_ps if args.end is None else round(args.end * 1000)
+    if not 0 <= start < end:
+        parser.error(f"--start/--end: need 0 <= start < end, got {args.start} and {end / 1000}")
+    return start, end
+
+
 if __name__ == "__main__":
     sys.exit("normgen_vcd.py is the VCD reader of fig5.py, fig5_wavedrom.py and edges.py, not a command")

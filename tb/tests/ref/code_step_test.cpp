@@ -6,19 +6,12 @@
 #include <random>
 
 #include "reference_line.hpp"
+#include "random_code.hpp"
 
 using namespace normgen;
 using namespace normgen::ref;
 
-namespace {
-code_t random_code(std::mt19937_64& rng, code_t lo, code_t hi) {
-    switch (rng() % 4) {
-        case 0: return lo;
-        case 1: return hi;
-        default: return std::uniform_int_distribution<code_t>(lo, hi)(rng);
-    }
-}
-}  // namespace
+using normgen::test::random_code;
 
 TEST(CodeStep, EqualsTheBlockFunctionsOnEveryWidth) {
     std::mt19937_64 rng(14);

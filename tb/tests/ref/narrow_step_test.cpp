@@ -5,18 +5,11 @@
 #include <random>
 
 #include "datapath.hpp"
+#include "random_code.hpp"
 
 using namespace normgen::ref;
 
-namespace {
-code_t random_code(std::mt19937_64& rng, code_t lo, code_t hi) {
-    switch (rng() % 4) {
-        case 0: return lo;
-        case 1: return hi;
-        default: return std::uniform_int_distribution<code_t>(lo, hi)(rng);
-    }
-}
-}  // namespace
+using normgen::test::random_code;
 
 TEST(NarrowStep, EqualsTheWideStepOnEveryWidthItCovers) {
     std::mt19937_64 rng(18419);
