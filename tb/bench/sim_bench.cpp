@@ -18,7 +18,7 @@
 #include "bench_report.hpp"
 #include "child_process.hpp"
 #include "input_error.hpp"
-#include "options.hpp"
+#include "command_line.hpp"
 #include "sim_bench_cases.hpp"
 
 using namespace normgen;
@@ -51,7 +51,7 @@ const char* const help =
 const std::set<std::string> value_options{"--out", "--pixels", "--lines", "--vcd-lines", "--repeat", "--seed",
                                           "--quantum-ns", "--max-scaling-lines", "--case"};
 
-CaseRequest parse_request(const cli::Options& o) {
+CaseRequest parse_request(const cli::CommandLine& o) {
     CaseRequest r;
     r.pixels = o.integer("--pixels", 256, 3, 65538, "counter 14 of 16 bits");
     r.lines = o.integer("--lines", 1000, 1, 1000000);
@@ -62,7 +62,7 @@ CaseRequest parse_request(const cli::Options& o) {
 }
 
 // Child mode: run one case, print its JSON line.
-int run_child_case(const cli::Options& o) {
+int run_child_case(const cli::CommandLine& o) {
     CaseRequest r = parse_request(o);
     r.name = o.text("--case", "");
     const auto& names = case_names();
@@ -112,7 +112,7 @@ std::string load_average() {
 
 class Orchestrator {
 public:
-    explicit Orchestrator(const cli::Options& o)
+    explicit Orchestrator(const cli::CommandLine& o)
         : request_(parse_request(o)),
           out_dir_(o.text("--out", "out/bench")),
           vcd_lines_(o.integer("--vcd-lines", 100, 1, 10000)),
@@ -195,11 +195,10 @@ private:
 
 int sc_main(int argc, char* argv[]) {
     try {
-        const cli::Options o(std::vector<std::string>(argv + 1, argv + argc), value_options, {"--help", "--no-scaling"});
-        if (o.flag("--help")) {
-            std::cout << help;
-            return 0;
-        }
+        cli::CommandLine o("sim_bench", help);
+        for (const std::string& name : value_options) o.value(name, "VALUE", "");
+        o.flag("--no-scaling", "");
+        if (const auto done = o.parse(std::vector<std::string>(argv + 1, argv + argc))) return *done;
         if (o.has("--case")) return run_child_case(o);
         Orchestrator orchestrator(o);
         return orchestrator.run();

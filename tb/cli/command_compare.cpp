@@ -19,31 +19,25 @@ namespace {
 // Both models' outcomes are kept: 4.2 M normals measured 0.3 GB and 24 s, so this bound ~1.3 GB.
 constexpr long long max_compared_normals = 1LL << 24;
 
-const char* const help =
-    "usage: normgen compare [options]\n"
-    "Runs seeded random lines (unit and near-parallel normals, idle gaps of every clock phase, some\n"
-    "reset mid-line) through the TLM model and the pin-level model behind the TLM-to-pin transactor,\n"
-    "with the same TLM test sequence, and compares every normal bit-exactly and every 34 strobe and\n"
-    "35 fall to the picosecond (docs/tlm.md).\n"
-    "Exit status: 0 no difference, 1 a difference, 2 bad input, 3 internal error.\n\n";
 }  // namespace
 
 int command_compare(const Args& args) {
-    const Options o(args,
-                    merge({device_value_options, {"--lines", "--seed", "--min-pixels", "--max-pixels", "--clock-ns",
-                                                  "--quantum-ns", "--reset-fraction", "--show"}}),
-                    {"--help"});
-    if (o.flag("--help")) {
-        std::cout << help << device_options_help
-                  << "  --lines K                    random lines, 1..10000000, lines x max-pixels <= 2^24 (default 1000)\n"
-                     "  --seed S                     random seed (default 1)\n"
-                     "  --min-pixels N, --max-pixels M  pixel counts log-uniform in [N, M] (default 3, 1024)\n"
-                     "  --clock-ns P                 period of clock 32 in ns, a multiple of 0.002 (default 100)\n"
-                     "  --quantum-ns Q               run the TLM model's initiator decoupled with this quantum\n"
-                     "  --reset-fraction F           share of lines reset mid-way, 0..1 (default 0.05)\n"
-                     "  --show D                     differences printed (default 10)\n";
-        return 0;
-    }
+    CommandLine o("normgen compare",
+                  "Runs seeded random lines (unit and near-parallel normals, idle gaps of every clock phase, some\n"
+                  "reset mid-line) through the TLM model and the pin-level model behind the TLM-to-pin transactor,\n"
+                  "with the same TLM test sequence, and compares every normal bit-exactly and every 34 strobe and\n"
+                  "35 fall to the picosecond (docs/tlm.md).\n"
+                  "Exit status: 0 no difference, 1 a difference, 2 bad input, 3 internal error.");
+    add_device_options(o);
+    o.value("--lines", "K", "random lines, 1..10000000, lines x max-pixels <= 2^24 (default 1000)");
+    o.value("--seed", "S", "random seed (default 1)");
+    o.value("--min-pixels", "N", "pixel counts log-uniform in [N, --max-pixels] (default 3)");
+    o.value("--max-pixels", "M", "pixel counts log-uniform in [--min-pixels, M] (default 1024)");
+    o.value("--clock-ns", "P", "period of clock 32 in ns, a multiple of 0.002 (default 100)");
+    o.value("--quantum-ns", "Q", "run the TLM model's initiator decoupled with this quantum");
+    o.value("--reset-fraction", "F", "share of lines reset mid-way, 0..1 (default 0.05)");
+    o.value("--show", "D", "differences printed (default 10)");
+    if (const auto done = o.parse(args)) return *done;
     const DeviceConfig config = parse_device_config(o);
     if (const std::string why = tlm_model::unsupported_reason(config); !why.empty())
         throw InputError("the TLM model does not imitate a device that cannot work (" + why +
@@ -58,7 +52,7 @@ int command_compare(const Args& args) {
     random.count = o.integer("--lines", 1000, 1, std::max(1LL, std::min(10000000LL, max_compared_normals / random.max_pixels)),
                              "at most " + std::to_string(max_compared_normals) + " normals of --max-pixels lines");
     random.seed = static_cast<unsigned long long>(o.integer("--seed", 1, 0, 1LL << 62));
-    random.reset_fraction = o.real("--reset-fraction", 0.05, 0.0, 1.0, Options::Lower::closed);
+    random.reset_fraction = o.real("--reset-fraction", 0.05, 0.0, 1.0, CommandLine::Lower::closed);
     const auto shown = static_cast<std::size_t>(o.integer("--show", 10, 0, 1000000));
     tb::TlmBenchOptions options;
     options.config = config;

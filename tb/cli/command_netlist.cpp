@@ -10,13 +10,9 @@
 namespace normgen::cli {
 
 int command_netlist(const Args& args) {
-    const Options o(args, device_value_options, {"--help"});
-    if (o.flag("--help")) {
-        std::cout << "usage: normgen netlist [device options]\n"
-                     "Prints one 'port signal' pair per line for every leaf module of the device.\n"
-                  << device_options_help;
-        return 0;
-    }
+    CommandLine o("normgen netlist", "Prints one 'port signal' pair per line for every leaf module of the device.");
+    add_device_options(o);
+    if (const auto done = o.parse(args)) return *done;
     tb::TestbenchOptions options;
     options.config = parse_device_config(o);
     tb::Testbench bench("tb", options);

@@ -10,23 +10,16 @@
 
 namespace normgen::cli {
 
-namespace {
-const char* const help =
-    "usage: normgen ref [options]\n"
-    "Computes one line with the bit-accurate reference arithmetic (what the datapath computes)\n"
-    "and prints every normal against the ideal slerp; with --lines FILE, every line of FILE.\n";
-}
-
 int command_ref(const Args& args) {
-    const Options o(args, merge({device_value_options, line_value_options, {"--csv", "--rows", "--lines"}}), {"--help"});
-    if (o.flag("--help")) {
-        std::cout << help << device_options_help << line_options_help
-                  << "  --lines FILE                 lines, one row 'ax,ay,az bx,by,bz' each (# comments), of --pixels\n"
-                     "                               pixels, instead of --na/--nb\n"
-                     "  --csv FILE                   per-pixel CSV of the (first) line (docs/csv-format.md)\n"
-                     "  --rows R                     rows printed, 0 for none (default 40)\n";
-        return 0;
-    }
+    CommandLine o("normgen ref",
+                  "Computes one line with the bit-accurate reference arithmetic (what the datapath computes)\n"
+                  "and prints every normal against the ideal slerp; with --lines FILE, every line of FILE.");
+    add_device_options(o);
+    add_line_options(o);
+    o.value("--lines", "FILE", "lines, one row 'ax,ay,az bx,by,bz' each (# comments), of --pixels pixels, instead of --na/--nb");
+    o.value("--csv", "FILE", "per-pixel CSV of the (first) line (docs/csv-format.md)");
+    o.value("--rows", "R", "rows printed, 0 for none (default 40)");
+    if (const auto done = o.parse(args)) return *done;
     if (o.has("--lines") && !lines_from_file(o)) throw InputError("--lines takes a FILE of lines (write ./" + *o.value("--lines") + " for a file of that name)");
     const DeviceConfig config = parse_device_config(o);
     const std::vector<ref::LineSetup> setups = parse_line_setups(o, config);

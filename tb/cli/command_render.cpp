@@ -177,7 +177,7 @@ int command_render(const Args& args) {
     if (r.model == "ref") {
         image = render::rasterise(scene, r.size, phong, device);
     } else {
-        SimulatedSpans spans(device, config, r.model == "pin" ? tb::TlmTarget::pin_transactor : tb::TlmTarget::tlm_model);
+        tb::SimulatedSpans spans(device, config, r.model == "pin" ? tb::TlmTarget::pin_transactor : tb::TlmTarget::tlm_model);
         render::rasterise(scene, r.size, phong, spans);  // records the spans
         spans.simulate();
         image = render::rasterise(scene, r.size, phong, spans);

@@ -10,7 +10,7 @@
 #include "form_registry.hpp"
 #include "input_error.hpp"
 #include "list_parse.hpp"
-#include "options.hpp"
+#include "command_line.hpp"
 #include "output_set.hpp"
 #include "sweep_csv.hpp"
 #include "sweep_shard.hpp"
@@ -18,32 +18,25 @@
 namespace normgen::cli {
 
 namespace {
-const char* const help =
-    "usage: normgen sweep [options]\n"
-    "Measures the accuracy and cost of the patent's recurrence and of the prior art over a grid of\n"
-    "bit widths and lines; one CSV row per grid point (columns: docs/exploration.md).\n"
-    "Lists are comma-separated; integer lists also take ranges A..B and A..B:STEP.\n"
-    "  --forms LIST           patent, feedback, reinsch, reinsch-scaled:G, restart:K, lyon, deering:T,\n"
-    "                         linear-renorm, slerp (default patent)\n"
-    "  --variant V            corrected or patent: the defaults of --rounding and --carry-in, as in\n"
-    "                         run (default corrected: nearest, 1; patent: truncate, 0)\n"
-    "  --widths LIST          W, normal registers, bits, 6..48 (default 24, as run)\n"
-    "  --cos-widths LIST      C, register 13 / k register / table entries, bits, 6..48 (default 24)\n"
-    "  --rounding LIST        truncate, nearest (default: the variant's)\n"
-    "  --carry-in LIST        0 (patent literal), 1 (corrected) (default: the variant's)\n"
-    "  --pixels LIST          n, pixels per line, 3..1048576 (default 256)\n"
-    "  --psi-deg LIST         angle between N_A and N_B, degrees, 0..179.9 (default 45)\n"
-    "  --random-pairs K       instead of --psi-deg: K seeded random unit pairs, 1..1000000\n"
-    "  --lines FILE           instead of --psi-deg: one line per row, 'ax,ay,az bx,by,bz', # comments\n"
-    "                         (psi_deg is then measured)\n"
-    "  --seed S               first pair's seed (pair k uses S + k), 0..2^62 (default 1)\n"
-    "  --threshold-shade8 X   error for first_pixel_over_threshold, 8-bit shade LSB (default 0.5)\n"
-    "  --threads N            worker threads, 1..256 (default: all cores)\n"
-    "  --shard K/N            only the K-th of N slices of the rows, 1 <= K <= N: shards 1..N\n"
-    "                         concatenated are the unsharded rows (tools/cluster_sweep.py runs them)\n"
-    "  --csv FILE             summary CSV (default: standard output)\n"
-    "  --per-pixel-csv FILE   also one row per pixel of every grid point (small grids only)\n"
-    "  --no-progress          no progress lines on standard error\n";
+void add_options(CommandLine& c) {
+    c.value("--forms", "LIST", "patent, feedback, reinsch, reinsch-scaled:G, restart:K, lyon, deering:T, linear-renorm, slerp (default patent)");
+    c.value("--variant", "V", "corrected or patent: the defaults of --rounding and --carry-in, as in run (default corrected: nearest, 1; patent: truncate, 0)");
+    c.value("--widths", "LIST", "W, normal registers, bits, 6..48 (default 24, as run)");
+    c.value("--cos-widths", "LIST", "C, register 13 / k register / table entries, bits, 6..48 (default 24)");
+    c.value("--rounding", "LIST", "truncate, nearest (default: the variant's)");
+    c.value("--carry-in", "LIST", "0 (patent literal), 1 (corrected) (default: the variant's)");
+    c.value("--pixels", "LIST", "n, pixels per line, 3..1048576 (default 256)");
+    c.value("--psi-deg", "LIST", "angle between N_A and N_B, degrees, 0..179.9 (default 45)");
+    c.value("--random-pairs", "K", "instead of --psi-deg: K seeded random unit pairs, 1..1000000");
+    c.value("--lines", "FILE", "instead of --psi-deg: one line per row, 'ax,ay,az bx,by,bz', # comments (psi_deg is then measured)");
+    c.value("--seed", "S", "first pair's seed (pair k uses S + k), 0..2^62 (default 1)");
+    c.value("--threshold-shade8", "X", "error for first_pixel_over_threshold, 8-bit shade LSB (default 0.5)");
+    c.value("--threads", "N", "worker threads, 1..256 (default: all cores)");
+    c.value("--shard", "K/N", "only the K-th of N slices of the rows, 1 <= K <= N: shards 1..N concatenated are the unsharded rows (tools/cluster_sweep.py runs them)");
+    c.value("--csv", "FILE", "summary CSV (default: standard output)");
+    c.value("--per-pixel-csv", "FILE", "also one row per pixel of every grid point (small grids only)");
+    c.flag("--no-progress", "no progress lines on standard error");
+}
 
 constexpr long long max_per_pixel_rows = 5000000;
 
@@ -55,13 +48,13 @@ struct SweepRequest {
 };
 
 template <typename T>
-std::vector<T> int_list(const Options& o, const std::string& name, const std::string& fallback, long long min, long long max) {
+std::vector<T> int_list(const CommandLine& o, const std::string& name, const std::string& fallback, long long min, long long max) {
     std::vector<T> values;
     for (const long long v : explore::parse_int_list(o.text(name, fallback), name, min, max)) values.push_back(static_cast<T>(v));
     return values;
 }
 
-SweepRequest parse_request(const Options& o) {
+SweepRequest parse_request(const CommandLine& o) {
     SweepRequest r;
     explore::SweepGrid& g = r.grid;
     g.forms = explore::parse_forms(o.text("--forms", "patent"));
@@ -106,14 +99,12 @@ std::string command_line(const Args& args) {
 }  // namespace
 
 int command_sweep(const Args& args) {
-    const Options o(args,
-                    {"--forms", "--variant", "--widths", "--cos-widths", "--rounding", "--carry-in", "--pixels", "--psi-deg",
-                     "--random-pairs", "--lines", "--seed", "--threshold-shade8", "--threads", "--shard", "--csv", "--per-pixel-csv"},
-                    {"--help", "--no-progress"});
-    if (o.flag("--help")) {
-        std::cout << help;
-        return 0;
-    }
+    CommandLine o("normgen sweep",
+                  "Measures the accuracy and cost of the patent's recurrence and of the prior art over a grid of\n"
+                  "bit widths and lines; one CSV row per grid point (columns: docs/exploration.md).\n"
+                  "Lists are comma-separated; integer lists also take ranges A..B and A..B:STEP.");
+    add_options(o);
+    if (const auto done = o.parse(args)) return *done;
     const SweepRequest request = parse_request(o);
     // Every limit from the grid's counts, before a line is built.
     const auto points = explore::make_form_points(request.grid);

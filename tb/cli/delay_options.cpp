@@ -13,19 +13,20 @@ namespace normgen::cli {
 
 using sc_core::sc_time;
 
-const std::set<std::string> delay_value_options{"--delays", "--delay", "--timing-limits"};
+void add_delay_options(CommandLine& c) {
+    const char* const group = "Delays and timing checks";
+    c.value("--delays", "zero|typical",
+            "block propagation delays: zero (cycle view, default) or the typical 74LS figures of docs/timing.md "
+            "(gate 10, flip-flop 25, counter 16, register 21, mux 15, multiplier 100, adder 58 ns at W=16)", group);
+    c.value("--delay", "TYPE=TIME[,...]",
+            "override one block type: gate, flip-flop, counter, register, mux, multiplier, adder; TIME like 10ns, "
+            "2.5ns, 800ps (bare number: ns)", group);
+    c.value("--timing-limits", "K=TIME[,...]",
+            "timing checks: setup, hold (window around every write / count / strobe edge), pulse (narrower pulses "
+            "on 34-37 are glitches); default 0 with zero delays (same-instant races only), else 20/5/20 ns", group);
+}
 
-const char* const delay_options_help =
-    "  --delays zero|typical        block propagation delays: zero (cycle view, default) or the typical\n"
-    "                               74LS figures of docs/timing.md (gate 10, flip-flop 25, counter 16,\n"
-    "                               register 21, mux 15, multiplier 100, adder 58 ns at W=16)\n"
-    "  --delay TYPE=TIME[,...]      override one block type: gate, flip-flop, counter, register, mux,\n"
-    "                               multiplier, adder; TIME like 10ns, 2.5ns, 800ps (bare number: ns)\n"
-    "  --timing-limits K=TIME[,...] timing checks: setup, hold (window around every write / count /\n"
-    "                               strobe edge), pulse (narrower pulses on 34-37 are glitches);\n"
-    "                               default 0 with zero delays (same-instant races only), else 20/5/20 ns\n";
-
-double parse_clock_ns(const Options& o) {
+double parse_clock_ns(const CommandLine& o) {
     const double ns = o.real("--clock-ns", 100.0, 0.0, 1e9);
     const double half_ps = ns * 1000 / 2;
     if (half_ps < 1 || std::fabs(half_ps - std::round(half_ps)) > 1e-6)
@@ -34,7 +35,7 @@ double parse_clock_ns(const Options& o) {
     return ns;
 }
 
-sc_time parse_quantum(const Options& o) {
+sc_time parse_quantum(const CommandLine& o) {
     const sc_time quantum(o.real("--quantum-ns", 1000, 0.0, 1e9), sc_core::SC_NS);
     if (quantum == sc_core::SC_ZERO_TIME)
         throw InputError("--quantum-ns must be at least 0.001 (the 1 ps time resolution), got '" +
@@ -86,7 +87,7 @@ void for_each_pair(const std::string& list, const std::string& option,
 }
 }  // namespace
 
-pin::DelayProfile parse_delay_profile(const Options& o, int width) {
+pin::DelayProfile parse_delay_profile(const CommandLine& o, int width) {
     const std::string profile = o.text("--delays", "zero");
     pin::DelayProfile delays;
     if (profile == "typical")
@@ -107,7 +108,7 @@ pin::DelayProfile parse_delay_profile(const Options& o, int width) {
     return delays;
 }
 
-tb::TimingLimits parse_timing_limits(const Options& o, const pin::DelayProfile& delays) {
+tb::TimingLimits parse_timing_limits(const CommandLine& o, const pin::DelayProfile& delays) {
     tb::TimingLimits limits = delays.is_zero() ? tb::TimingLimits::for_zero_delay() : tb::TimingLimits::for_ttl();
     if (const auto list = o.value("--timing-limits")) {
         for_each_pair(*list, "--timing-limits", [&limits](const std::string& key, const std::string& time) {
@@ -122,7 +123,7 @@ tb::TimingLimits parse_timing_limits(const Options& o, const pin::DelayProfile& 
     return limits;
 }
 
-double run_clock_ns(const Options& o, int width) {
+double run_clock_ns(const CommandLine& o, int width) {
     if (o.has("--clock-ns")) return parse_clock_ns(o);
     const pin::DelayProfile delays = parse_delay_profile(o, width);
     if (delays.is_zero()) return parse_clock_ns(o);
@@ -133,10 +134,9 @@ double run_clock_ns(const Options& o, int width) {
     return std::ceil(period);
 }
 
-void apply_delay_options(const Options& o, int width, tb::TestbenchOptions& bench) {
-    bench.delays = parse_delay_profile(o, width);
-    bench.timing_checks = parse_timing_limits(o, bench.delays);
-    if (!bench.delays.is_zero()) bench.timing = tb::driver_timing_for_74ls();
+void apply_delay_options(const CommandLine& o, int width, tb::RunRequest& run) {
+    run.delays = parse_delay_profile(o, width);
+    run.timing_limits = parse_timing_limits(o, run.delays);
 }
 
 }  // namespace normgen::cli

@@ -3,35 +3,33 @@
 //   --delays zero|typical          the profile (zero: cycle view; typical: 74LS parts)
 //   --delay TYPE=TIME[,...]        per-block-type overrides, e.g. gate=10ns,multiplier=60ns
 //   --timing-limits KEY=TIME[,...] set-up / hold windows and the glitch threshold
-#include <set>
 #include <string>
 
-#include "options.hpp"
-#include "testbench.hpp"
+#include "command_line.hpp"
+#include "run_request.hpp"
 
 namespace normgen::cli {
 
-extern const std::set<std::string> delay_value_options;
-extern const char* const delay_options_help;
+void add_delay_options(CommandLine& c);
 
 // --clock-ns: a period in (0, 1e9] ns that is a whole number of 2 ps, so both half periods of
 // clock 32 are whole 1 ps resolution units (otherwise the simulated clock differs from the one asked).
-double parse_clock_ns(const Options& options);
+double parse_clock_ns(const CommandLine& options);
 
 // The clock of `run`: --clock-ns if given; with non-zero delays and no --clock-ns, the shortest
 // period the device's clocked paths allow (tb::clocked_paths, docs/timing.md), rounded up to
 // whole ns; else 100 ns.
-double run_clock_ns(const Options& options, int width);
+double run_clock_ns(const CommandLine& options, int width);
 // --quantum-ns: the initiator's global quantum, at least the 1 ps resolution.
-sc_core::sc_time parse_quantum(const Options& options);
+sc_core::sc_time parse_quantum(const CommandLine& options);
 
 // "10ns", "2.5 ns", "500ps", "1us", or a bare number of ns; >= 0. InputError names `option`.
 sc_core::sc_time parse_time(const std::string& text, const std::string& option);
 
-pin::DelayProfile parse_delay_profile(const Options& options, int width);
-tb::TimingLimits parse_timing_limits(const Options& options, const pin::DelayProfile& delays);
+pin::DelayProfile parse_delay_profile(const CommandLine& options, int width);
+tb::TimingLimits parse_timing_limits(const CommandLine& options, const pin::DelayProfile& delays);
 
-// Delays, timing-check limits and, with delays, a driver timing the 74LS parts accept.
-void apply_delay_options(const Options& options, int width, tb::TestbenchOptions& bench);
+// The run's delays and timing-check limits.
+void apply_delay_options(const CommandLine& options, int width, tb::RunRequest& run);
 
 }  // namespace normgen::cli

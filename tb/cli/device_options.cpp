@@ -7,30 +7,30 @@
 
 namespace normgen::cli {
 
-const std::set<std::string> device_value_options = {
-    "--variant",   "--width",    "--cos-width",  "--rounding",   "--carry-in",     "--counter-width",
-    "--ff-set",    "--ff41-d",   "--mux-select", "--start-edge", "--pin27-wiring", "--counter-load"};
-const std::set<std::string> line_value_options = {"--na", "--nb", "--pixels"};
+void add_device_options(CommandLine& c) {
+    const char* const group = "Device";
+    c.value("--variant", "patent|corrected", "preset of every open-point switch (default corrected)", group);
+    c.value("--width", "W", "normal registers and adders, bits, 6..48 (default 24)", group);
+    c.value("--cos-width", "C", "register 13 (cos phi), bits, 6..48 (default 24)", group);
+    c.value("--rounding", "truncate|nearest", "product bits into the adder (preset: patent truncate, corrected nearest)", group);
+    c.value("--carry-in", "0|1", "adder carry-in, OP1 (preset: patent 0, corrected 1)", group);
+    c.value("--counter-width", "K", "counter 14, bits, 2..32 (default 16)", group);
+    c.value("--ff-set", "grounded|inactive", "S inputs of flip-flops 39/41, OP3", group);
+    c.value("--ff41-d", "q|qn", "D of flip-flop 41 from Q or inverted Q of 39, OP4", group);
+    c.value("--mux-select", "text|working", "what 35 = 0 selects in multiplexers 44/47, OP5", group);
+    c.value("--start-edge", "falling|rising", "edge of pin 31 that sets flip-flop 39, OP6", group);
+    c.value("--pin27-wiring", "description|claim", "registers written by pin 27, OP8", group);
+    c.value("--counter-load", "n-2|n-3", "value loaded into counter 14, OP9", group);
+}
 
-const char* const device_options_help =
-    "  --variant patent|corrected   preset of every open-point switch (default corrected)\n"
-    "  --width W                    normal registers and adders, bits, 6..48 (default 24)\n"
-    "  --cos-width C                register 13 (cos phi), bits, 6..48 (default 24)\n"
-    "  --rounding truncate|nearest  product bits into the adder (preset: patent truncate, corrected nearest)\n"
-    "  --carry-in 0|1               adder carry-in, OP1 (preset: patent 0, corrected 1)\n"
-    "  --counter-width K            counter 14, bits, 2..32 (default 16)\n"
-    "  --ff-set grounded|inactive   S inputs of flip-flops 39/41, OP3\n"
-    "  --ff41-d q|qn                D of flip-flop 41 from Q or inverted Q of 39, OP4\n"
-    "  --mux-select text|working    what 35 = 0 selects in multiplexers 44/47, OP5\n"
-    "  --start-edge falling|rising  edge of pin 31 that sets flip-flop 39, OP6\n"
-    "  --pin27-wiring description|claim  registers written by pin 27, OP8\n"
-    "  --counter-load n-2|n-3       value loaded into counter 14, OP9\n";
-const char* const line_options_help =
-    "  --na X,Y,Z                   normal at the first pixel (default 0,0,1)\n"
-    "  --nb X,Y,Z                   normal at the last pixel (default 1,0,0)\n"
-    "  --pixels N                   pixels in the line, >= 3 (default 16)\n";
+void add_line_options(CommandLine& c) {
+    const char* const group = "Line";
+    c.value("--na", "X,Y,Z", "normal at the first pixel (default 0,0,1)", group);
+    c.value("--nb", "X,Y,Z", "normal at the last pixel (default 1,0,0)", group);
+    c.value("--pixels", "N", "pixels in the line, >= 3 (default 16)", group);
+}
 
-DeviceConfig parse_device_config(const Options& o) {
+DeviceConfig parse_device_config(const CommandLine& o) {
     DeviceConfig config = DeviceConfig::preset(o.text("--variant", "corrected"));
     config.arith.width = static_cast<int>(o.integer("--width", config.arith.width, ref::min_width, ref::max_width));
     config.arith.cos_width =
@@ -50,7 +50,7 @@ DeviceConfig parse_device_config(const Options& o) {
     return config;
 }
 
-LineRequest parse_line(const Options& o, const DeviceConfig& config) {
+LineRequest parse_line(const CommandLine& o, const DeviceConfig& config) {
     LineRequest line;
     line.na = ref::parse_vec3(o.text("--na", "0,0,1"), "--na");
     line.nb = ref::parse_vec3(o.text("--nb", "1,0,0"), "--nb");
@@ -64,12 +64,12 @@ LineRequest parse_line(const Options& o, const DeviceConfig& config) {
     return line;
 }
 
-bool lines_from_file(const Options& o) {
+bool lines_from_file(const CommandLine& o) {
     const auto value = o.value("--lines");
     return value && value->find_first_not_of("0123456789") != std::string::npos;
 }
 
-std::vector<ref::LineSetup> parse_line_setups(const Options& o, const DeviceConfig& config) {
+std::vector<ref::LineSetup> parse_line_setups(const CommandLine& o, const DeviceConfig& config) {
     const LineRequest line = parse_line(o, config);
     if (!lines_from_file(o)) return {ref::setup_line(line.na, line.nb, line.pixels, config)};
     for (const char* option : {"--na", "--nb"})
@@ -88,12 +88,6 @@ std::vector<ref::LineSetup> parse_line_setups(const Options& o, const DeviceConf
         }
     }
     return setups;
-}
-
-std::set<std::string> merge(std::initializer_list<std::set<std::string>> sets) {
-    std::set<std::string> all;
-    for (const auto& s : sets) all.insert(s.begin(), s.end());
-    return all;
 }
 
 }  // namespace normgen::cli

@@ -7,17 +7,17 @@
 
 namespace normgen::cli {
 
-const std::set<std::string> misuse_value_options = {"--misuse", "--misuse-after", "--stop-cycles", "--reset-after"};
-
-const char* const misuse_options_help =
-    "  --misuse KIND                the driver commits one protocol misuse on the first line, then runs\n"
-    "                               the --lines clean lines (docs/misuse.md): reset-mid-line,\n"
-    "                               start-while-busy, load-while-busy, start-without-load (a second\n"
-    "                               Start with no load; 2^K strobes from the wrapped counter 14),\n"
-    "                               clock-stopped, load-held-low, overlapping-writes\n"
-    "  --misuse-after S             commit it after S strobes of the line (default 5; below the strobes)\n"
-    "  --stop-cycles K              clock-stopped: periods clock 32 stays stopped (default 4)\n"
-    "  --reset-after S              the same as --misuse reset-mid-line --misuse-after S\n";
+void add_misuse_options(CommandLine& c) {
+    const char* const group = "Protocol misuse";
+    c.value("--misuse", "KIND",
+            "the driver commits one protocol misuse on the first line, then runs the --lines clean lines "
+            "(docs/misuse.md): reset-mid-line, start-while-busy, load-while-busy, start-without-load (a second "
+            "Start with no load; 2^K strobes from the wrapped counter 14), clock-stopped, load-held-low, "
+            "overlapping-writes", group);
+    c.value("--misuse-after", "S", "commit it after S strobes of the line (default 5; below the strobes)", group);
+    c.value("--stop-cycles", "K", "clock-stopped: periods clock 32 stays stopped (default 4)", group);
+    c.value("--reset-after", "S", "the same as --misuse reset-mid-line --misuse-after S", group);
+}
 
 namespace {
 const std::map<std::string, tb::Misuse> kinds = {
@@ -27,7 +27,7 @@ const std::map<std::string, tb::Misuse> kinds = {
     {"overlapping-writes", tb::Misuse::overlapping_writes},
 };
 
-tb::Misuse parse_kind(const Options& o) {
+tb::Misuse parse_kind(const CommandLine& o) {
     if (o.has("--reset-after")) {
         if (o.has("--misuse")) throw InputError("--reset-after and --misuse exclude each other");
         return tb::Misuse::reset_mid_line;
@@ -41,9 +41,9 @@ tb::Misuse parse_kind(const Options& o) {
 }
 }  // namespace
 
-bool has_misuse(const Options& o) { return o.has("--misuse") || o.has("--reset-after"); }
+bool has_misuse(const CommandLine& o) { return o.has("--misuse") || o.has("--reset-after"); }
 
-MisusePlan plan_misuse(const Options& o, const tb::LineJob& clean, long long lines, const DeviceConfig& config) {
+MisusePlan plan_misuse(const CommandLine& o, const tb::LineJob& clean, long long lines, const DeviceConfig& config) {
     MisusePlan plan;
     for (const char* option : {"--misuse-after", "--stop-cycles"})
         if (o.has(option) && !o.has("--misuse"))

@@ -11,11 +11,11 @@
 #include "span_device.hpp"
 #include "tlm_bench.hpp"
 
-namespace normgen::cli {
+namespace normgen::tb {
 
 class SimulatedSpans : public render::SpanSource {
 public:
-    SimulatedSpans(const render::SpanDevice& reference, const DeviceConfig& config, tb::TlmTarget target);
+    SimulatedSpans(const render::SpanDevice& reference, const DeviceConfig& config, TlmTarget target);
 
     void run(ref::Vec3 na, ref::Vec3 nb, long long n, render::SpanNormals& out) const override;
     // Simulates the recorded spans; throws std::runtime_error if the simulation did not finish.
@@ -28,10 +28,10 @@ private:
     };
     const render::SpanDevice& reference_;
     DeviceConfig config_;
-    tb::TlmTarget target_;
+    TlmTarget target_;
     mutable std::vector<Span> spans_;  // recorded by the first pass, checked by the second
     std::vector<std::vector<std::array<ref::code_t, 3>>> lines_;  // N(0) .. N(n-1) of each span
     mutable std::size_t next_ = 0;
 };
 
-}  // namespace normgen::cli
+}  // namespace normgen::tb

@@ -1,6 +1,6 @@
 #include "literal_notes.hpp"
 
-namespace normgen::cli {
+namespace normgen::report {
 
 void print_literal_notes(std::ostream& out, const DeviceConfig& c) {
     const Variant& v = c.variant;
@@ -20,4 +20,4 @@ void print_literal_notes(std::ostream& out, const DeviceConfig& c) {
         note("OP9 counter loaded with n-2: the borrow comes one strobe late, so n-1 normals are strobed (N(2)..N(n))");
 }
 
-}  // namespace normgen::cli
+}  // namespace normgen::report

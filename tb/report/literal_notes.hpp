@@ -5,8 +5,8 @@
 
 #include "device_config.hpp"
 
-namespace normgen::cli {
+namespace normgen::report {
 
 void print_literal_notes(std::ostream& out, const DeviceConfig& config);
 
-}  // namespace normgen::cli
+}  // namespace normgen::report

@@ -5,9 +5,9 @@
 #include "line_setup.hpp"
 #include "reference_line.hpp"
 
-namespace normgen::cli {
+namespace normgen::tb {
 
-SimulatedSpans::SimulatedSpans(const render::SpanDevice& reference, const DeviceConfig& config, tb::TlmTarget target)
+SimulatedSpans::SimulatedSpans(const render::SpanDevice& reference, const DeviceConfig& config, TlmTarget target)
     : reference_(reference), config_(config), target_(target) {}
 
 void SimulatedSpans::run(ref::Vec3 na, ref::Vec3 nb, long long n, render::SpanNormals& out) const {
@@ -25,9 +25,9 @@ void SimulatedSpans::run(ref::Vec3 na, ref::Vec3 nb, long long n, render::SpanNo
 }
 
 void SimulatedSpans::simulate() {
-    tb::TlmBenchOptions options;
+    TlmBenchOptions options;
     options.config = config_;
-    tb::TlmBench bench("render", options, {tb::TlmRun(target_)});
+    TlmBench bench("render", options, {TlmRun(target_)});
     std::vector<ref::LineSetup> setups;
     for (const Span& s : spans_) {
         setups.push_back(ref::setup_line(s.na, s.nb, s.n, config_));
@@ -46,4 +46,4 @@ void SimulatedSpans::simulate() {
     }
 }
 
-}  // namespace normgen::cli
+}  // namespace normgen::tb

@@ -3,11 +3,11 @@
 // ready -> load figure and the outcome of the race of open point 10.
 #include <ostream>
 
-#include "testbench.hpp"
+#include "run_outcome.hpp"
 
-namespace normgen::cli {
+namespace normgen::report {
 
 void print_delays(std::ostream& out, const pin::DelayProfile& delays);
-void print_timing(std::ostream& out, const tb::TimingChecker& checker);
+void print_timing(std::ostream& out, const TimingFindings& findings);
 
-}  // namespace normgen::cli
+}  // namespace normgen::report

@@ -4,7 +4,7 @@
 #include <map>
 #include <sstream>
 
-namespace normgen::cli {
+namespace normgen::report {
 
 void print_delays(std::ostream& out, const pin::DelayProfile& delays) {
     if (delays.is_zero()) {
@@ -70,27 +70,26 @@ void print_op10(std::ostream& out, const std::vector<tb::Op10Capture>& captures)
 }
 }  // namespace
 
-void print_timing(std::ostream& out, const tb::TimingChecker& checker) {
-    const auto& l = checker.limits();
-    const auto& r = checker.record();
-    const auto& e = checker.errors();
+void print_timing(std::ostream& out, const TimingFindings& findings) {
+    const auto& l = findings.limits;
+    const auto& e = findings.errors;
     out << "timing checks (set-up " << l.setup.to_string() << ", hold " << l.hold.to_string() << ", min pulse "
-        << l.min_pulse.to_string() << "): " << r.checked_edges << " edges checked; violations: set-up "
+        << l.min_pulse.to_string() << "): " << findings.checked_edges << " edges checked; violations: set-up "
         << count_of(e, "setup") << ", hold " << count_of(e, "hold") << ", race " << count_of(e, "race") << ", glitch "
         << count_of(e, "glitch") << ", paths " << count_of(e, "path") << ", handshake limits "
         << e.count("strobe-period") + e.count("strobe-width") + e.count("start-late") + e.count("end-late") << '\n'
-        << "  35 falls -> next load (27 rises): " << r.ready_to_load.to_string() << '\n';
+        << "  35 falls -> next load (27 rises): " << findings.ready_to_load.to_string() << '\n';
     double min_period = 0;
-    for (const auto& p : checker.paths()) min_period = std::max(min_period, p.min_period_ns);
+    for (const auto& p : findings.paths) min_period = std::max(min_period, p.min_period_ns);
     if (min_period > 0) {
         out << "  clocked paths (from the delay profile):\n";
-        for (const auto& p : checker.paths()) out << "    " << tb::describe(p) << '\n';
+        for (const auto& p : findings.paths) out << "    " << tb::describe(p) << '\n';
         out << "  minimum clock period for these delays: " << min_period << " ns\n";
     }
-    print_op10(out, checker.op10());
+    print_op10(out, findings.op10);
     if (const long long races = e.warnings("op10-race"))
         out << "  (" << races << " OP10 window findings reported as warnings: the write is the line's last and its "
                "result is reloaded before the next Start)\n";
 }
 
-}  // namespace normgen::cli
+}  // namespace normgen::report

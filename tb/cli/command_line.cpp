@@ -1,0 +1,103 @@
+#include "command_line.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "input_error.hpp"
+#include "standard_output.hpp"
+
+namespace normgen::cli {
+
+CommandLine::CommandLine(const std::string& program, const std::string& description)
+    : app_(description, program) {
+    app_.set_help_flag("--help", "this help");
+}
+
+void CommandLine::value(const std::string& name, const std::string& value_name, const std::string& help,
+                        const std::string& group) {
+    app_.add_option(name, values_[name], help)->type_name(value_name)->group(group);
+}
+
+void CommandLine::flag(const std::string& name, const std::string& help, const std::string& group) {
+    app_.add_flag(name, flags_[name], help)->group(group);
+}
+
+std::optional<int> CommandLine::parse(const Args& args) {
+    // CLI11 would take `--csv --pixels 8` as a --csv without a value and a stray 8, and `--pixels
+    // 8 --pixels 9` as the last; the contract names the mistake, so the pairs are checked first.
+    std::vector<std::string> pairs;
+    std::map<std::string, int> seen;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        const std::size_t eq = arg.find('=');
+        const std::string name = arg.rfind("--", 0) == 0 ? arg.substr(0, eq) : "";
+        const CLI::Option* option = name.empty() ? nullptr : app_.get_option_no_throw(name);
+        if (!option) throw InputError("unknown option '" + arg + "' (see --help)");
+        if (option->get_expected_max() == 0) {
+            if (eq != std::string::npos) throw InputError(name + " takes no value");
+            pairs.push_back(name);
+            continue;
+        }
+        if (seen[name]++) throw InputError(name + " given twice");
+        if (eq == std::string::npos) {
+            if (i + 1 >= args.size()) throw InputError(name + " needs a value");
+            // A value starting with "--" goes as --csv=--x.
+            if (args[i + 1].rfind("--", 0) == 0)
+                throw InputError(name + " needs a value, got the option '" + args[i + 1] + "'");
+            pairs.insert(pairs.end(), {name, args[++i]});
+        } else if (eq + 1 == arg.size()) {
+            pairs.insert(pairs.end(), {name, ""});  // CLI11 reads `--x=` as no value
+        } else {
+            pairs.push_back(arg);
+        }
+    }
+    std::vector<std::string> reversed(pairs.rbegin(), pairs.rend());  // CLI11 takes them last first
+    try {
+        app_.parse(reversed);
+    } catch (const CLI::CallForHelp&) {
+        std::cout << app_.help();
+        output::finish_standard_output();
+        return 0;
+    } catch (const CLI::ParseError& e) {
+        throw InputError(e.what());  // not reached by the pairs above; one line all the same
+    }
+    return std::nullopt;
+}
+
+std::string CommandLine::text(const std::string& name, const std::string& fallback) const {
+    return value(name).value_or(fallback);
+}
+
+long long CommandLine::integer(const std::string& name, long long fallback, long long min, long long max,
+                               const std::string& why) const {
+    const auto& v = value(name);
+    if (!v) return fallback;
+    const std::string range = " must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+    const std::string because = why.empty() ? "" : " (" + why + ")";
+    char* end = nullptr;
+    errno = 0;
+    const long long parsed = std::strtoll(v->c_str(), &end, 10);
+    if (v->empty() || *end != '\0' || errno == ERANGE) throw InputError(name + range + ", got '" + *v + "'" + because);
+    if (parsed < min || parsed > max) throw InputError(name + range + ", got " + *v + because);
+    return parsed;
+}
+
+double CommandLine::real(const std::string& name, double fallback, double min, double max, Lower lower) const {
+    const auto& v = value(name);
+    if (!v) return fallback;
+    char* end = nullptr;
+    errno = 0;
+    const double parsed = std::strtod(v->c_str(), &end);
+    const bool below = lower == Lower::open ? !(parsed > min) : !(parsed >= min);
+    if (v->empty() || *end != '\0' || errno == ERANGE || !std::isfinite(parsed) || below || parsed > max) {
+        std::ostringstream range;
+        range << (lower == Lower::open ? "(" : "[") << min << ", " << max << "]";
+        throw InputError(name + " must be a number in " + range.str() + ", got '" + *v + "'");
+    }
+    return parsed;
+}
+
+}  // namespace normgen::cli

@@ -1,0 +1,61 @@
+#include "run_session.hpp"
+
+#include <sys/stat.h>
+
+#include "csv_writer.hpp"
+#include "gtkw_writer.hpp"
+#include "input_error.hpp"
+#include "output_set.hpp"
+#include "run_model.hpp"
+#include "vcd_capture.hpp"
+
+namespace normgen::tb {
+
+namespace {
+// X writes the regular files X.vcd and X.gtkw beside X; X itself must not be a device.
+output::AtomicFile& add_vcd_file(output::OutputSet& outputs, const NamedFile& given, const std::string& path) {
+    const std::string& n = given.name;
+    const auto not_regular = [&n](const std::string& file) {
+        return InputError(n + ": '" + file + "' is not a regular file (" + n + " X writes the files X.vcd and X.gtkw)");
+    };
+    if (given.path.empty()) throw InputError(n + " needs a file name, got ''");
+    struct stat s {};
+    if (stat(given.path.c_str(), &s) == 0 && S_ISDIR(s.st_mode))
+        throw InputError(n + ": '" + given.path + "' is a directory, not a file name");
+    if (stat(given.path.c_str(), &s) == 0 && !S_ISREG(s.st_mode)) throw not_regular(given.path);
+    if (stat(path.c_str(), &s) == 0 && !S_ISREG(s.st_mode) && !S_ISDIR(s.st_mode)) throw not_regular(path);
+    return outputs.add(path, n);
+}
+}  // namespace
+
+int run_session(RunRequest request, const RunFiles& files, const report::RunReportLayout& layout, std::ostream& out) {
+    // Every output is checked and its temporary created before the simulation starts.
+    output::OutputSet outputs;
+    output::AtomicFile* csv = files.csv ? &outputs.add(files.csv->path, files.csv->name) : nullptr;
+    std::optional<output::VcdCapture> vcd;  // its tracer writes into it until the run returns
+    output::AtomicFile* gtkw = nullptr;     // written after the run: the session zooms to its length
+    if (files.vcd) {
+        output::AtomicFile& file = add_vcd_file(outputs, *files.vcd, report::vcd_path_for(files.vcd->path));
+        gtkw = &add_vcd_file(outputs, *files.vcd, report::gtkw_path_for(files.vcd->path));
+        vcd.emplace(file);
+        request.vcd_path = vcd->tracer_path();
+    }
+    report::print_run_preamble(out, request.config, request.model == RunModel::pin ? &request.delays : nullptr);
+    const report::RunOutcome outcome = run_model(request);  // the bench, and with it the tracer, is closed
+    report::print_run_report(out, request.config, outcome, layout);
+    if (csv && outcome.shown) {
+        report::write_line_csv(csv->stream(), outcome.records[*outcome.shown],
+                               {{"clock_ns", std::to_string(request.clock_ns)}});
+    } else if (csv) {
+        out << "no line was recorded: no CSV written\n";
+        outputs.discard(*csv);
+    }
+    if (vcd) vcd->finish();
+    if (gtkw)
+        gtkw->stream() << report::gtkw_session(files.vcd->path, request.config,
+                                               static_cast<std::uint64_t>(outcome.end_time / sc_core::sc_time(1, sc_core::SC_PS)));
+    outputs.commit();
+    return outcome.errors == 0 ? 0 : 1;
+}
+
+}  // namespace normgen::tb

@@ -1,0 +1,26 @@
+#pragma once
+// `normgen run` end to end: its output files checked and opened before the simulation, the run,
+// the report on `out`, the CSV of the shown line, the VCD and its GTKWave session, all committed
+// together. Returns the exit code (0 every check held, 1 a check failed).
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "run_report.hpp"
+#include "run_request.hpp"
+
+namespace normgen::tb {
+
+// An output file and the name its errors give it (the command line's option).
+struct NamedFile {
+    std::string path, name;
+};
+
+struct RunFiles {
+    std::optional<NamedFile> csv;  // the shown line's per-pixel CSV
+    std::optional<NamedFile> vcd;  // X: X.vcd and the session X.gtkw (pin-level model only)
+};
+
+int run_session(RunRequest request, const RunFiles& files, const report::RunReportLayout& layout, std::ostream& out);
+
+}  // namespace normgen::tb
