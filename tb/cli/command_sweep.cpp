@@ -1,19 +1,14 @@
 // `normgen sweep`: the bit-width exploration of issue 5 (docs/exploration.md). Runs a grid of
 // forms x widths x lines through the reference arithmetic, no simulation kernel, on all cores.
-#include <cstdio>
 #include <iostream>
-#include <sstream>
 #include <thread>
 
-#include "commands.hpp"
+#include "command_line.hpp"
 #include "device_config.hpp"
 #include "form_registry.hpp"
 #include "input_error.hpp"
 #include "list_parse.hpp"
-#include "command_line.hpp"
-#include "output_set.hpp"
-#include "sweep_csv.hpp"
-#include "sweep_shard.hpp"
+#include "sweep_session.hpp"
 
 namespace normgen::cli {
 
@@ -38,15 +33,6 @@ void add_options(CommandLine& c) {
     c.flag("--no-progress", "no progress lines on standard error");
 }
 
-constexpr long long max_per_pixel_rows = 5000000;
-
-struct SweepRequest {
-    explore::SweepGrid grid;
-    int threads = 1;
-    bool progress = true;
-    explore::Shard shard;
-};
-
 template <typename T>
 std::vector<T> int_list(const CommandLine& o, const std::string& name, const std::string& fallback, long long min, long long max) {
     std::vector<T> values;
@@ -54,8 +40,8 @@ std::vector<T> int_list(const CommandLine& o, const std::string& name, const std
     return values;
 }
 
-SweepRequest parse_request(const CommandLine& o) {
-    SweepRequest r;
+tb::SweepJob parse_request(const CommandLine& o) {
+    tb::SweepJob r;
     explore::SweepGrid& g = r.grid;
     g.forms = explore::parse_forms(o.text("--forms", "patent"));
     // The same defaults as run: the variant's preset (DeviceConfig::preset).
@@ -85,12 +71,6 @@ SweepRequest parse_request(const CommandLine& o) {
     return r;
 }
 
-void print_progress(const explore::SweepProgress& p) {
-    std::fprintf(stderr, "normgen sweep: %lld/%lld grid points (%.0f%%), %.1f s, %.3g normals/s\n", p.points_done,
-                 p.points_total, 100.0 * static_cast<double>(p.points_done) / static_cast<double>(p.points_total),
-                 p.seconds, static_cast<double>(p.normals_done) / p.seconds);
-}
-
 std::string command_line(const Args& args) {
     std::string line = "normgen sweep";
     for (const auto& a : args) line += " " + a;
@@ -105,48 +85,11 @@ int command_sweep(const Args& args) {
                   "Lists are comma-separated; integer lists also take ranges A..B and A..B:STEP.");
     add_options(o);
     if (const auto done = o.parse(args)) return *done;
-    const SweepRequest request = parse_request(o);
-    // Every limit from the grid's counts, before a line is built.
-    const auto points = explore::make_form_points(request.grid);
-    const explore::ShardPlan plan = explore::plan_shard(request.grid, points, request.shard);
-    const bool per_pixel = o.has("--per-pixel-csv");
-    if (per_pixel) {
-        long double rows = 0;
-        for (const long long n : request.grid.pixels)
-            rows += static_cast<long double>(n) * static_cast<long double>(plan.grid_points / request.grid.pixels.size());
-        if (rows > max_per_pixel_rows)
-            throw InputError("--per-pixel-csv: the grid has " + std::to_string(static_cast<long long>(rows)) +
-                             " pixel rows, more than " + std::to_string(max_per_pixel_rows) + ": narrow the grid");
-    }
-    // Open the outputs before the work, so an unwritable or clashing path fails at once.
-    output::OutputSet outputs;
-    output::AtomicFile* csv = o.has("--csv") ? &outputs.add(*o.value("--csv"), "--csv") : nullptr;
-    output::AtomicFile* pixel_csv =
-        per_pixel ? &outputs.add(*o.value("--per-pixel-csv"), "--per-pixel-csv") : nullptr;
-    const auto lines = explore::make_lines(request.grid);
-
-    explore::SweepOptions options;
-    options.threads = request.threads;
-    options.trace_pixels = per_pixel;
-    options.threshold_shade8 = request.grid.threshold_shade8;
-    if (request.progress) options.progress = print_progress;
-    const auto start = std::chrono::steady_clock::now();
-    const auto results = explore::run_sweep_range(lines, points, plan.range, options);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-    std::ostringstream threshold;
-    threshold << request.grid.threshold_shade8;
-    const explore::HeaderKeys keys = {{"command", command_line(args)},
-                                      {"threshold_shade8_lsb", threshold.str()},
-                                      {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"}};
-    explore::write_summary_csv(csv ? csv->stream() : std::cout, lines, points, results, keys, plan.range.begin);
-    if (pixel_csv) explore::write_per_pixel_csv(pixel_csv->stream(), lines, points, results, keys, plan.range.begin);
-    outputs.commit();
-    if (request.progress) {
-        const long long normals = explore::count_normals(lines, plan.range);
-        std::fprintf(stderr, "normgen sweep: %lld grid points, %lld normals in %.2f s on %d threads (%.3g normals/s)\n",
-                     plan.range.size(), normals, seconds, request.threads, static_cast<double>(normals) / seconds);
-    }
+    tb::SweepJob job = parse_request(o);
+    job.command_line = command_line(args);
+    if (o.has("--csv")) job.csv = tb::NamedFile{*o.value("--csv"), "--csv"};
+    if (o.has("--per-pixel-csv")) job.per_pixel_csv = tb::NamedFile{*o.value("--per-pixel-csv"), "--per-pixel-csv"};
+    tb::sweep_session(job, std::cout);
     return 0;
 }
 

@@ -1,0 +1,26 @@
+#pragma once
+// `normgen sweep` end to end: the grid's limits checked before a line is built, the outputs
+// opened before the work, the sweep on `threads` threads, the summary CSV (on `out` without a
+// file) and the per-pixel CSV, progress and the closing figures on standard error.
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "run_session.hpp"
+#include "sweep_grid.hpp"
+#include "sweep_shard.hpp"
+
+namespace normgen::tb {
+
+struct SweepJob {
+    explore::SweepGrid grid;
+    int threads = 1;
+    bool progress = true;
+    explore::Shard shard;
+    std::string command_line;  // for the CSV header
+    std::optional<NamedFile> csv, per_pixel_csv;
+};
+
+void sweep_session(const SweepJob& job, std::ostream& out);
+
+}  // namespace normgen::tb
