@@ -8,10 +8,8 @@
 #include "delay_options.hpp"
 #include "device_options.hpp"
 #include "input_error.hpp"
-#include "outcome_compare.hpp"
-#include "random_tlm_lines.hpp"
+#include "compare_session.hpp"
 #include "supported_config.hpp"
-#include "tlm_bench.hpp"
 
 namespace normgen::cli {
 
@@ -42,7 +40,8 @@ int command_compare(const Args& args) {
     if (const std::string why = tlm_model::unsupported_reason(config); !why.empty())
         throw InputError("the TLM model does not imitate a device that cannot work (" + why +
                          "); compare a working configuration, e.g. --variant corrected --carry-in 0 --counter-load n-2");
-    tb::RandomLineOptions random;
+    tb::CompareJob job;
+    tb::RandomLineOptions& random = job.lines;
     const long long most = std::min(config.max_pixels(), max_compared_normals);
     const std::string up_to = most == config.max_pixels() ? "the largest line counter 14 holds" : "the normals compare keeps";
     random.min_pixels = o.integer("--min-pixels", 3, 3, most, "up to " + up_to);
@@ -53,26 +52,13 @@ int command_compare(const Args& args) {
                              "at most " + std::to_string(max_compared_normals) + " normals of --max-pixels lines");
     random.seed = static_cast<unsigned long long>(o.integer("--seed", 1, 0, 1LL << 62));
     random.reset_fraction = o.real("--reset-fraction", 0.05, 0.0, 1.0, CommandLine::Lower::closed);
-    const auto shown = static_cast<std::size_t>(o.integer("--show", 10, 0, 1000000));
-    tb::TlmBenchOptions options;
+    job.shown = static_cast<std::size_t>(o.integer("--show", 10, 0, 1000000));
+    tb::TlmBenchOptions& options = job.bench;
     options.config = config;
     options.clock_period = sc_core::sc_time(parse_clock_ns(o), sc_core::SC_NS);
     if (o.has("--quantum-ns")) options.quantum = parse_quantum(o);
 
-    tb::TlmBench bench("compare", options, {tb::TlmTarget::tlm_model, tb::TlmTarget::pin_transactor});
-    for (const auto& line : tb::random_tlm_lines(config, random, options.clock_period, options.timing)) bench.add_line(line);
-    const bool finished = bench.run();
-    const tb::OutcomeComparison c =
-        tb::compare_outcomes(bench.initiator(0).outcomes(), bench.initiator(1).outcomes(), shown);
-    for (const auto& s : c.shown) std::cout << "difference: " << s << '\n';
-    const long long bus_errors = bench.initiator(0).bus_errors() + bench.initiator(1).bus_errors();
-    std::cout << "compare: " << c.lines << " line(s), " << c.normals << " normals, " << c.differences
-              << " difference(s), " << bus_errors << " bus error(s); simulated " << sc_core::sc_time_stamp().to_string()
-              << " at a clock period of " << options.clock_period.to_string() << '\n';
-    const bool same = finished && c.differences == 0 && bus_errors == 0;
-    if (!finished) std::cout << "the simulation time budget ran out before both initiators finished\n";
-    std::cout << "result: " << (same ? "IDENTICAL" : "DIFFERENT") << '\n';
-    return same ? 0 : 1;
+    return tb::compare_session(job, std::cout);
 }
 
 }  // namespace normgen::cli

@@ -2,20 +2,17 @@
 // docs/exploration.md "Certified widths"). For each form and n: the cheapest configuration whose
 // proven bound meets the target (certified) and the cheapest the adversarial search cannot
 // break (unbroken). Written on the thin CLI (CLI11).
-#include <cstdio>
 #include <iostream>
-#include <sstream>
 #include <thread>
 
 #include "commands.hpp"
 #include "form_registry.hpp"
 #include "input_error.hpp"
 #include "list_parse.hpp"
-#include "output_set.hpp"
 #include "standard_output.hpp"
 #include "sweep_grid.hpp"
 #include "thin_cli.hpp"
-#include "widths_csv.hpp"
+#include "widths_session.hpp"
 
 namespace normgen::cli {
 
@@ -41,11 +38,6 @@ std::string command_line(const Args& args) {
     return line;
 }
 
-std::string text_of(double value) {
-    std::ostringstream s;
-    s << value;
-    return s.str();
-}
 }  // namespace
 
 int command_widths(const Args& args) {
@@ -73,43 +65,20 @@ int command_widths(const Args& args) {
     if (const auto done = parse_thin(app, args)) return *done;
 
     if (r.psi_min_deg > r.psi_max_deg) throw InputError("--psi-min-deg must not exceed --psi-max-deg");
-    const std::vector<long long> pixels = explore::parse_int_list(r.pixels, "--pixels", 3, max_widths_pixels);
-    const auto forms = explore::parse_forms(r.forms);
-    output::OutputSet outputs;
-    output::AtomicFile* csv = r.csv.empty() ? nullptr : &outputs.add(r.csv, "--csv");
-
-    explore::WidthTarget target;
-    target.shade8 = r.target_shade8;
-    target.degrees = r.target_deg;
-    explore::HeaderKeys keys = {{"command", command_line(args)},
-                                {"target_shade8_lsb", text_of(r.target_shade8)},
-                                {"psi_range_deg", text_of(r.psi_min_deg) + ".." + text_of(r.psi_max_deg)},
-                                {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"},
-                                {"certified", "bound_shade8_lsb is proven for every line in psi_range_deg (docs/error-bound.md)"},
-                                {"unbroken", "no line the adversarial search tried exceeds the target: evidence, not proof"}};
-    if (r.target_deg) keys.emplace_back("target_deg", text_of(*r.target_deg));
-    std::ostream& out = csv ? csv->stream() : std::cout;
-    explore::write_widths_header(out, keys);
-    for (const auto& form : forms)
-        for (const long long n : pixels) {
-            explore::WidthQuery q;
-            q.form = form.get();
-            q.pixels = n;
-            q.target = target;
-            q.psi = {r.psi_min_deg, r.psi_max_deg};
-            q.search.threads = r.threads;
-            q.search.seed = static_cast<std::uint64_t>(r.seed);
-            if (!r.no_progress) q.progress = [](const std::string& m) { std::fprintf(stderr, "normgen widths: %s\n", m.c_str()); };
-            for (const explore::WidthAnswer& a : explore::choose_widths(q))
-                explore::write_widths_row(out, {form->name(), n, target, form.get(), a});
-            out.flush();
-        }
-    if (csv) {
-        outputs.commit();
-        if (!r.no_progress) std::fprintf(stderr, "normgen widths: wrote %s\n", r.csv.c_str());
-    } else {
-        output::finish_standard_output();
-    }
+    tb::WidthsJob job;
+    job.pixels = explore::parse_int_list(r.pixels, "--pixels", 3, max_widths_pixels);
+    job.forms = explore::parse_forms(r.forms);
+    job.target.shade8 = r.target_shade8;
+    job.target.degrees = r.target_deg;
+    job.psi_min_deg = r.psi_min_deg;
+    job.psi_max_deg = r.psi_max_deg;
+    job.threads = r.threads;
+    job.seed = static_cast<std::uint64_t>(r.seed);
+    job.progress = !r.no_progress;
+    job.command_line = command_line(args);
+    if (!r.csv.empty()) job.csv = tb::NamedFile{r.csv, "--csv"};
+    tb::widths_session(job, std::cout);
+    if (!job.csv) output::finish_standard_output();
     return 0;
 }
 

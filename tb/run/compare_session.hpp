@@ -1,0 +1,20 @@
+#pragma once
+// `normgen compare` end to end: seeded random lines through the TLM model and, behind the
+// transactor, the pin-level model in one simulation; the differences and the verdict on `out`.
+// Returns the exit code (0 identical, 1 a difference).
+#include <ostream>
+
+#include "random_tlm_lines.hpp"
+#include "tlm_bench.hpp"
+
+namespace normgen::tb {
+
+struct CompareJob {
+    TlmBenchOptions bench;
+    RandomLineOptions lines;
+    std::size_t shown = 10;  // differences printed
+};
+
+int compare_session(const CompareJob& job, std::ostream& out);
+
+}  // namespace normgen::tb

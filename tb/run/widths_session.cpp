@@ -1,0 +1,51 @@
+#include "widths_session.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "output_set.hpp"
+#include "widths_csv.hpp"
+
+namespace normgen::tb {
+
+namespace {
+std::string text_of(double value) {
+    std::ostringstream s;
+    s << value;
+    return s.str();
+}
+}  // namespace
+
+void widths_session(const WidthsJob& job, std::ostream& standard_output) {
+    output::OutputSet outputs;
+    output::AtomicFile* csv = job.csv ? &outputs.add(job.csv->path, job.csv->name) : nullptr;
+    const explore::WidthTarget& target = job.target;
+    explore::HeaderKeys keys = {{"command", job.command_line},
+                                {"target_shade8_lsb", text_of(target.shade8)},
+                                {"psi_range_deg", text_of(job.psi_min_deg) + ".." + text_of(job.psi_max_deg)},
+                                {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"},
+                                {"certified", "bound_shade8_lsb is proven for every line in psi_range_deg (docs/error-bound.md)"},
+                                {"unbroken", "no line the adversarial search tried exceeds the target: evidence, not proof"}};
+    if (target.degrees) keys.emplace_back("target_deg", text_of(*target.degrees));
+    std::ostream& out = csv ? csv->stream() : standard_output;
+    explore::write_widths_header(out, keys);
+    for (const auto& form : job.forms)
+        for (const long long n : job.pixels) {
+            explore::WidthQuery q;
+            q.form = form.get();
+            q.pixels = n;
+            q.target = target;
+            q.psi = {job.psi_min_deg, job.psi_max_deg};
+            q.search.threads = job.threads;
+            q.search.seed = job.seed;
+            if (job.progress) q.progress = [](const std::string& m) { std::fprintf(stderr, "normgen widths: %s\n", m.c_str()); };
+            for (const explore::WidthAnswer& a : explore::choose_widths(q))
+                explore::write_widths_row(out, {form->name(), n, target, form.get(), a});
+            out.flush();
+        }
+    if (!csv) return;
+    outputs.commit();
+    if (job.progress) std::fprintf(stderr, "normgen widths: wrote %s\n", job.csv->path.c_str());
+}
+
+}  // namespace normgen::tb
