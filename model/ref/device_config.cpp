@@ -22,7 +22,7 @@ long long DeviceConfig::max_pixels() const {
 void DeviceConfig::validate() const {
     arith.validate();
     if (counter_width < ref::min_counter_width || counter_width > ref::max_counter_width)
-        throw InputError("--counter-width must be in [" + std::to_string(ref::min_counter_width) + ", " +
+        throw FieldError({"counter_width"}, "counter_width must be in [" + std::to_string(ref::min_counter_width) + ", " +
                          std::to_string(ref::max_counter_width) + "], got " + std::to_string(counter_width));
 }
 

@@ -20,7 +20,7 @@ struct DeviceConfig {
     static DeviceConfig preset(const std::string& name);
 
     long long max_pixels() const;  // the largest line whose counter value fits counter 14
-    void validate() const;         // throws InputError
+    void validate() const;         // throws FieldError naming the field and the allowed range
     // The `# key=value` header of CSVs and reports.
     std::vector<std::pair<std::string, std::string>> describe() const;
 };

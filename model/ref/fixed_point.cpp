@@ -10,15 +10,15 @@ double ArithConfig::lsb() const { return std::ldexp(1.0, -frac_bits()); }
 double ArithConfig::cos_lsb() const { return std::ldexp(1.0, -cos_frac_bits()); }
 
 void ArithConfig::validate() const {
-    auto check = [](int v, const char* option) {
+    auto check = [](int v, const char* field) {
         if (v < min_width || v > max_width)
-            throw InputError(std::string(option) + " must be in [" + std::to_string(min_width) + ", " +
+            throw FieldError({field}, std::string(field) + " must be in [" + std::to_string(min_width) + ", " +
                              std::to_string(max_width) + "], got " + std::to_string(v));
     };
-    check(width, "--width");
-    check(cos_width, "--cos-width");
+    check(width, "width");
+    check(cos_width, "cos_width");
     if (carry_in != 0 && carry_in != 1)
-        throw InputError("--carry-in must be 0 or 1, got " + std::to_string(carry_in));
+        throw FieldError({"carry_in"}, "carry_in must be 0 or 1, got " + std::to_string(carry_in));
 }
 
 std::string to_string(Rounding r) { return r == Rounding::truncate ? "truncate" : "nearest"; }
@@ -26,7 +26,7 @@ std::string to_string(Rounding r) { return r == Rounding::truncate ? "truncate" 
 Rounding parse_rounding(const std::string& text) {
     if (text == "truncate") return Rounding::truncate;
     if (text == "nearest") return Rounding::nearest;
-    throw InputError("--rounding must be truncate or nearest, got '" + text + "'");
+    throw FieldError({"rounding"}, "rounding must be truncate or nearest, got '" + text + "'");
 }
 
 code_t quantize(double value, int frac_bits, code_t min_code, code_t max_code) {

@@ -35,7 +35,7 @@ struct ArithConfig {
     double lsb() const;      // value of one LSB of a normal register
     double cos_lsb() const;  // value of one LSB of register 13
 
-    void validate() const;   // throws InputError naming the option and the allowed range
+    void validate() const;   // throws FieldError naming the field (width, cos_width, carry_in) and the allowed range
 };
 
 std::string to_string(Rounding r);

@@ -8,11 +8,11 @@
 namespace normgen::ref {
 
 namespace {
-Vec3 unit(Vec3 v, const char* option, bool& was_normalised) {
+Vec3 unit(Vec3 v, const char* field, bool& was_normalised) {
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-        throw InputError(std::string(option) + " must be finite");
+        throw FieldError({field}, std::string(field) + " must be finite");
     const double largest = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
-    if (!(largest > 0)) throw InputError(std::string(option) + " must be a non-zero vector of finite length");
+    if (!(largest > 0)) throw FieldError({field}, std::string(field) + " must be a non-zero vector of finite length");
     // Scaled by a power of two first (exact), so the squares of 1e-200 or 1e308 neither under-
     // nor overflow; for every other vector the result is bit for bit the unscaled one.
     const int exponent = std::ilogb(largest);
@@ -37,20 +37,20 @@ Vec3 LineSetup::ideal(long long t) const {
 
 LineSetup setup_line(Vec3 na, Vec3 nb, long long pixels, const DeviceConfig& config) {
     config.validate();
-    if (pixels < 3) throw InputError("--pixels must be at least 3 (the device emits N(2) onwards), got " + std::to_string(pixels));
+    if (pixels < 3) throw FieldError({"pixels"}, "pixels must be at least 3 (the device emits N(2) onwards), got " + std::to_string(pixels));
     if (pixels > config.max_pixels())
-        throw InputError("--pixels must be at most " + std::to_string(config.max_pixels()) + " for a " +
+        throw FieldError({"pixels"}, "pixels must be at most " + std::to_string(config.max_pixels()) + " for a " +
                          std::to_string(config.counter_width) + "-bit counter 14, got " + std::to_string(pixels));
     LineSetup s;
     s.pixels = pixels;
-    s.na = unit(na, "--na", s.na_was_normalised);
-    s.nb = unit(nb, "--nb", s.nb_was_normalised);
+    s.na = unit(na, "na", s.na_was_normalised);
+    s.nb = unit(nb, "nb", s.nb_was_normalised);
     const double d = dot(s.na, s.nb);
     const Vec3 orthogonal = s.nb - d * s.na;
     const double sin_psi = norm(orthogonal);
     s.psi = std::atan2(sin_psi, d);
     if (s.psi > M_PI - antiparallel_limit_rad)
-        throw InputError("--na and --nb are antiparallel (angle within 1e-6 rad of 180 degrees): the plane of "
+        throw FieldError({"na", "nb"}, "na and nb are antiparallel (angle within 1e-6 rad of 180 degrees): the plane of "
                          "interpolation is undefined; split the line or perturb a normal");
     s.parallel = sin_psi < parallel_limit;
     if (s.parallel) s.psi = 0;

@@ -32,7 +32,7 @@ struct LineSetup {
     Vec3 ideal(long long t) const;   // closed form (6): na cos(t phi) + nk sin(t phi)
 };
 
-// Throws InputError for zero/NaN/infinite vectors, nearly antiparallel inputs, n < 3, or a count
+// Throws FieldError (na, nb, pixels) for zero/NaN/infinite vectors, nearly antiparallel inputs, n < 3, or a count
 // that does not fit counter 14.
 LineSetup setup_line(Vec3 na, Vec3 nb, long long pixels, const DeviceConfig& config);
 

@@ -21,7 +21,7 @@ Variant Variant::corrected() { return Variant{}; }
 Variant Variant::by_name(const std::string& name) {
     if (name == "patent") return patent();
     if (name == "corrected") return corrected();
-    throw InputError("--variant must be patent or corrected, got '" + name + "'");
+    throw FieldError({"variant"}, "variant must be patent or corrected, got '" + name + "'");
 }
 
 // With the 74193 reading, the borrow pulse appears during the strobe after the count reaches
@@ -49,27 +49,27 @@ NORMGEN_NAMES(CounterLoad, n_minus_2, "n-2", n_minus_3, "n-3")
 #undef NORMGEN_NAMES
 
 template <typename E>
-E parse_two(const std::string& text, const char* option, E first, E second) {
+E parse_two(const std::string& text, const char* field, E first, E second) {
     if (text == Names<E>::name(first)) return first;
     if (text == Names<E>::name(second)) return second;
-    throw InputError(std::string(option) + " must be " + Names<E>::name(first) + " or " + Names<E>::name(second) +
+    throw FieldError({field}, std::string(field) + " must be " + Names<E>::name(first) + " or " + Names<E>::name(second) +
                      ", got '" + text + "'");
 }
 }  // namespace
 
 FlipFlopSet parse_flip_flop_set(const std::string& t) {
-    return parse_two(t, "--ff-set", FlipFlopSet::grounded, FlipFlopSet::inactive);
+    return parse_two(t, "flip_flop_set", FlipFlopSet::grounded, FlipFlopSet::inactive);
 }
-Ff41Data parse_ff41_data(const std::string& t) { return parse_two(t, "--ff41-d", Ff41Data::q_of_39, Ff41Data::inverted_q_of_39); }
-MuxSelect parse_mux_select(const std::string& t) { return parse_two(t, "--mux-select", MuxSelect::text, MuxSelect::working); }
+Ff41Data parse_ff41_data(const std::string& t) { return parse_two(t, "ff41_data", Ff41Data::q_of_39, Ff41Data::inverted_q_of_39); }
+MuxSelect parse_mux_select(const std::string& t) { return parse_two(t, "mux_select", MuxSelect::text, MuxSelect::working); }
 StartEdge parse_start_edge(const std::string& t) {
-    return parse_two(t, "--start-edge", StartEdge::leading_falling, StartEdge::rising);
+    return parse_two(t, "start_edge", StartEdge::leading_falling, StartEdge::rising);
 }
 Pin27Wiring parse_pin27_wiring(const std::string& t) {
-    return parse_two(t, "--pin27-wiring", Pin27Wiring::description, Pin27Wiring::claim);
+    return parse_two(t, "pin27_wiring", Pin27Wiring::description, Pin27Wiring::claim);
 }
 CounterLoad parse_counter_load(const std::string& t) {
-    return parse_two(t, "--counter-load", CounterLoad::n_minus_2, CounterLoad::n_minus_3);
+    return parse_two(t, "counter_load", CounterLoad::n_minus_2, CounterLoad::n_minus_3);
 }
 
 std::vector<std::pair<std::string, std::string>> Variant::describe() const {

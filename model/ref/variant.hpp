@@ -25,7 +25,7 @@ struct Variant {
 
     static Variant patent();
     static Variant corrected();
-    static Variant by_name(const std::string& name);     // throws InputError
+    static Variant by_name(const std::string& name);     // throws FieldError (variant)
 
     // Normals the device strobes on pin 34 for a line of `pixels`, if its control unit runs.
     long long strobes_per_line(long long pixels) const;
@@ -35,7 +35,7 @@ struct Variant {
     std::vector<std::pair<std::string, std::string>> describe() const;
 };
 
-// Parsers for the per-switch command-line options; each throws InputError naming the option.
+// Parsers of the switches by their names; each throws FieldError naming the Variant field.
 FlipFlopSet parse_flip_flop_set(const std::string& text);
 Ff41Data parse_ff41_data(const std::string& text);
 MuxSelect parse_mux_select(const std::string& text);

@@ -1,4 +1,4 @@
-add_library(normgen_cli STATIC command_line.cpp device_options.cpp)
+add_library(normgen_cli STATIC command_line.cpp device_options.cpp error_line.cpp)
 target_include_directories(normgen_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(normgen_cli PUBLIC normgen_ref normgen_explore normgen_output)
 

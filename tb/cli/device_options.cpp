@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "error_line.hpp"
 #include "input_error.hpp"
 #include "line_file.hpp"
 
@@ -84,7 +85,7 @@ std::vector<ref::LineSetup> parse_line_setups(const CommandLine& o, const Device
         try {
             setups.push_back(ref::setup_line(ends[k].first, ends[k].second, line.pixels, config));
         } catch (const InputError& e) {
-            throw InputError("--lines line " + std::to_string(k + 1) + ": " + e.what());
+            throw InputError("--lines line " + std::to_string(k + 1) + ": " + option_message(e));
         }
     }
     return setups;

@@ -75,7 +75,7 @@ int sc_main(int argc, char* argv[]) {
             normgen::output::finish_standard_output();  // a lost report is not a success
             return code;
         } catch (const normgen::InputError& e) {
-            std::cerr << "normgen " << c.name << ": error: " << normgen::cli::one_line(e.what()) << '\n';
+            std::cerr << "normgen " << c.name << ": error: " << normgen::cli::one_line(normgen::cli::option_message(e)) << '\n';
             return 2;
         } catch (const std::exception& e) {
             // Not an input the checks above should have let through: say so rather than abort.

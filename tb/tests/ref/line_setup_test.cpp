@@ -13,22 +13,27 @@ using namespace normgen::ref;
 namespace {
 DeviceConfig cfg() { return DeviceConfig::preset("corrected"); }
 
+// The model names the fields of its structures (a library user has no options); the message
+// starts with the first of them.
 void expect_error(Vec3 na, Vec3 nb, long long n, const std::string& fragment, const DeviceConfig& c = cfg()) {
     try {
         setup_line(na, nb, n, c);
         FAIL() << "no error for " << fragment;
-    } catch (const InputError& e) {
+    } catch (const FieldError& e) {
         EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+        ASSERT_FALSE(e.fields().empty());
+        EXPECT_EQ(std::string(e.what()).rfind(e.fields().front(), 0), 0u) << e.what();
+        EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
     }
 }
 }  // namespace
 
 TEST(LineSetup, RejectsZeroNanAndInfiniteVectors) {
     const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-    expect_error({0, 0, 0}, {0, 0, 1}, 8, "--na must be a non-zero");
-    expect_error({0, 0, 1}, {0, 0, 0}, 8, "--nb must be a non-zero");
-    expect_error({nan, 0, 1}, {0, 0, 1}, 8, "--na must be finite");
-    expect_error({0, 0, 1}, {0, inf, 1}, 8, "--nb must be finite");
+    expect_error({0, 0, 0}, {0, 0, 1}, 8, "na must be a non-zero");
+    expect_error({0, 0, 1}, {0, 0, 0}, 8, "nb must be a non-zero");
+    expect_error({nan, 0, 1}, {0, 0, 1}, 8, "na must be finite");
+    expect_error({0, 0, 1}, {0, inf, 1}, 8, "nb must be finite");
 }
 
 TEST(LineSetup, TinyAndHugeVectorsAreScaledBeforeNormalising) {
@@ -76,7 +81,7 @@ TEST(LineSetup, RejectsNearlyAntiparallelButAcceptsJustOutside) {
 }
 
 TEST(LineSetup, PixelCountLimits) {
-    expect_error({0, 0, 1}, {0, 1, 0}, 2, "--pixels must be at least 3");
+    expect_error({0, 0, 1}, {0, 1, 0}, 2, "pixels must be at least 3");
     DeviceConfig small = cfg();
     small.counter_width = 4;  // n - 3 <= 15
     EXPECT_NO_THROW(setup_line({0, 0, 1}, {0, 1, 0}, 18, small));
@@ -113,10 +118,10 @@ TEST(LineSetup, WidthsAtBothEndsOfTheRange) {
     }
     DeviceConfig bad = cfg();
     bad.arith.width = 5;
-    expect_error({0, 0, 1}, {0, 1, 0}, 8, "--width must be in [6, 48], got 5", bad);
+    expect_error({0, 0, 1}, {0, 1, 0}, 8, "width must be in [6, 48], got 5", bad);
     bad.arith.width = 16;
     bad.arith.cos_width = 49;
-    expect_error({0, 0, 1}, {0, 1, 0}, 8, "--cos-width must be in [6, 48], got 49", bad);
+    expect_error({0, 0, 1}, {0, 1, 0}, 8, "cos_width must be in [6, 48], got 49", bad);
 }
 
 TEST(Vec3Parse, ClearErrors) {
