@@ -17,6 +17,7 @@ include(FindSystemCPkg)
 
 enable_testing()
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # Debian nlohmann-json3-dev: the benchmark JSON
 include(GoogleTest)
 
 add_subdirectory(model)

@@ -4,16 +4,14 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 namespace normgen::bench {
 
-std::string json_string(const std::string& text) {
-    std::string out = "\"";
-    for (char c : text) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out + '"';
-}
+using Json = nlohmann::ordered_json;  // keys stay in the order written
+
+// Bytes that are not UTF-8 (a file name) become U+FFFD rather than an exception.
+std::string json_string(const std::string& text) { return Json(text).dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 std::string json_number(double value) {
     if (!std::isfinite(value)) return "null";
@@ -28,47 +26,21 @@ std::string to_json(const Fields& fields) {
     return out + "}";
 }
 
-namespace {
-// Reads a quoted string starting at text[i] == '"'; returns it with its quotes, i past it.
-std::string quoted(const std::string& text, std::size_t& i) {
-    const std::size_t begin = i++;
-    while (i < text.size() && text[i] != '"') i += text[i] == '\\' ? 2 : 1;
-    if (i >= text.size()) throw std::runtime_error("benchmark JSON: unterminated string in " + text);
-    return text.substr(begin, ++i - begin);
-}
-
-std::string unquoted(const std::string& value) {
-    std::string out;
-    for (std::size_t i = 1; i + 1 < value.size(); ++i) {
-        if (value[i] == '\\') ++i;
-        out += value[i];
-    }
-    return out;
-}
-}  // namespace
-
 Fields parse_flat_json(const std::string& line) {
-    Fields fields;
-    std::size_t i = line.find('{');
-    if (i == std::string::npos) throw std::runtime_error("benchmark JSON: no object in '" + line + "'");
-    while (true) {
-        i = line.find_first_of("\"}", i + 1);
-        if (i == std::string::npos || line[i] == '}') return fields;
-        const std::string key = unquoted(quoted(line, i));
-        i = line.find(':', i);
-        i = line.find_first_not_of(' ', i + 1);
-        std::string value;
-        if (line[i] == '"') {
-            value = quoted(line, i);
-        } else {
-            const std::size_t end = line.find_first_of(",}", i);
-            value = line.substr(i, end - i);
-            i = end;
-        }
-        fields.emplace_back(key, value);
-        i = line.find_first_of(",}", i);
-        if (i == std::string::npos || line[i] == '}') return fields;
+    const std::size_t begin = line.find('{');
+    if (begin == std::string::npos) throw std::runtime_error("benchmark JSON: no object in '" + line + "'");
+    Json object;
+    try {
+        object = Json::parse(line.substr(begin));
+    } catch (const Json::exception& e) {
+        throw std::runtime_error("benchmark JSON: " + std::string(e.what()) + " in '" + line + "'");
     }
+    if (!object.is_object()) throw std::runtime_error("benchmark JSON: not an object: '" + line + "'");
+    Fields fields;
+    // Numbers keep the text they were written with (json_number's), everything else is re-encoded.
+    for (const auto& [key, value] : object.items())
+        fields.emplace_back(key, value.is_number_float() ? json_number(value.get<double>()) : value.dump());
+    return fields;
 }
 
 std::optional<double> number(const Fields& fields, const std::string& key) {
@@ -79,7 +51,7 @@ std::optional<double> number(const Fields& fields, const std::string& key) {
 
 std::string text(const Fields& fields, const std::string& key) {
     for (const auto& [k, v] : fields)
-        if (k == key) return v.empty() || v.front() != '"' ? v : unquoted(v);
+        if (k == key) return v.empty() || v.front() != '"' ? v : Json::parse(v).get<std::string>();
     return "";
 }
 

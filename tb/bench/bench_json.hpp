@@ -11,7 +11,7 @@ namespace normgen::bench {
 // Keys in order; values already JSON-encoded (numbers, or strings with their quotes).
 using Fields = std::vector<std::pair<std::string, std::string>>;
 
-std::string json_string(const std::string& text);  // quoted; the benchmark's texts need no escapes beyond \" and \\.
+std::string json_string(const std::string& text);  // quoted, every control character escaped
 std::string json_number(double value);
 std::string to_json(const Fields& fields);
 Fields parse_flat_json(const std::string& line);   // inverse of to_json for what it writes
