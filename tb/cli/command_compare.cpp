@@ -9,6 +9,7 @@
 #include "device_options.hpp"
 #include "input_error.hpp"
 #include "compare_session.hpp"
+#include "thin_cli.hpp"
 #include "supported_config.hpp"
 
 namespace normgen::cli {
@@ -35,6 +36,7 @@ int command_compare(const Args& args) {
     o.value("--quantum-ns", "Q", "run the TLM model's initiator decoupled with this quantum");
     o.value("--reset-fraction", "F", "share of lines reset mid-way, 0..1 (default 0.05)");
     o.value("--show", "D", "differences printed (default 10)");
+    o.flag("--quiet", "no report on standard output; errors and the exit code stay");
     if (const auto done = o.parse(args)) return *done;
     const DeviceConfig config = parse_device_config(o);
     if (const std::string why = tlm_model::unsupported_reason(config); !why.empty())
@@ -58,7 +60,7 @@ int command_compare(const Args& args) {
     options.clock_period = sc_core::sc_time(parse_clock_ns(o), sc_core::SC_NS);
     if (o.has("--quantum-ns")) options.quantum = parse_quantum(o);
 
-    return tb::compare_session(job, std::cout);
+    return tb::compare_session(job, report_out(o.flag("--quiet")));
 }
 
 }  // namespace normgen::cli

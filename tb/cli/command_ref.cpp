@@ -5,6 +5,7 @@
 #include "device_options.hpp"
 #include "input_error.hpp"
 #include "ref_session.hpp"
+#include "thin_cli.hpp"
 
 namespace normgen::cli {
 
@@ -17,6 +18,7 @@ int command_ref(const Args& args) {
     o.value("--lines", "FILE", "lines, one row 'ax,ay,az bx,by,bz' each (# comments), of --pixels pixels, instead of --na/--nb");
     o.value("--csv", "FILE", "per-pixel CSV of the (first) line (docs/csv-format.md)");
     o.value("--rows", "R", "rows printed, 0 for none (default 40)");
+    o.flag("--quiet", "no report on standard output, no 'wrote FILE' lines; errors and the exit code stay");
     if (const auto done = o.parse(args)) return *done;
     if (o.has("--lines") && !lines_from_file(o)) throw InputError("--lines takes a FILE of lines (write ./" + *o.value("--lines") + " for a file of that name)");
     const DeviceConfig config = parse_device_config(o);
@@ -26,7 +28,7 @@ int command_ref(const Args& args) {
     layout.line_table = lines_from_file(o);
     std::optional<tb::NamedFile> csv;
     if (o.has("--csv")) csv = tb::NamedFile{*o.value("--csv"), "--csv"};
-    tb::ref_session(config, setups, layout, csv, std::cout);
+    tb::ref_session(config, setups, layout, csv, report_out(o.flag("--quiet")));
     return 0;
 }
 

@@ -25,6 +25,7 @@ struct RenderRequest {
     std::string model = "ref";
     double specular_exp = 20;
     std::string csv;
+    bool quiet = false;
 };
 
 void add_options(CLI::App& app, RenderRequest& r) {
@@ -46,6 +47,7 @@ void add_options(CLI::App& app, RenderRequest& r) {
         ->capture_default_str()
         ->check(CLI::Range(1.0, 1000.0));
     app.add_option("--csv", r.csv, "per-pixel CSV (docs/render.md)")->required();
+    app.add_flag("--quiet", r.quiet, "no summary on standard output, no 'wrote FILE' line; errors and the exit code stay");
 }
 
 // make_form names the sweep's --forms; here the option is --form.
@@ -97,7 +99,7 @@ int command_render(const Args& args) {
     tb::RenderJob job{command_line(args), r.surface, r.size, tb::RenderModel::ref, simulated_config(r, device),
                       r.rounding, r.specular_exp, r.csv, "--csv"};
     if (r.model != "ref") job.model = r.model == "pin" ? tb::RenderModel::pin : tb::RenderModel::tlm;
-    tb::render_session(job, device, std::cout);
+    tb::render_session(job, device, report_out(r.quiet));
     check_stdout("the summary");
     return 0;
 }

@@ -9,6 +9,7 @@
 #include "input_error.hpp"
 #include "misuse_options.hpp"
 #include "run_session.hpp"
+#include "thin_cli.hpp"
 
 namespace normgen::cli {
 
@@ -29,6 +30,7 @@ void add_options(CommandLine& c) {
             "gtkwave FILE.vcd FILE.gtkw");
     c.value("--csv", "FILE", "per-pixel CSV of the first line (docs/csv-format.md)");
     c.value("--rows", "R", "rows printed, 0 for none (default 40)");
+    c.flag("--quiet", "no report on standard output, no 'wrote FILE' lines; errors and the exit code stay");
     add_misuse_options(c);
     add_delay_options(c);
     const char* const group = "Model";
@@ -104,7 +106,7 @@ int command_run(const Args& args) {
     tb::RunFiles files;
     if (o.has("--csv")) files.csv = tb::NamedFile{*o.value("--csv"), "--csv"};
     if (o.has("--vcd")) files.vcd = tb::NamedFile{*o.value("--vcd"), "--vcd"};
-    return tb::run_session(request, files, layout, std::cout);
+    return tb::run_session(request, files, layout, report_out(o.flag("--quiet")));
 }
 
 }  // namespace normgen::cli

@@ -8,6 +8,7 @@
 #include "form_registry.hpp"
 #include "input_error.hpp"
 #include "list_parse.hpp"
+#include "output_set.hpp"
 #include "sweep_session.hpp"
 
 namespace normgen::cli {
@@ -89,6 +90,7 @@ int command_sweep(const Args& args) {
     job.command_line = command_line(args);
     if (o.has("--csv")) job.csv = tb::NamedFile{*o.value("--csv"), "--csv"};
     if (o.has("--per-pixel-csv")) job.per_pixel_csv = tb::NamedFile{*o.value("--per-pixel-csv"), "--per-pixel-csv"};
+    output::announce_written_files(job.progress);
     tb::sweep_session(job, std::cout);
     return 0;
 }

@@ -17,6 +17,7 @@ struct VerilogRequest {
     std::string variant = "corrected", out;
     std::optional<int> width, cos_width, counter_width, carry_in;
     std::optional<std::string> rounding, ff_set, ff41_d, mux_select, start_edge, pin27_wiring, counter_load;
+    bool quiet = false;
 };
 
 void add_options(CLI::App& app, VerilogRequest& r) {
@@ -36,6 +37,7 @@ void add_options(CLI::App& app, VerilogRequest& r) {
     app.add_option("--start-edge", r.start_edge, "edge of pin 31 that sets flip-flop 39: falling or rising, OP6");
     app.add_option("--pin27-wiring", r.pin27_wiring, "registers written by pin 27: description or claim, OP8");
     app.add_option("--counter-load", r.counter_load, "n-2 or n-3, OP9 (the external set-up's, no hardware change)");
+    app.add_flag("--quiet", r.quiet, "no summary on standard output, no 'wrote FILE' lines; errors and the exit code stay");
 }
 
 DeviceConfig config_of(const VerilogRequest& r) {
@@ -72,6 +74,7 @@ int command_verilog(const Args& args) {
     add_options(app, r);
     if (const auto done = parse_thin(app, args)) return *done;
     const DeviceConfig config = config_of(r);
+    std::ostream& out = report_out(r.quiet);
 
     std::error_code error;
     std::filesystem::create_directories(r.out, error);
@@ -83,7 +86,7 @@ int command_verilog(const Args& args) {
     output::OutputSet outputs;
     for (const rtl::VerilogFile& f : files) outputs.add((std::filesystem::path(r.out) / f.name).string(), "--out").stream() << f.text;
     outputs.commit();
-    std::cout << "wrote " << files.size() << " files to " << r.out << " (top module " << rtl::top_module << ")\n";
+    out << "wrote " << files.size() << " files to " << r.out << " (top module " << rtl::top_module << ")\n";
     check_stdout("the summary");
     return 0;
 }

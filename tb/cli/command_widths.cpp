@@ -9,6 +9,7 @@
 #include "form_registry.hpp"
 #include "input_error.hpp"
 #include "list_parse.hpp"
+#include "output_set.hpp"
 #include "standard_output.hpp"
 #include "sweep_grid.hpp"
 #include "thin_cli.hpp"
@@ -77,6 +78,7 @@ int command_widths(const Args& args) {
     job.progress = !r.no_progress;
     job.command_line = command_line(args);
     if (!r.csv.empty()) job.csv = tb::NamedFile{r.csv, "--csv"};
+    output::announce_written_files(job.progress);
     tb::widths_session(job, std::cout);
     if (!job.csv) output::finish_standard_output();
     return 0;

@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "error_line.hpp"
 #include "input_error.hpp"
+#include "output_set.hpp"
 #include "report_handler.hpp"
 #include "standard_output.hpp"
 
@@ -66,6 +67,7 @@ int sc_main(int argc, char* argv[]) {
         return 0;
     }
     normgen::cli::install_report_handler();
+    normgen::output::announce_written_files(true);
     normgen::cli::Args args;
     for (const std::string& a : rest) args.push_back(a == "-h" ? "--help" : a);
     for (const auto& c : commands) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "input_error.hpp"
+#include "output_set.hpp"
 #include "standard_output.hpp"
 
 namespace normgen::cli {
@@ -24,6 +25,12 @@ std::optional<int> parse_thin(CLI::App& app, const Args& args) {
         return 2;
     }
     return std::nullopt;
+}
+
+std::ostream& report_out(bool quiet) {
+    static std::ostream nowhere(nullptr);  // no buffer: every write is dropped
+    output::announce_written_files(!quiet);
+    return quiet ? nowhere : std::cout;
 }
 
 void check_stdout(const char* what) {

@@ -2,6 +2,7 @@
 // The thin command line: CLI11 parses and prints the help; commands then hand their values to the
 // model's own checks (InputError). New commands are written on this layer, not on options.hpp.
 #include <optional>
+#include <ostream>
 
 #include <CLI/CLI.hpp>
 
@@ -13,6 +14,10 @@ namespace normgen::cli {
 // standard output, checked: InputError if it cannot be written), 2 after a parse error (one line on standard error). Returns nullopt
 // when the command should go on.
 std::optional<int> parse_thin(CLI::App& app, const Args& args);
+
+// Where a command prints its report: standard output, or with --quiet nowhere (and no "wrote"
+// lines on standard error); errors and exit codes are the same either way.
+std::ostream& report_out(bool quiet);
 
 // Standard output flushed and checked after `what` was written to it (InputError if it failed).
 void check_stdout(const char* what);

@@ -1,5 +1,7 @@
 #include "output_set.hpp"
 
+#include <iostream>
+
 #include "input_error.hpp"
 
 namespace normgen::output {
@@ -21,9 +23,18 @@ void OutputSet::discard(const AtomicFile& file) {
         }
 }
 
+namespace {
+bool announce = false;
+}  // namespace
+
+void announce_written_files(bool on) { announce = on; }
+
 void OutputSet::commit() {
     for (const auto& f : files_) f->finish();
     for (const auto& f : files_) f->publish();
+    if (!announce) return;
+    for (const auto& f : files_)
+        if (!f->target().special) std::cerr << "normgen: wrote " << f->target().path << '\n';
 }
 
 }  // namespace normgen::output

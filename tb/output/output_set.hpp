@@ -3,6 +3,7 @@
 // two the same file, all committed together at the end (every file finished before any is
 // renamed, so a write failure in one leaves none of them under its final name).
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -21,5 +22,9 @@ public:
 private:
     std::vector<std::unique_ptr<AtomicFile>> files_;
 };
+
+// From then on each commit names every file it wrote on standard error ("normgen: wrote
+// out/line.vcd"); the command line turns it on, and off again for --quiet.
+void announce_written_files(bool on);
 
 }  // namespace normgen::output

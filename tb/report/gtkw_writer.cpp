@@ -107,14 +107,21 @@ double zoom_to_fit(std::uint64_t end_ps) {
 }
 }  // namespace
 
+namespace {
+bool ends_in(const std::string& name, const char* suffix) {
+    const std::size_t n = std::char_traits<char>::length(suffix);
+    return name.size() > n && name.compare(name.size() - n, n, suffix) == 0;
+}
+}  // namespace
+
 std::string vcd_path_for(const std::string& vcd_option) {
-    if (vcd_option.size() > 4 && vcd_option.compare(vcd_option.size() - 4, 4, ".vcd") == 0) return vcd_option;
+    if (ends_in(vcd_option, ".vcd") || ends_in(vcd_option, ".fst")) return vcd_option;
     return vcd_option + ".vcd";
 }
 
 std::string gtkw_path_for(const std::string& vcd_path) {
     std::string base = vcd_path;
-    if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
+    if (ends_in(base, ".vcd") || ends_in(base, ".fst")) base.resize(base.size() - 4);
     return base + ".gtkw";
 }
 

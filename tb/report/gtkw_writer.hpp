@@ -10,10 +10,10 @@
 
 namespace normgen::report {
 
-// FILE -> FILE.vcd, as the testbench names the VCD (a name already ending in ".vcd" is kept).
+// FILE -> FILE.vcd, as the testbench names the VCD (a name already ending in ".vcd" or ".fst" is kept).
 std::string vcd_path_for(const std::string& vcd_option);
 
-// FILE.vcd -> FILE.gtkw (any other name gets ".gtkw" appended after removing a ".vcd").
+// FILE.vcd or FILE.fst -> FILE.gtkw (any other name gets ".gtkw" appended).
 std::string gtkw_path_for(const std::string& vcd_path);
 
 // The save-file text for a VCD of a device with this configuration whose run ended at end_ps.

@@ -2,7 +2,10 @@
 
 #include <sys/stat.h>
 
+#include <memory>
+
 #include "csv_writer.hpp"
+#include "fst_convert.hpp"
 #include "gtkw_writer.hpp"
 #include "input_error.hpp"
 #include "output_set.hpp"
@@ -34,10 +37,17 @@ int run_session(RunRequest request, const RunFiles& files, const report::RunRepo
     output::AtomicFile* csv = files.csv ? &outputs.add(files.csv->path, files.csv->name) : nullptr;
     std::optional<output::VcdCapture> vcd;  // its tracer writes into it until the run returns
     output::AtomicFile* gtkw = nullptr;     // written after the run: the session zooms to its length
+    output::AtomicFile* wave = nullptr;           // FILE.vcd, or FILE.fst
+    std::unique_ptr<output::AtomicFile> vcd_text;  // FILE.fst: the VCD before conversion, never published
+    std::string vcd2fst;
     if (files.vcd) {
-        output::AtomicFile& file = add_vcd_file(outputs, *files.vcd, report::vcd_path_for(files.vcd->path));
-        gtkw = &add_vcd_file(outputs, *files.vcd, report::gtkw_path_for(files.vcd->path));
-        vcd.emplace(file);
+        const std::string wave_path = report::vcd_path_for(files.vcd->path);
+        if (output::is_fst_path(wave_path)) vcd2fst = output::find_vcd2fst(files.vcd->name);
+        wave = &add_vcd_file(outputs, *files.vcd, wave_path);
+        gtkw = &add_vcd_file(outputs, *files.vcd, report::gtkw_path_for(wave_path));
+        if (!vcd2fst.empty())
+            vcd_text = std::make_unique<output::AtomicFile>(output::check_target(wave_path + ".vcd", files.vcd->name));
+        vcd.emplace(vcd_text ? *vcd_text : *wave);
         request.vcd_path = vcd->tracer_path();
     }
     report::print_run_preamble(out, request.config, request.model == RunModel::pin ? &request.delays : nullptr);
@@ -51,6 +61,7 @@ int run_session(RunRequest request, const RunFiles& files, const report::RunRepo
         outputs.discard(*csv);
     }
     if (vcd) vcd->finish();
+    if (vcd_text) output::convert_to_fst(vcd2fst, *vcd_text, *wave);
     if (gtkw)
         gtkw->stream() << report::gtkw_session(files.vcd->path, request.config,
                                                static_cast<std::uint64_t>(outcome.end_time / sc_core::sc_time(1, sc_core::SC_PS)));

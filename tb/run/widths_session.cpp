@@ -43,9 +43,7 @@ void widths_session(const WidthsJob& job, std::ostream& standard_output) {
                 explore::write_widths_row(out, {form->name(), n, target, form.get(), a});
             out.flush();
         }
-    if (!csv) return;
-    outputs.commit();
-    if (job.progress) std::fprintf(stderr, "normgen widths: wrote %s\n", job.csv->path.c_str());
+    if (csv) outputs.commit();
 }
 
 }  // namespace normgen::tb
