@@ -23,12 +23,6 @@ double run_clock_ns(const CommandLine& options, int width);
 // --quantum-ns: the initiator's global quantum, at least the 1 ps resolution.
 sc_core::sc_time parse_quantum(const CommandLine& options);
 
-// "10ns", "2.5 ns", "500ps", "1us", or a bare number of ns; >= 0. InputError names `option`.
-sc_core::sc_time parse_time(const std::string& text, const std::string& option);
-
-pin::DelayProfile parse_delay_profile(const CommandLine& options, int width);
-tb::TimingLimits parse_timing_limits(const CommandLine& options, const pin::DelayProfile& delays);
-
 // The run's delays and timing-check limits.
 void apply_delay_options(const CommandLine& options, int width, tb::RunRequest& run);
 

@@ -27,8 +27,8 @@ std::string option_message(const InputError& error) {
                 at += field.size();
                 continue;
             }
-            text.replace(at, field.size(), option);
-            at += option.size();
+            text.replace(at, field.size(), option);  // the first only: a value quoted later stays as given
+            break;
         }
     }
     return text;

@@ -27,7 +27,7 @@ inline std::string one_line(const std::string& text) {
 
 // The option that sets a model field: --ff-set for flip_flop_set, --cos-width for cos_width.
 std::string option_of(const std::string& field);
-// The message with each field of a FieldError, as a whole word, told as its option.
+// The message with each field of a FieldError (its first appearance as a whole word) told as its option.
 std::string option_message(const InputError& error);
 
 }  // namespace normgen::cli
