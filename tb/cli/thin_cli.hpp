@@ -1,6 +1,7 @@
 #pragma once
-// The thin command line: CLI11 parses and prints the help; commands then hand their values to the
-// model's own checks (InputError). New commands are written on this layer, not on options.hpp.
+// CLI11 with typed options (widths, render, verilog): CLI11 parses, checks the ranges and prints
+// the help; the model checks the rest (InputError). The older commands keep their contract
+// messages through CommandLine (command_line.hpp); both report the same way.
 #include <optional>
 #include <ostream>
 
