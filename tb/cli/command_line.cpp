@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "field_text.hpp"
 #include "input_error.hpp"
 #include "standard_output.hpp"
 
@@ -75,14 +76,11 @@ long long CommandLine::integer(const std::string& name, long long fallback, long
                                const std::string& why) const {
     const auto& v = value(name);
     if (!v) return fallback;
-    const std::string range = " must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
-    const std::string because = why.empty() ? "" : " (" + why + ")";
-    char* end = nullptr;
-    errno = 0;
-    const long long parsed = std::strtoll(v->c_str(), &end, 10);
-    if (v->empty() || *end != '\0' || errno == ERANGE) throw InputError(name + range + ", got '" + *v + "'" + because);
-    if (parsed < min || parsed > max) throw InputError(name + range + ", got " + *v + because);
-    return parsed;
+    try {
+        return tb::parse_integer(name, *v, min, max, why);
+    } catch (const FieldError& e) {
+        throw InputError(e.what());  // named by its option already
+    }
 }
 
 double CommandLine::real(const std::string& name, double fallback, double min, double max, Lower lower) const {

@@ -76,7 +76,7 @@ tb::RunRequest parse_request(const CommandLine& o, report::RunReportLayout& layo
     layout.pixels = line.pixels;
     const std::vector<ref::LineSetup> setups = parse_line_setups(o, r.config);
     r.model = parse_model(o);
-    MisusePlan plan = plan_misuse(o, tb::LineJob{setups.front(), strobes}, repeats, r.config);
+    tb::MisusePlan plan = plan_misuse(o, tb::LineJob{setups.front(), strobes}, repeats, r.config);
     if (file) {
         plan.jobs.clear();
         for (const ref::LineSetup& s : setups) plan.jobs.push_back({s, strobes});

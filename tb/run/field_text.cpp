@@ -1,0 +1,23 @@
+#include "field_text.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+
+#include "input_error.hpp"
+
+namespace normgen::tb {
+
+long long parse_integer(const std::string& field, const std::string& text, long long min, long long max,
+                        const std::string& why) {
+    const std::string range = " must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+    const std::string because = why.empty() ? "" : " (" + why + ")";
+    char* end = nullptr;
+    errno = 0;
+    const long long parsed = std::strtoll(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno == ERANGE)
+        throw FieldError({field}, field + range + ", got '" + text + "'" + because);
+    if (parsed < min || parsed > max) throw FieldError({field}, field + range + ", got " + text + because);
+    return parsed;
+}
+
+}  // namespace normgen::tb

@@ -1,0 +1,28 @@
+#pragma once
+// A run's lines with one protocol misuse committed first on purpose (docs/misuse.md): the
+// driver's jobs for `lines` clean lines and the misuse asked for, checked against the line
+// (strobes), the counter (start-without-load) and the record limit. FieldErrors name misuse,
+// misuse_after, stop_cycles, reset_after (reset_after S is misuse reset-mid-line after S).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "device_config.hpp"
+#include "line_job.hpp"
+
+namespace normgen::tb {
+
+struct MisuseAsk {
+    std::optional<std::string> misuse, misuse_after, stop_cycles, reset_after;  // as given
+};
+
+struct MisusePlan {
+    std::vector<LineJob> jobs;
+    int misused_line = -1;  // index in jobs, or -1
+};
+
+// `max_recorded_normals`: the run's record limit, a line counting 16 normals more.
+MisusePlan plan_misuse(const MisuseAsk& ask, const LineJob& clean, long long lines, const DeviceConfig& config,
+                       long long max_recorded_normals);
+
+}  // namespace normgen::tb
