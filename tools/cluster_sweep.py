@@ -188,8 +188,9 @@ def main(argv):
         if args.scheduler:
             with Client(args.scheduler) as client:
                 return run(args, client, command_line)
-        # Dask warnings (an event loop slowed by a busy machine) would drown the one-line errors.
-        with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None,
+        # Dask warnings (an event loop slowed by a busy machine) would drown the one-line errors; the
+        # dashboard on a free port (None means 8787, taken when two sweeps run at once).
+        with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=":0",
                           silence_logs=logging.ERROR) as cluster, \
                 Client(cluster) as client:
             return run(args, client, command_line)

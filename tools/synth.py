@@ -18,18 +18,27 @@ import sys
 GE = {"$_NOT_": 0.667, "$_NAND_": 1.0, "$_NOR_": 1.0, "$_AND_": 1.333, "$_OR_": 1.333, "$_ANDNOT_": 1.333,
       "$_ORNOT_": 1.333, "$_XOR_": 2.0, "$_XNOR_": 2.0, "$_MUX_": 2.333, "$_DFF_P_": 5.667, "$_DFF_N_": 5.667}
 GE_RESET_FF, GE_SET_RESET_FF = 6.667, 7.667
+# Synchronous reset (and enable), as Yosys infers them in a pipeline: a DFF behind an AND2 (and a MUX2).
+GE_SYNC_RESET_FF, GE_SYNC_RESET_ENABLE_FF = 7.0, 9.333
 GATES = "AND,NAND,OR,NOR,XOR,XNOR,ANDNOT,ORNOT,MUX"
-# docs/exploration.md "Cost model": GatePrices and the patent form's Cost (model/explore).
-PRICES = {"multiplier_cell": 7.0, "adder_bit": 5.5, "register_bit": 6.0}
 
 
-def formula_ge(w, c):
-    return PRICES["multiplier_cell"] * 3 * c * w + PRICES["adder_bit"] * 3 * w + PRICES["register_bit"] * (6 * w + c)
+def formula_ge(normgen, w, c, rounding):
+    """The cost formula of `normgen widths` (model/explore/gate_cost.*), read from the sweep's cost_ge
+    column so that the prices are never copied here."""
+    out = subprocess.run([normgen, "sweep", "--forms", "patent", "--widths", str(w), "--cos-widths", str(c),
+                          "--rounding", rounding, "--no-progress"], check=True, capture_output=True, text=True).stdout
+    rows = list(csv.DictReader(line for line in out.splitlines() if not line.startswith("#")))
+    return float(rows[0]["cost_ge"])
 
 
 def cell_ge(cell):
     if cell in GE:
         return GE[cell]
+    if cell.startswith(("$_SDFFE", "$_SDFFCE")):
+        return GE_SYNC_RESET_ENABLE_FF
+    if cell.startswith("$_SDFF"):
+        return GE_SYNC_RESET_FF
     if cell.startswith(("$_DFFSR", "$_ALDFF", "$_DFFSRE")):
         return GE_SET_RESET_FF
     if cell.startswith("$_DFF"):
@@ -68,8 +77,9 @@ def synthesise(args, w, c, rounding):
     # The formula's datapath: three slices and register 13 (no counter 14, no control unit 15).
     cells, depth = yosys(files, generic.format(top="slice_x"), os.path.join(args.work, tag + "_slice.log"))
     datapath = 3 * sum(n * cell_ge(k) for k, n in cells.items()) + c * GE["$_DFF_P_"]
-    row.update(datapath_ge=round(datapath), slice_depth=depth, formula_ge=round(formula_ge(w, c)),
-               formula_over_synthesis=round(formula_ge(w, c) / datapath, 3))
+    formula = formula_ge(args.normgen, w, c, rounding)
+    row.update(datapath_ge=round(datapath), slice_depth=depth, formula_ge=round(formula),
+               formula_over_synthesis=round(formula / datapath, 3))
     if not args.no_fpga:
         cells, depth = yosys(files, "synth_xilinx -flatten -top ua18419_device", os.path.join(args.work, tag + "_xc7.log"))
         # Counter 14's asynchronous load becomes two flip-flops and a latch per bit (LDCE).

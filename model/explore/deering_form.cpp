@@ -46,34 +46,35 @@ Cost DeeringForm::cost(const ref::ArithConfig& arith, long long pixels) const {
     return c;
 }
 
-void DeeringForm::run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const {
-    const std::vector<ref::code_t>& entries = table(arith.cos_width);
-    LinearInterpolator lerp(line.setup, arith);
+std::array<ref::code_t, 3> DeeringForm::normalise(const std::array<ref::code_t, 3>& n, const ref::ArithConfig& arith,
+                                                  bool& overflow) const {
+    const ref::wide_t s = squared_length(n, arith);
+    if (s <= 0) return n;  // a zero vector has no direction; pass it on
     const int f = arith.frac_bits();
+    // N.N = s 2^-f in [2^(p-f), 2^(p-f+1)); q even: mantissa in [1/4, 1/2), else [1/2, 1).
+    const int p = highest_bit(s);
+    const int q = p - f + 2;
+    const int octave = q & 1;
+    const int exponent = (q - octave) / 2;  // N.N = m 4^exponent
+    const int below = p - index_bits_;
     const ref::wide_t index_mask = (ref::wide_t{1} << index_bits_) - 1;
+    const ref::wide_t index = (below >= 0 ? s >> below : s << -below) & index_mask;
+    const ref::code_t entry = table(arith.cos_width)[static_cast<std::size_t>(octave * (table_size_ / 2) + index)];
+    std::array<ref::code_t, 3> out{};
+    for (int i = 0; i < 3; ++i) {
+        const ref::wide_t scaled = cut_low_bits(ref::wide_t{n[i]} * entry, arith.cos_frac_bits() + exponent, arith.rounding);
+        overflow |= !ref::fits_signed(scaled, arith.width);
+        out[i] = ref::wrap_signed(scaled, arith.width);
+    }
+    return out;
+}
+
+void DeeringForm::run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const {
+    LinearInterpolator lerp(line.setup, arith);
     for (long long t = 0; t < line.setup.pixels; ++t, lerp.advance()) {
         bool overflow = false;
         const std::array<ref::code_t, 3> n = lerp.output(overflow);
-        const ref::wide_t s = squared_length(n, arith);
-        if (s <= 0) {  // a zero vector has no direction; pass it on
-            metrics.add(t, n, overflow);
-            continue;
-        }
-        // N.N = s 2^-f in [2^(p-f), 2^(p-f+1)); q even: mantissa in [1/4, 1/2), else [1/2, 1).
-        const int p = highest_bit(s);
-        const int q = p - f + 2;
-        const int octave = q & 1;
-        const int exponent = (q - octave) / 2;  // N.N = m 4^exponent
-        const int below = p - index_bits_;
-        const ref::wide_t index = (below >= 0 ? s >> below : s << -below) & index_mask;
-        const ref::code_t entry = entries[static_cast<std::size_t>(octave * (table_size_ / 2) + index)];
-        std::array<ref::code_t, 3> out{};
-        for (int i = 0; i < 3; ++i) {
-            const ref::wide_t scaled = cut_low_bits(ref::wide_t{n[i]} * entry, arith.cos_frac_bits() + exponent, arith.rounding);
-            overflow |= !ref::fits_signed(scaled, arith.width);
-            out[i] = ref::wrap_signed(scaled, arith.width);
-        }
-        metrics.add(t, out, overflow);
+        metrics.add(t, normalise(n, arith, overflow), overflow);
     }
 }
 

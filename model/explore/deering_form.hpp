@@ -21,6 +21,11 @@ public:
     void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const override;
 
     static constexpr int max_table_size = 1 << 16;
+    // One pixel's normalisation of the interpolated W-bit codes (a zero vector passes through);
+    // `overflow` is set if a component does not fit W bits. tools/prior_art_rtl.py checks its Verilog
+    // against it.
+    std::array<ref::code_t, 3> normalise(const std::array<ref::code_t, 3>& n, const ref::ArithConfig& arith,
+                                         bool& overflow) const;
     // The table for entry width C, built on first use (thread-safe).
     const std::vector<ref::code_t>& table(int cos_width) const;
 

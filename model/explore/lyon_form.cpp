@@ -11,6 +11,20 @@ ref::wide_t squared_length(const std::array<ref::code_t, 3>& n, const ref::Arith
     return sum;
 }
 
+std::array<ref::code_t, 3> lyon_normalise(const std::array<ref::code_t, 3>& n, const ref::ArithConfig& arith,
+                                          bool& overflow) {
+    const int f = arith.frac_bits();
+    // (3 - N.N) / 2: the halving is a wiring shift, so the factor has frac f + 1.
+    const ref::wide_t factor = (ref::wide_t{3} << f) - squared_length(n, arith);
+    std::array<ref::code_t, 3> out{};
+    for (int i = 0; i < 3; ++i) {
+        const ref::wide_t scaled = cut_low_bits(factor * n[i], f + 1, arith.rounding);
+        overflow |= !ref::fits_signed(scaled, arith.width);
+        out[i] = ref::wrap_signed(scaled, arith.width);
+    }
+    return out;
+}
+
 Cost LyonForm::cost(const ref::ArithConfig& arith, long long pixels) const {
     Cost c;
     c.multipliers = 6;  // three squares, three scalings
@@ -25,20 +39,10 @@ Cost LyonForm::cost(const ref::ArithConfig& arith, long long pixels) const {
 
 void LyonForm::run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const {
     LinearInterpolator lerp(line.setup, arith);
-    const int f = arith.frac_bits();
-    const ref::wide_t three = ref::wide_t{3} << f;
     for (long long t = 0; t < line.setup.pixels; ++t, lerp.advance()) {
         bool overflow = false;
         const std::array<ref::code_t, 3> n = lerp.output(overflow);
-        // (3 - N.N) / 2: the halving is a wiring shift, so the factor has frac f + 1.
-        const ref::wide_t factor = three - squared_length(n, arith);
-        std::array<ref::code_t, 3> out{};
-        for (int i = 0; i < 3; ++i) {
-            const ref::wide_t scaled = cut_low_bits(factor * n[i], f + 1, arith.rounding);
-            overflow |= !ref::fits_signed(scaled, arith.width);
-            out[i] = ref::wrap_signed(scaled, arith.width);
-        }
-        metrics.add(t, out, overflow);
+        metrics.add(t, lyon_normalise(n, arith, overflow), overflow);
     }
 }
 

@@ -18,4 +18,9 @@ public:
 // cut to frac W-2 by the rounding mode, and two adders. Shared with the Deering model.
 ref::wide_t squared_length(const std::array<ref::code_t, 3>& n, const ref::ArithConfig& arith);
 
+// One pixel's normalisation N (3 - N.N) / 2 of the interpolated W-bit codes; `overflow` is set if a
+// component does not fit W bits. The Verilog of tools/prior_art_rtl.py is checked against it.
+std::array<ref::code_t, 3> lyon_normalise(const std::array<ref::code_t, 3>& n, const ref::ArithConfig& arith,
+                                          bool& overflow);
+
 }  // namespace normgen::explore

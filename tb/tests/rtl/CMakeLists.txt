@@ -44,3 +44,21 @@ add_test(NAME rtl_synth_table
           --work ${CMAKE_CURRENT_BINARY_DIR}/synth_table --csv ${CMAKE_CURRENT_BINARY_DIR}/synth_table.csv)
 # The six configurations of docs/rtl.md (32 x 32 runs Yosys for more than an hour here).
 set_tests_properties(rtl_synth_table PROPERTIES LABELS "regression" TIMEOUT 3600)
+
+# Claim 4 (docs/exploration.md): Lyon's and Deering's datapaths as Verilog, checked code for code
+# against model/explore under Icarus (pipelined and not); their logic depth against the patent's.
+add_executable(prior_art_vectors prior_art_vectors.cpp)
+target_link_libraries(prior_art_vectors PRIVATE normgen_explore)
+add_test(NAME prior_art_rtl_check
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/prior_art_rtl.py --normgen $<TARGET_FILE:normgen>
+          --vectors $<TARGET_FILE:prior_art_vectors> --check --no-synth --work ${CMAKE_CURRENT_BINARY_DIR}/prior_art_check)
+add_test(NAME prior_art_rtl_check_other_widths
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/prior_art_rtl.py --normgen $<TARGET_FILE:normgen>
+          --vectors $<TARGET_FILE:prior_art_vectors> --check --no-synth --pixels 1024 --lyon 16,truncate
+          --deering 64,14,12,nearest --seed 7 --work ${CMAKE_CURRENT_BINARY_DIR}/prior_art_check_other)
+set_tests_properties(prior_art_rtl_check prior_art_rtl_check_other_widths PROPERTIES LABELS "integration")
+add_test(NAME prior_art_rtl_depth
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/prior_art_rtl.py --normgen $<TARGET_FILE:normgen>
+          --vectors $<TARGET_FILE:prior_art_vectors> --check --work ${CMAKE_CURRENT_BINARY_DIR}/prior_art_depth
+          --csv ${CMAKE_CURRENT_BINARY_DIR}/prior_art_depth.csv)
+set_tests_properties(prior_art_rtl_depth PROPERTIES LABELS "regression" TIMEOUT 3600)
