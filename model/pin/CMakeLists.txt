@@ -11,6 +11,7 @@ add_library(normgen_pin STATIC
   inverter.cpp
   multiplexer.cpp
   multiplier.cpp
+  pin_bundle.cpp
   shift_wiring.cpp
   slice.cpp
   two_input_register.cpp)

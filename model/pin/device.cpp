@@ -4,14 +4,6 @@ namespace normgen::pin {
 
 NormalsDevice::NormalsDevice(sc_core::sc_module_name name, const DeviceConfig& config, const DelayProfile& delays)
     : sc_module(name),
-      pin_16_x_n0("pin_16_x_n0"), pin_17_x_n1("pin_17_x_n1"), pin_18_y_n0("pin_18_y_n0"),
-      pin_19_y_n1("pin_19_y_n1"), pin_20_z_n0("pin_20_z_n0"), pin_21_z_n1("pin_21_z_n1"),
-      pin_22_cos("pin_22_cos"), pin_23_count("pin_23_count"),
-      pin_24_x("pin_24_x"), pin_25_y("pin_25_y"), pin_26_z("pin_26_z"),
-      pin_27_write_n0("pin_27_write_n0"), pin_28_write_n1("pin_28_write_n1"),
-      pin_29_write_cos("pin_29_write_cos"), pin_30_load_n("pin_30_load_n"),
-      pin_31_start_n("pin_31_start_n"), pin_32_clock("pin_32_clock"), pin_33_reset_n("pin_33_reset_n"),
-      pin_34_valid("pin_34_valid"), pin_35_busy("pin_35_busy"),
       config_(config),
       register_13_("register_13", config.arith.cos_width, Coding::unsigned_binary, RegisterOutput::direct, delays.reg),
       counter_14_("counter_14", config.counter_width, delays.counter),

@@ -6,19 +6,14 @@
 #include "control_unit.hpp"
 #include "data_register.hpp"
 #include "down_counter.hpp"
+#include "pin_bundle.hpp"
 #include "slice.hpp"
 
 namespace normgen::pin {
 
-class NormalsDevice : public sc_core::sc_module {
+// The ports are pins 16-35 (DevicePorts).
+class NormalsDevice : public sc_core::sc_module, public DevicePorts {
 public:
-    BusIn pin_16_x_n0, pin_17_x_n1, pin_18_y_n0, pin_19_y_n1, pin_20_z_n0, pin_21_z_n1;
-    BusIn pin_22_cos, pin_23_count;
-    BusOut pin_24_x, pin_25_y, pin_26_z;
-    WireIn pin_27_write_n0, pin_28_write_n1, pin_29_write_cos, pin_30_load_n;
-    WireIn pin_31_start_n, pin_32_clock, pin_33_reset_n;
-    WireOut pin_34_valid, pin_35_busy;
-
     NormalsDevice(sc_core::sc_module_name name, const DeviceConfig& config, const DelayProfile& delays = {});
 
     const DeviceConfig& config() const { return config_; }

@@ -17,8 +17,8 @@ void trace_register(sc_core::sc_trace_file* f, const TwoInputRegister& r, const 
 }
 }  // namespace
 
-void trace_device(sc_core::sc_trace_file* f, const NormalsDevice& device, const DevicePins& pins) {
-    const auto& arith = device.config().arith;
+void trace_pins(sc_core::sc_trace_file* f, const DeviceConfig& config, const DevicePins& pins) {
+    const auto& arith = config.arith;
     const int w = arith.width;
     const char* axes[3] = {"x", "y", "z"};
     const int n0_pin[3] = {16, 18, 20}, n1_pin[3] = {17, 19, 21}, out_pin[3] = {24, 25, 26};
@@ -27,7 +27,7 @@ void trace_device(sc_core::sc_trace_file* f, const NormalsDevice& device, const 
         trace_bus(f, *pins.n1[i], "device.pin_" + std::to_string(n1_pin[i]) + "_" + axes[i] + "_n1", w);
     }
     trace_bus(f, *pins.cos, "device.pin_22_cos", arith.cos_width);
-    trace_bus(f, *pins.count, "device.pin_23_count", device.config().counter_width);
+    trace_bus(f, *pins.count, "device.pin_23_count", config.counter_width);
     for (int i = 0; i < 3; ++i) trace_bus(f, *pins.out[i], "device.pin_" + std::to_string(out_pin[i]) + "_" + axes[i], w);
     sc_core::sc_trace(f, *pins.write_n0, "device.pin_27_write_n0");
     sc_core::sc_trace(f, *pins.write_n1, "device.pin_28_write_n1");
@@ -38,6 +38,13 @@ void trace_device(sc_core::sc_trace_file* f, const NormalsDevice& device, const 
     sc_core::sc_trace(f, *pins.reset_n, "device.pin_33_reset_n");
     sc_core::sc_trace(f, *pins.valid, "device.pin_34_valid");
     sc_core::sc_trace(f, *pins.busy, "device.pin_35_busy");
+}
+
+void trace_device(sc_core::sc_trace_file* f, const NormalsDevice& device, const DevicePins& pins) {
+    trace_pins(f, device.config(), pins);
+    const auto& arith = device.config().arith;
+    const int w = arith.width;
+    const char* axes[3] = {"x", "y", "z"};
     sc_core::sc_trace(f, device.net_36(), "device.net_36");
     sc_core::sc_trace(f, device.net_37(), "device.net_37");
 

@@ -5,12 +5,11 @@
 
 namespace normgen::pin {
 
-// The pins are traced from the signals the device is bound to (the testbench owns them).
-struct DevicePins {
-    const Bus *n0[3], *n1[3], *cos, *count, *out[3];
-    const Wire *write_n0, *write_n1, *write_cos, *load_n, *start_n, *clock, *reset_n, *valid, *busy;
-};
+// The 20 pins, device.pin_16_x_n0 ... device.pin_35_busy, from the signals the device is bound to
+// (the testbench's PinBundle): all a VCD shows of a device without inner nets (--model rtl).
+void trace_pins(sc_core::sc_trace_file* file, const DeviceConfig& config, const DevicePins& pins);
 
+// The pins, then nets 36/37 and every block output.
 void trace_device(sc_core::sc_trace_file* file, const NormalsDevice& device, const DevicePins& pins);
 
 }  // namespace normgen::pin

@@ -1,7 +1,10 @@
 # Verilog of the pin-level device, read from its elaborated SystemC hierarchy (docs/rtl.md).
-add_library(normgen_rtl STATIC device_harness.cpp leaf_block.cpp verilog_blocks.cpp verilog_netlist.cpp)
+# The Verilated device (--model rtl): Verilated and compiled at run time for the run's
+# configuration, loaded with dlopen (verilated_library.hpp).
+add_library(normgen_rtl STATIC device_harness.cpp leaf_block.cpp verilated_device.cpp verilated_library.cpp
+  verilog_blocks.cpp verilog_netlist.cpp)
 target_include_directories(normgen_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(normgen_rtl PUBLIC normgen_pin)
+target_link_libraries(normgen_rtl PUBLIC normgen_pin ${CMAKE_DL_LIBS})
 
 # The RTL tests, the Verilated model and synthesis need these; a missing one stops the configure
 # rather than leaving those parts silently out (tools/setup.sh installs them).

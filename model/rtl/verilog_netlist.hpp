@@ -22,4 +22,7 @@ struct VerilogFile {
 // names in that order. Call after binding is complete (sc_start). `header` heads every file.
 std::vector<VerilogFile> device_verilog(const pin::NormalsDevice& device, const std::string& header);
 
+// The header `normgen verilog` writes: the generator and every configuration value.
+std::string verilog_header(const DeviceConfig& config);
+
 }  // namespace normgen::rtl

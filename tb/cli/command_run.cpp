@@ -115,6 +115,7 @@ int command_run(const Args& args) {
 
     tb::TestbenchOptions options;
     options.config = config;
+    options.model = model == Model::rtl ? tb::DeviceModel::rtl : tb::DeviceModel::pin;
     options.clock_period = sc_core::sc_time(clock_ns, sc_core::SC_NS);
     apply_delay_options(o, config.arith.width, options);
     // Rows only for the line shown below (and the one after a reset); every other line summarised.

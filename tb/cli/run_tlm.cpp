@@ -16,16 +16,21 @@ using sc_core::sc_time;
 
 const std::set<std::string> model_value_options = {"--model", "--quantum-ns"};
 const char* const model_options_help =
-    "  --model pin|tlm              pin-level model with the Fig. 5 driver (default), or the TLM-2.0 model\n"
-    "                               through its register map (docs/tlm.md)\n"
+    "  --model pin|tlm|rtl          pin-level model with the Fig. 5 driver (default), the TLM-2.0 model\n"
+    "                               through its register map (docs/tlm.md), or the generated Verilog,\n"
+    "                               Verilated, on the same pins (zero delays; cache NORMGEN_RTL_CACHE,\n"
+    "                               docs/rtl.md)\n"
     "  --quantum-ns Q               --model tlm: run the initiator decoupled with this global quantum\n";
 
 Model parse_model(const Options& o) {
     const std::string m = o.text("--model", "pin");
     if (m == "tlm") return Model::tlm;
-    if (m != "pin") throw InputError("--model must be pin or tlm, got '" + m + "'");
+    if (m != "pin" && m != "rtl") throw InputError("--model must be pin, tlm or rtl, got '" + m + "'");
     if (o.has("--quantum-ns")) throw InputError("--quantum-ns applies to --model tlm only");
-    return Model::pin;
+    if (m == "rtl")
+        for (const auto& name : delay_value_options)
+            if (o.has(name)) throw InputError(name + " applies to --model pin only (the rtl device has zero delays)");
+    return m == "rtl" ? Model::rtl : Model::pin;
 }
 
 namespace {

@@ -15,7 +15,7 @@ namespace normgen::cli {
 extern const std::set<std::string> model_value_options;  // --model, --quantum-ns
 extern const char* const model_options_help;
 
-enum class Model { pin, tlm };
+enum class Model { pin, tlm, rtl };
 Model parse_model(const Options& options);
 
 struct RunRequest {

@@ -87,7 +87,10 @@ void print_timing(std::ostream& out, const tb::TimingChecker& checker) {
         for (const auto& p : checker.paths()) out << "    " << tb::describe(p) << '\n';
         out << "  minimum clock period for these delays: " << min_period << " ns\n";
     }
-    print_op10(out, checker.op10());
+    if (checker.watches_registers())
+        print_op10(out, checker.op10());
+    else
+        out << "  OP10 race: not watched (no inner nets: registers 46/49 are inside the Verilated device)\n";
     if (const long long races = e.warnings("op10-race"))
         out << "  (" << races << " OP10 window findings reported as warnings: the write is the line's last and its "
                "result is reloaded before the next Start)\n";

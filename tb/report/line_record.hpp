@@ -30,7 +30,7 @@ struct LineStats {
 };
 
 struct LineRecord {
-    std::string model;                   // "ref", "pin", "tlm"
+    std::string model;                   // "ref", "pin", "tlm", "rtl"
     DeviceConfig config;
     ref::LineSetup setup;
     std::vector<PixelRow> rows;          // t = 0, 1 (loaded), then one per strobe

@@ -15,15 +15,15 @@ std::string codes(const std::array<ref::code_t, 3>& c, int width) {
 }
 }  // namespace
 
-Scoreboard::Scoreboard(const DeviceConfig& config, bool keep_records, RowFilter keep_rows)
-    : config_(config), keep_records_(keep_records), keep_rows_(std::move(keep_rows)) {}
+Scoreboard::Scoreboard(const DeviceConfig& config, bool keep_records, RowFilter keep_rows, std::string model)
+    : config_(config), model_(std::move(model)), keep_records_(keep_records), keep_rows_(std::move(keep_rows)) {}
 
 void Scoreboard::begin_line(const LineJob& job) {
     job_ = job;
     reference_ = std::make_unique<ref::ReferenceDatapath>(job.setup, config_.arith, /*track_wraps=*/true);
     if (!keep_records_) return;
     // Rows t = 0 and 1 as make_record makes them; the strobes' rows (or their summary) follow.
-    current_ = report::make_record("pin", config_, job.setup, {});
+    current_ = report::make_record(model_, config_, job.setup, {});
     current_.summarised = keep_rows_ && !keep_rows_(static_cast<long long>(records_.size()));
     if (current_.summarised) current_.rows = {};
 }

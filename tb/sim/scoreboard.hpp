@@ -30,9 +30,9 @@ class Scoreboard : public LineListener, public StrobeListener {
 public:
     // keep_rows: which lines (0, 1, ... in the order they run) keep their per-pixel rows; the
     // others keep a summarised record (LineRecord::summarised). Empty: every line. Only with
-    // keep_records.
+    // keep_records. model: the records' model column ("pin", "rtl").
     using RowFilter = std::function<bool(long long line)>;
-    Scoreboard(const DeviceConfig& config, bool keep_records, RowFilter keep_rows = {});
+    Scoreboard(const DeviceConfig& config, bool keep_records, RowFilter keep_rows = {}, std::string model = "pin");
 
     void begin_line(const LineJob& job) override;
     void end_line(LineEnd how) override;
@@ -46,6 +46,7 @@ private:
     void check_overflow(const ref::ReferenceNormal& expected);
 
     DeviceConfig config_;
+    std::string model_;
     bool keep_records_;
     std::optional<LineJob> job_;
     RowFilter keep_rows_;

@@ -1,91 +1,46 @@
 #include "testbench.hpp"
 
+#include <stdexcept>
+
 #include "device_trace.hpp"
 #include "input_error.hpp"
 
 namespace normgen::tb {
 
+namespace {
+const TestbenchOptions& checked(const TestbenchOptions& o) {
+    if (o.model == DeviceModel::rtl && !o.delays.is_zero())
+        throw std::invalid_argument("the rtl device has zero delays only (delays apply to the pin-level model)");
+    return o;
+}
+}  // namespace
+
 Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
     : sc_module(name),
-      options_(o),
-      pin_16_x_n0("pin_16_x_n0"), pin_17_x_n1("pin_17_x_n1"), pin_18_y_n0("pin_18_y_n0"),
-      pin_19_y_n1("pin_19_y_n1"), pin_20_z_n0("pin_20_z_n0"), pin_21_z_n1("pin_21_z_n1"),
-      pin_22_cos("pin_22_cos"), pin_23_count("pin_23_count"),
-      pin_24_x("pin_24_x"), pin_25_y("pin_25_y"), pin_26_z("pin_26_z"),
-      pin_27_write_n0("pin_27_write_n0", true), pin_28_write_n1("pin_28_write_n1", true),
-      pin_29_write_cos("pin_29_write_cos", true), pin_30_load_n("pin_30_load_n", true),
-      pin_31_start_n("pin_31_start_n", true), pin_32_clock("pin_32_clock"), pin_33_reset_n("pin_33_reset_n", true),
-      pin_34_valid("pin_34_valid"), pin_35_busy("pin_35_busy"),
-      device_("device", o.config, o.delays),
+      options_(checked(o)),
+      pin_device_(o.model == DeviceModel::pin ? std::make_unique<pin::NormalsDevice>("device", o.config, o.delays)
+                                              : nullptr),
+      rtl_device_(o.model == DeviceModel::rtl ? std::make_unique<rtl::VerilatedDevice>("device", o.config) : nullptr),
       clock_("clock_32", o.clock_period),
       driver_("driver", o.clock_period, o.timing),
       monitor_("monitor"),
       checker_("handshake_checker"),
       protocol_checker_("protocol_checker", o.clock_period),
-      scoreboard_(o.config, o.keep_records, o.keep_rows) {
-    pin::BusIn* dev_buses[] = {&device_.pin_16_x_n0, &device_.pin_17_x_n1, &device_.pin_18_y_n0, &device_.pin_19_y_n1,
-                               &device_.pin_20_z_n0, &device_.pin_21_z_n1, &device_.pin_22_cos, &device_.pin_23_count};
-    pin::BusOut* drv_buses[] = {&driver_.pin_16_x_n0, &driver_.pin_17_x_n1, &driver_.pin_18_y_n0, &driver_.pin_19_y_n1,
-                                &driver_.pin_20_z_n0, &driver_.pin_21_z_n1, &driver_.pin_22_cos, &driver_.pin_23_count};
-    pin::Bus* buses[] = {&pin_16_x_n0, &pin_17_x_n1, &pin_18_y_n0, &pin_19_y_n1,
-                         &pin_20_z_n0, &pin_21_z_n1, &pin_22_cos, &pin_23_count};
-    for (int i = 0; i < 8; ++i) {
-        (*dev_buses[i])(*buses[i]);
-        (*drv_buses[i])(*buses[i]);
-    }
-    device_.pin_24_x(pin_24_x);
-    device_.pin_25_y(pin_25_y);
-    device_.pin_26_z(pin_26_z);
-    monitor_.pin_24_x(pin_24_x);
-    monitor_.pin_25_y(pin_25_y);
-    monitor_.pin_26_z(pin_26_z);
-
-    device_.pin_27_write_n0(pin_27_write_n0);
-    device_.pin_28_write_n1(pin_28_write_n1);
-    device_.pin_29_write_cos(pin_29_write_cos);
-    device_.pin_30_load_n(pin_30_load_n);
-    device_.pin_31_start_n(pin_31_start_n);
-    device_.pin_32_clock(pin_32_clock);
-    device_.pin_33_reset_n(pin_33_reset_n);
-    device_.pin_34_valid(pin_34_valid);
-    device_.pin_35_busy(pin_35_busy);
-    driver_.pin_27_write_n0(pin_27_write_n0);
-    driver_.pin_28_write_n1(pin_28_write_n1);
-    driver_.pin_29_write_cos(pin_29_write_cos);
-    driver_.pin_30_load_n(pin_30_load_n);
-    driver_.pin_31_start_n(pin_31_start_n);
-    driver_.pin_33_reset_n(pin_33_reset_n);
-    driver_.pin_34_valid(pin_34_valid);
-    driver_.pin_35_busy(pin_35_busy);
-    clock_.clock(pin_32_clock);
-    monitor_.pin_34_valid(pin_34_valid);
-    checker_.pin_31_start_n(pin_31_start_n);
-    checker_.pin_33_reset_n(pin_33_reset_n);
-    checker_.pin_34_valid(pin_34_valid);
-    checker_.pin_35_busy(pin_35_busy);
-    protocol_checker_.pin_27_write_n0(pin_27_write_n0);
-    protocol_checker_.pin_28_write_n1(pin_28_write_n1);
-    protocol_checker_.pin_29_write_cos(pin_29_write_cos);
-    protocol_checker_.pin_30_load_n(pin_30_load_n);
-    protocol_checker_.pin_31_start_n(pin_31_start_n);
-    protocol_checker_.pin_32_clock(pin_32_clock);
-    protocol_checker_.pin_33_reset_n(pin_33_reset_n);
-    protocol_checker_.pin_35_busy(pin_35_busy);
+      scoreboard_(o.config, o.keep_records, o.keep_rows, o.model == DeviceModel::rtl ? "rtl" : "pin") {
+    pins_.bind(pin_device_ ? static_cast<sc_core::sc_module&>(*pin_device_) : *rtl_device_);
+    for (sc_core::sc_module* user : std::initializer_list<sc_core::sc_module*>{&driver_, &monitor_, &checker_, &protocol_checker_})
+        pins_.bind(*user);
+    clock_.clock(pins_.pin_32_clock);
 
     driver_.set_clock(clock_);
     driver_.add_listener(scoreboard_);
     driver_.add_listener(checker_);
     monitor_.add_listener(scoreboard_);
 
-    const pin::DevicePins pins{{&pin_16_x_n0, &pin_18_y_n0, &pin_20_z_n0},
-                               {&pin_17_x_n1, &pin_19_y_n1, &pin_21_z_n1},
-                               &pin_22_cos, &pin_23_count,
-                               {&pin_24_x, &pin_25_y, &pin_26_z},
-                               &pin_27_write_n0, &pin_28_write_n1, &pin_29_write_cos, &pin_30_load_n,
-                               &pin_31_start_n, &pin_32_clock, &pin_33_reset_n, &pin_34_valid, &pin_35_busy};
+    const pin::DevicePins pins = pins_.signals();
     if (o.timing_checks)
-        timing_checker_ = std::make_unique<TimingChecker>("timing_checker", device_, pins, *o.timing_checks, o.delays,
-                                                          o.clock_period, checker_);
+        timing_checker_ = std::make_unique<TimingChecker>("timing_checker", pin_device_.get(), pins, *o.timing_checks,
+                                                          o.delays, o.clock_period, checker_);
     if (!o.vcd_path.empty()) {
         std::string base = o.vcd_path;
         if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
@@ -94,8 +49,16 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
         sc_core::sc_report_handler::set_actions("tracing timescale unit set", sc_core::SC_INFO,
                                                 sc_core::SC_DO_NOTHING);
         vcd_->set_time_unit(1, sc_core::SC_PS);
-        pin::trace_device(vcd_, device_, pins);
+        if (pin_device_)
+            pin::trace_device(vcd_, *pin_device_, pins);
+        else
+            pin::trace_pins(vcd_, o.config, pins);
     }
+}
+
+const pin::NormalsDevice& Testbench::device() const {
+    if (!pin_device_) throw std::logic_error("the testbench runs the rtl device: it has no pin-level device");
+    return *pin_device_;
 }
 
 Testbench::~Testbench() {

@@ -1,6 +1,7 @@
 #pragma once
-// The pin-level testbench: the device, its pins as signals, the clock on 32, the Fig. 5 driver,
-// the 34-strobe monitor, the scoreboard, the handshake and protocol checkers, and optionally a VCD.
+// The pin-level testbench: a device in its slot (the pin-level model or the Verilated RTL), its
+// pins as one PinBundle, the clock on 32, the Fig. 5 driver, the 34-strobe monitor, the scoreboard,
+// the handshake, protocol and timing checkers, and optionally a VCD.
 #include <memory>
 #include <string>
 
@@ -12,11 +13,17 @@
 #include "scoreboard.hpp"
 #include "strobe_monitor.hpp"
 #include "timing_checker.hpp"
+#include "verilated_device.hpp"
 
 namespace normgen::tb {
 
+// What sits in the device slot: the pin-level model (model/pin) or its generated Verilog,
+// Verilated (model/rtl, zero delays only).
+enum class DeviceModel { pin, rtl };
+
 struct TestbenchOptions {
     DeviceConfig config;
+    DeviceModel model = DeviceModel::pin;
     sc_core::sc_time clock_period = sc_core::sc_time(100, sc_core::SC_NS);
     DriverTiming timing;
     pin::DelayProfile delays;
@@ -42,7 +49,10 @@ public:
     // Elaborates and simulates every line added; call once per process (SystemC elaborates once).
     RunResult run();
 
-    const pin::NormalsDevice& device() const { return device_; }
+    // The pin-level device; std::logic_error with the rtl model in the slot.
+    const pin::NormalsDevice& device() const;
+    const rtl::VerilatedDevice* rtl_device() const { return rtl_device_.get(); }
+    const pin::PinBundle& pins() const { return pins_; }
     const Scoreboard& scoreboard() const { return scoreboard_; }
     const HandshakeChecker& checker() const { return checker_; }
     const ProtocolChecker& protocol_checker() const { return protocol_checker_; }
@@ -54,11 +64,9 @@ private:
     void start_of_simulation() override;
 
     TestbenchOptions options_;
-    pin::Bus pin_16_x_n0, pin_17_x_n1, pin_18_y_n0, pin_19_y_n1, pin_20_z_n0, pin_21_z_n1, pin_22_cos, pin_23_count;
-    pin::Bus pin_24_x, pin_25_y, pin_26_z;
-    pin::Wire pin_27_write_n0, pin_28_write_n1, pin_29_write_cos, pin_30_load_n, pin_31_start_n, pin_32_clock,
-        pin_33_reset_n, pin_34_valid, pin_35_busy;
-    pin::NormalsDevice device_;
+    pin::PinBundle pins_;
+    std::unique_ptr<pin::NormalsDevice> pin_device_;      // one of the two is the device
+    std::unique_ptr<rtl::VerilatedDevice> rtl_device_;
     ClockSource clock_;
     LineDriver driver_;
     StrobeMonitor monitor_;

@@ -130,24 +130,26 @@ struct TimingChecker::RegisterWatch {
     }
 };
 
-TimingChecker::TimingChecker(sc_core::sc_module_name name, const pin::NormalsDevice& device,
+TimingChecker::TimingChecker(sc_core::sc_module_name name, const pin::NormalsDevice* device,
                              const pin::DevicePins& pins, const TimingLimits& limits, const pin::DelayProfile& delays,
                              sc_time clock_period, const HandshakeChecker& handshake)
     : sc_module(name), limits_(limits), period_(clock_period), handshake_(handshake), busy_(*pins.busy),
       reset_n_(*pins.reset_n), paths_(clocked_paths(delays, clock_period, limits.setup)) {
     const char* axes[3] = {"x", "y", "z"};
-    const int width = device.config().arith.width;
-    for (int i = 0; i < 3; ++i) {
-        const pin::Slice& s = device.slice(i);
+    for (int i = 0; device && i < 3; ++i) {
+        const pin::Slice& s = device->slice(i);
+        const int width = device->config().arith.width;
         const std::string scope = std::string("slice_") + axes[i] + ".register_";
         add_register(scope + std::to_string(s.numbers.register_prev) + ".register_46", s.register_prev(), 46, width);
         add_register(scope + std::to_string(s.numbers.register_cur) + ".register_49", s.register_cur(), 49, width);
     }
     add_window("register_13", *pins.write_cos, {{"pin_22_cos", pins.cos}});
-    add_window("counter_14 count (net_36)", device.net_36(), {{"pin_30_load_n", pins.load_n}});
+    if (device) add_window("counter_14 count (net_36)", device->net_36(), {{"pin_30_load_n", pins.load_n}});
     add_window("counter_14 load (pin_30 release)", *pins.load_n, {{"pin_23_count", pins.count}});
-    const pin::ControlUnit& cu = device.control_unit_15();
-    add_window("control_unit_15.dff_41", cu.inverter_40_output(), {{"dff_39.q", &cu.flip_flop_39_q()}});
+    if (device) {
+        const pin::ControlUnit& cu = device->control_unit_15();
+        add_window("control_unit_15.dff_41", cu.inverter_40_output(), {{"dff_39.q", &cu.flip_flop_39_q()}});
+    }
     add_window("pin_34 strobe", *pins.valid,
                {{"pin_24_x", pins.out[0]}, {"pin_25_y", pins.out[1]}, {"pin_26_z", pins.out[2]}});
 
@@ -157,8 +159,10 @@ TimingChecker::TimingChecker(sc_core::sc_module_name name, const pin::NormalsDev
     };
     pulses_.push_back(std::make_unique<PulseCheck>("pin_34_valid", *pins.valid, limits_.min_pulse, glitch));
     pulses_.push_back(std::make_unique<PulseCheck>("pin_35_busy", *pins.busy, limits_.min_pulse, glitch));
-    pulses_.push_back(std::make_unique<PulseCheck>("net_36", device.net_36(), limits_.min_pulse, glitch));
-    pulses_.push_back(std::make_unique<PulseCheck>("net_37", device.net_37(), limits_.min_pulse, glitch));
+    if (device) {
+        pulses_.push_back(std::make_unique<PulseCheck>("net_36", device->net_36(), limits_.min_pulse, glitch));
+        pulses_.push_back(std::make_unique<PulseCheck>("net_37", device->net_37(), limits_.min_pulse, glitch));
+    }
 
     spawn_method([this] { on_clock_fall(); }, pins.clock->negedge_event(), "clock_fall");
     spawn_method([this] { on_busy(); }, pins.busy->value_changed_event(), "busy");

@@ -114,7 +114,8 @@ struct TimingRecord {
 
 class TimingChecker : public sc_core::sc_module {
 public:
-    TimingChecker(sc_core::sc_module_name name, const pin::NormalsDevice& device, const pin::DevicePins& pins,
+    // `device` null (a device without inner nets, --model rtl): the pins' checks only.
+    TimingChecker(sc_core::sc_module_name name, const pin::NormalsDevice* device, const pin::DevicePins& pins,
                   const TimingLimits& limits, const pin::DelayProfile& delays, sc_core::sc_time clock_period,
                   const HandshakeChecker& handshake);
     ~TimingChecker() override;
@@ -125,6 +126,7 @@ public:
     const TimingLimits& limits() const { return limits_; }
     const TimingRecord& record() const;
     const std::vector<Op10Capture>& op10() const { return op10_; }
+    bool watches_registers() const { return !registers_.empty(); }  // false without the device's inner nets
     const std::vector<TimingPath>& paths() const { return paths_; }
     // Every window and pulse finding as detected, before the OP10 classification.
     const std::vector<TimingViolation>& findings() const { return findings_; }

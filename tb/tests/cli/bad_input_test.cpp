@@ -145,7 +145,8 @@ TEST(BadInput, UnknownVariantsAndSwitchValues) {
         {"run --start-edge x", {"--start-edge must be falling or rising, got 'x'"}},
         {"run --pin27-wiring x", {"--pin27-wiring must be description or claim, got 'x'"}},
         {"run --counter-load n-4", {"--counter-load must be n-2 or n-3, got 'n-4'"}},
-        {"run --model rtl", {"--model must be pin or tlm, got 'rtl'"}},
+        {"run --model gate", {"--model must be pin, tlm or rtl, got 'gate'"}},
+        {"run --model rtl --delays typical", {"--delays applies to --model pin only (the rtl device has zero delays)"}},
         {"run --delays slow", {"--delays must be zero or typical, got 'slow'"}},
     });
 }

@@ -1,0 +1,36 @@
+#pragma once
+// The device as its generated Verilog, Verilated, with the 20 pins of the pin-level device
+// (`normgen run --model rtl`, docs/rtl.md). The Verilog is read from a pin-level twin elaborated
+// inside this module, never driven, so it is what `normgen verilog` writes for the same
+// configuration; it is generated, built or found in the cache, and loaded at the end of
+// elaboration, when the twin's binding is complete.
+#include <filesystem>
+#include <memory>
+
+#include "device_harness.hpp"
+#include "pin_bundle.hpp"
+#include "verilated_library.hpp"
+
+namespace normgen::rtl {
+
+class VerilatedDevice : public sc_core::sc_module, public pin::DevicePorts {
+public:
+    VerilatedDevice(sc_core::sc_module_name name, const DeviceConfig& config);
+
+    const DeviceConfig& config() const { return config_; }
+    const std::filesystem::path& library() const { return library_; }  // set once elaborated
+
+private:
+    using SC_CURRENT_USER_MODULE = VerilatedDevice;
+    void end_of_elaboration() override;
+    // Every input pin into the model, one settle, every output pin out (written on change only,
+    // so 34/35 move in the delta after the input edge that moves them).
+    void evaluate();
+
+    DeviceConfig config_;
+    DeviceHarness twin_;
+    std::filesystem::path library_;
+    std::unique_ptr<VerilatedModel> model_;
+};
+
+}  // namespace normgen::rtl

@@ -1,0 +1,50 @@
+#pragma once
+// The generated Verilog of one configuration as a loaded shared object: Verilated (`verilator
+// --cc -O3`), compiled with a small generated C-ABI glue (create / eval / destroy, the pins as
+// 64-bit values), cached by a hash of everything it is built from (docs/rtl.md).
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "device_config.hpp"
+#include "verilog_netlist.hpp"
+
+namespace normgen::rtl {
+
+// The glue's pin order. Inputs: pins 16-23, then 27-33; outputs: pins 24-26, 34, 35.
+inline constexpr int glue_inputs = 15;
+inline constexpr int glue_outputs = 5;
+
+// NORMGEN_RTL_CACHE if set, else $XDG_CACHE_HOME/normgen/rtl, else ~/.cache/normgen/rtl.
+std::filesystem::path rtl_cache_directory();
+
+// The shared object of `files` (device_verilog's output for `config`): found in the cache, or
+// built into a temporary directory beside the entries and renamed into place, so processes
+// building the same entry at once leave one complete entry. Throws std::runtime_error, one line,
+// when verilator or the compiler is missing or fails (the build log's path in the message).
+std::filesystem::path verilated_library(const std::vector<VerilogFile>& files, const DeviceConfig& config);
+
+// One instance of the Verilated device in a loaded library.
+class VerilatedModel {
+public:
+    explicit VerilatedModel(const std::filesystem::path& library);
+    ~VerilatedModel();
+    VerilatedModel(const VerilatedModel&) = delete;
+    VerilatedModel& operator=(const VerilatedModel&) = delete;
+
+    // Sets the inputs (masked to their widths), settles the design, reads the outputs (buses
+    // sign-extended as on the pin-level model's nets).
+    void eval(const std::uint64_t (&in)[glue_inputs], std::int64_t (&out)[glue_outputs]) {
+        eval_(instance_, in, out);
+    }
+
+private:
+    void* library_ = nullptr;
+    void* instance_ = nullptr;
+    void (*eval_)(void*, const std::uint64_t*, std::int64_t*) = nullptr;
+    void (*destroy_)(void*) = nullptr;
+};
+
+}  // namespace normgen::rtl
