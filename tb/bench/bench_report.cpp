@@ -141,13 +141,13 @@ void print_scaling(std::ostream& out, const BenchResults& r, const std::string& 
 Fields ratios(const BenchResults& r) {
     const auto median = [&r](const char* name) { return throughput(r, name, "normals_per_s").median; };
     const double limit = median("limit"), native = median("native"), tlm = median("tlm"), tlm_qk = median("tlm_qk");
-    const double pin = median("pin"), vcd = median("pin_vcd"), delays = median("pin_delays");
+    const double pin = median("pin"), vcd = median("pin_vcd"), delays = median("pin_delays"), rtl = median("rtl");
     const auto ratio = [](double a, double b) { return json_number(a / b); };
     return {{"native_over_limit", ratio(native, limit)}, {"tlm_over_native", ratio(tlm, native)},
             {"tlm_qk_over_native", ratio(tlm_qk, native)}, {"tlm_over_pin", ratio(tlm, pin)},
             {"tlm_qk_over_pin", ratio(tlm_qk, pin)},       {"pin_over_limit", ratio(pin, limit)},
             {"pin_over_native", ratio(pin, native)},       {"pin_vcd_over_pin", ratio(vcd, pin)},
-            {"pin_delays_over_pin", ratio(delays, pin)}};
+            {"pin_delays_over_pin", ratio(delays, pin)},   {"rtl_over_pin", ratio(rtl, pin)}};
 }
 
 void write_results(const std::filesystem::path& dir, const BenchResults& r) {

@@ -45,7 +45,7 @@ const char* const help =
     "  --no-scaling       throughput cases only\n"
     "  --max-scaling-lines K  largest line count of the line scaling, 1 .. 1000000 (default 10000)\n"
     "  --case NAME        (internal) run one case and print its JSON line: limit, native, tlm, tlm_qk,\n"
-    "                     pin, pin_vcd, pin_delays\n"
+    "                     pin, pin_vcd, pin_delays, rtl\n"
     "Exit status: 0 every case ran clean and bit-exact, 1 a case failed, 2 bad input.\n";
 
 const std::set<std::string> value_options{"--out", "--pixels", "--lines", "--vcd-lines", "--repeat", "--seed",
@@ -67,7 +67,7 @@ int run_child_case(const cli::Options& o) {
     r.name = o.text("--case", "");
     const auto& names = case_names();
     if (std::find(names.begin(), names.end(), r.name) == names.end())
-        throw InputError("--case must be one of limit, native, tlm, tlm_qk, pin, pin_vcd, pin_delays, got '" + r.name + "'");
+        throw InputError("--case must be one of limit, native, tlm, tlm_qk, pin, pin_vcd, pin_delays, rtl, got '" + r.name + "'");
     const CaseResult c = run_case(r);
     const auto num = [](double v) { return json_number(v); };
     const auto per = [](double count, double s) { return json_number(s > 0 ? count / s : NAN); };

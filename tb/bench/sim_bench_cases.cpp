@@ -152,6 +152,7 @@ void run_pin(const CaseRequest& r, const DeviceConfig& config, const std::vector
         options.clock_period = sc_time(500, SC_NS);
         options.timing = tb::driver_timing_for_74ls();
     }
+    if (r.name == "rtl") options.model = tb::DeviceModel::rtl;  // the Verilated device on the same testbench
     out.clock_ns = options.clock_period.to_seconds() * 1e9;
     auto bench = std::make_unique<tb::Testbench>("tb", options);
     for (const auto& line : lines) {
@@ -160,6 +161,9 @@ void run_pin(const CaseRequest& r, const DeviceConfig& config, const std::vector
         job.expected_strobes = config.variant.strobes_per_line(line.pixels);
         bench->add_line(job);
     }
+    // The rtl device is generated, found in (or built into) its cache and loaded at the end of
+    // elaboration: done here, untimed, by the first delta cycle.
+    if (r.name == "rtl") sc_core::sc_start(sc_core::SC_ZERO_TIME);
     out.elaborate_s = seconds_since(start);
     const Stopwatch watch;
     const tb::RunResult result = bench->run();
@@ -179,7 +183,7 @@ void run_pin(const CaseRequest& r, const DeviceConfig& config, const std::vector
 }  // namespace
 
 const std::vector<std::string>& case_names() {
-    static const std::vector<std::string> names{"limit", "native", "tlm", "tlm_qk", "pin", "pin_vcd", "pin_delays"};
+    static const std::vector<std::string> names{"limit", "native", "tlm", "tlm_qk", "pin", "pin_vcd", "pin_delays", "rtl"};
     return names;
 }
 

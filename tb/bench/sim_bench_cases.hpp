@@ -2,7 +2,7 @@
 // One measured configuration of the simulation-speed benchmark, run in a process of its own
 // (SystemC elaborates once per process): the scalar limit (a plain loop, scalar_limit.hpp), the
 // native reference arithmetic, the TLM model (with or without a quantum keeper) or the pin-level
-// testbench (plain, with VCD, with typical delays).
+// testbench (plain, with VCD, with typical delays, or with the Verilated device, rtl).
 #include <string>
 #include <vector>
 

@@ -44,3 +44,33 @@ add_test(NAME rtl_synth_table
           --work ${CMAKE_CURRENT_BINARY_DIR}/synth_table --csv ${CMAKE_CURRENT_BINARY_DIR}/synth_table.csv)
 # The six configurations of docs/rtl.md (32 x 32 runs Yosys for more than an hour here).
 set_tests_properties(rtl_synth_table PROPERTIES LABELS "regression" TIMEOUT 3600)
+
+# --model rtl (docs/rtl.md). The fixtures build the cache entries of the configurations the tests
+# use (W = 16/24 x both roundings, W = 24 nearest the default) in build/rtl_cache, so the
+# tests themselves only load them.
+set(rtl_cache ${PROJECT_BINARY_DIR}/rtl_cache)
+foreach(width 16 24)
+  foreach(rounding truncate nearest)
+    add_test(NAME rtl_model_cache_w${width}_${rounding}
+      COMMAND $<TARGET_FILE:normgen> run --model rtl --pixels 3 --rows 0 --width ${width} --cos-width ${width}
+              --rounding ${rounding})
+    set_tests_properties(rtl_model_cache_w${width}_${rounding} PROPERTIES LABELS "integration"
+      ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache} FIXTURES_SETUP rtl_cache TIMEOUT 300)
+  endforeach()
+endforeach()
+
+add_executable(rtl_model_tests rtl_model_test.cpp lock_step.cpp)
+target_link_libraries(rtl_model_tests PRIVATE normgen_test_support normgen_sc_gtest_main normgen_rtl)
+gtest_discover_tests(rtl_model_tests TEST_FILTER "-*Regression*" PROPERTIES LABELS "integration"
+  ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache} FIXTURES_REQUIRED rtl_cache)
+gtest_discover_tests(rtl_model_tests TEST_FILTER "*Regression*" PROPERTIES LABELS "regression"
+  ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache} FIXTURES_REQUIRED rtl_cache)
+
+set(cache_test ${CMAKE_CURRENT_SOURCE_DIR}/model_cache_test.sh)
+add_test(NAME rtl_model_without_verilator
+  COMMAND ${cache_test} $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/without_verilator missing)
+set_tests_properties(rtl_model_without_verilator PROPERTIES LABELS "integration")
+# Two builds of one entry at once (two compilations, ~25 s of both cores).
+add_test(NAME rtl_model_cache_concurrent
+  COMMAND ${cache_test} $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/cache_concurrent concurrent)
+set_tests_properties(rtl_model_cache_concurrent PROPERTIES LABELS "regression" TIMEOUT 600)
