@@ -6,12 +6,6 @@ using sc_core::sc_time;
 
 LineDriver::LineDriver(sc_core::sc_module_name name, sc_time clock_period, const DriverTiming& timing)
     : sc_module(name),
-      pin_16_x_n0("pin_16_x_n0"), pin_17_x_n1("pin_17_x_n1"), pin_18_y_n0("pin_18_y_n0"),
-      pin_19_y_n1("pin_19_y_n1"), pin_20_z_n0("pin_20_z_n0"), pin_21_z_n1("pin_21_z_n1"),
-      pin_22_cos("pin_22_cos"), pin_23_count("pin_23_count"),
-      pin_27_write_n0("pin_27_write_n0"), pin_28_write_n1("pin_28_write_n1"),
-      pin_29_write_cos("pin_29_write_cos"), pin_30_load_n("pin_30_load_n"),
-      pin_31_start_n("pin_31_start_n"), pin_33_reset_n("pin_33_reset_n"),
       pin_34_valid("pin_34_valid"), pin_35_busy("pin_35_busy"),
       period_(clock_period), timing_(timing) {
     SC_HAS_PROCESS(LineDriver);
@@ -39,7 +33,7 @@ void LineDriver::reset_pulse() { low_pulse(pin_33_reset_n); }
 
 void LineDriver::load_overlapping(const LineJob& job) {
     // Same data, but 27, 28 and 29 low together: each register still writes on its own rising edge.
-    put_line_data(load_pins(), job.setup);
+    put_line_data(*this, job.setup);
     wait(timing_.setup);
     for (pin::WireOut* p : {&pin_27_write_n0, &pin_28_write_n1, &pin_29_write_cos}) {
         p->write(false);
@@ -53,14 +47,7 @@ void LineDriver::load_overlapping(const LineJob& job) {
     low_pulse(pin_30_load_n);
 }
 
-LoadPins LineDriver::load_pins() {
-    return {{&pin_16_x_n0, &pin_18_y_n0, &pin_20_z_n0},
-            {&pin_17_x_n1, &pin_19_y_n1, &pin_21_z_n1},
-            &pin_22_cos, &pin_23_count,
-            &pin_27_write_n0, &pin_28_write_n1, &pin_29_write_cos, &pin_30_load_n};
-}
-
-void LineDriver::load(const LineJob& job) { load_line(load_pins(), job.setup, timing_); }
+void LineDriver::load(const LineJob& job) { load_line(*this, job.setup, timing_); }
 
 bool LineDriver::wait_until(const std::function<bool()>& done, sc_time timeout, const sc_core::sc_event& change) {
     const sc_time deadline = sc_core::sc_time_stamp() + timeout;

@@ -13,12 +13,9 @@
 
 namespace normgen::tb {
 
-class LineDriver : public sc_core::sc_module {
+// Drives pins 16-23, 27-31 and 33 (pin::DriverPorts) and watches 34 and 35.
+class LineDriver : public sc_core::sc_module, public pin::DriverPorts {
 public:
-    pin::BusOut pin_16_x_n0, pin_17_x_n1, pin_18_y_n0, pin_19_y_n1, pin_20_z_n0, pin_21_z_n1;
-    pin::BusOut pin_22_cos, pin_23_count;
-    pin::WireOut pin_27_write_n0, pin_28_write_n1, pin_29_write_cos, pin_30_load_n;
-    pin::WireOut pin_31_start_n, pin_33_reset_n;
     pin::WireIn pin_34_valid, pin_35_busy;
 
     LineDriver(sc_core::sc_module_name name, sc_core::sc_time clock_period, const DriverTiming& timing);
@@ -40,7 +37,6 @@ private:
     bool await_strobes(long long count, long long strobes_before);
     void misuse_mid_line(const LineJob& job);
     void load_overlapping(const LineJob& job);
-    LoadPins load_pins();
     bool recover();
     bool wait_until(const std::function<bool()>& done, sc_core::sc_time timeout, const sc_core::sc_event& change);
     void count_busy_rise() { ++busy_rises_; }

@@ -2,10 +2,8 @@
 // The Fig. 5 pin steps every driver of the device performs the same way: LineDriver (one line
 // after another from its own thread) and the TLM transactor (tb/tlm, inside b_transport).
 // Both functions wait, so they run in an SC_THREAD or in a b_transport called from one.
-#include <array>
-
 #include "line_setup.hpp"
-#include "types.hpp"
+#include "pin_bundle.hpp"
 
 namespace normgen::tb {
 
@@ -25,19 +23,13 @@ inline DriverTiming driver_timing_for_74ls() {
     return t;
 }
 
-struct LoadPins {
-    std::array<pin::BusOut*, 3> n0, n1;  // 16/18/20, 17/19/21
-    pin::BusOut *cos, *count;            // 22, 23
-    pin::WireOut *write_n0, *write_n1, *write_cos, *load_n;  // 27, 28, 29, 30
-};
-
 // `pin` low for timing.pulse (the rising edge writes), then high for timing.hold.
 void low_pulse(pin::WireOut& pin, const DriverTiming& timing);
 
 // Data of `line` on 16-23, without waiting.
-void put_line_data(const LoadPins& pins, const ref::LineSetup& line);
+void put_line_data(pin::DriverPorts& pins, const ref::LineSetup& line);
 
 // Data of `line` on 16-23, set-up time, then the low pulses on 27, 28, 29 and 30.
-void load_line(const LoadPins& pins, const ref::LineSetup& line, const DriverTiming& timing);
+void load_line(pin::DriverPorts& pins, const ref::LineSetup& line, const DriverTiming& timing);
 
 }  // namespace normgen::tb

@@ -5,8 +5,8 @@
 // pulse on 33; a tb::StrobeMonitor collects every normal strobed on 34 into the result FIFO;
 // STATUS.BUSY is pin 35. b_transport synchronises (waits out the initiator's delay) before it
 // looks at the pins, and waits on the pins where the register map says an access stalls.
-#include "device.hpp"
 #include "clock_source.hpp"
+#include "device.hpp"
 #include "line_timing.hpp"
 #include "pin_sequence.hpp"
 #include "register_target.hpp"
@@ -14,7 +14,9 @@
 
 namespace normgen::tb {
 
-class PinTransactor : public tlm_model::RegisterTarget, public StrobeListener {
+// Drives the device's inputs through its own pin::DriverPorts, so tb::load_line drives them as
+// LineDriver's.
+class PinTransactor : public tlm_model::RegisterTarget, public StrobeListener, public pin::DriverPorts {
 public:
     PinTransactor(sc_core::sc_module_name name, const DeviceConfig& config, sc_core::sc_time clock_period,
                   const tlm_model::SequenceTiming& timing = {}, std::uint64_t fifo_depth = 0);
@@ -23,7 +25,7 @@ public:
 
 private:
     void synchronise(sc_core::sc_time& delay) override;
-    bool busy_pin() const override { return pin_35_busy_.read(); }
+    bool busy_pin() const override { return pins_.pin_35_busy.read(); }
     bool line_active() const override { return line_active_; }
     tlm::tlm_response_status start_line(const ref::LineSetup& line, sc_core::sc_time& delay) override;
     void reset_device(sc_core::sc_time& delay) override;
@@ -37,13 +39,7 @@ private:
     template <typename Events>
     bool wait_before_deadline(const Events& events);
 
-    pin::Bus pin_16_x_n0_, pin_17_x_n1_, pin_18_y_n0_, pin_19_y_n1_, pin_20_z_n0_, pin_21_z_n1_;
-    pin::Bus pin_22_cos_, pin_23_count_, pin_24_x_, pin_25_y_, pin_26_z_;
-    pin::Wire pin_27_write_n0_, pin_28_write_n1_, pin_29_write_cos_, pin_30_load_n_, pin_31_start_n_;
-    pin::Wire pin_32_clock_, pin_33_reset_n_, pin_34_valid_, pin_35_busy_;
-    // The transactor's drivers of the input pins (ports, so tb::load_line drives them as LineDriver's).
-    pin::BusOut drive_16_, drive_17_, drive_18_, drive_19_, drive_20_, drive_21_, drive_22_, drive_23_;
-    pin::WireOut drive_27_, drive_28_, drive_29_, drive_30_, drive_31_, drive_33_;
+    pin::PinBundle pins_;  // net_pin_16_x_n0 ...: the transactor's own ports have the pins' names
     pin::NormalsDevice device_;
     ClockSource clock_;
     StrobeMonitor monitor_;
