@@ -1,0 +1,55 @@
+// pin::PinBundle: one set of the 20 nets, bound to the device and its users by port name
+// (each test its own process: SystemC elaborates once per process).
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "device.hpp"
+#include "pin_bundle.hpp"
+
+using namespace normgen;
+using namespace normgen::pin;
+
+namespace {
+// A user with two pin-named ports, one port of its own, and one pin name on the wrong type.
+struct Watcher : sc_core::sc_module {
+    WireIn pin_34_valid{"pin_34_valid"};
+    BusIn pin_24_x{"pin_24_x"};
+    WireIn other{"other"};
+    explicit Watcher(sc_core::sc_module_name name) : sc_module(name) {}
+};
+struct WrongType : sc_core::sc_module {
+    WireIn pin_24_x{"pin_24_x"};  // pin 24 is a bus
+    explicit WrongType(sc_core::sc_module_name name) : sc_module(name) {}
+};
+}  // namespace
+
+TEST(PinBundle, BindsEveryDevicePortAndOnlyThePinsOfAUser) {
+    PinBundle pins;
+    NormalsDevice device("device", DeviceConfig::preset("corrected"));
+    Watcher watcher("watcher");
+    Wire other("other");
+    EXPECT_EQ(pins.bind(device), 20);
+    EXPECT_EQ(pins.bind(watcher), 2);
+    watcher.other(other);
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    EXPECT_EQ(device.pin_24_x.get_interface(), &pins.pin_24_x);
+    EXPECT_EQ(watcher.pin_24_x.get_interface(), &pins.pin_24_x);
+    EXPECT_EQ(device.pin_31_start_n.get_interface(), &pins.pin_31_start_n);
+    EXPECT_TRUE(pins.pin_31_start_n.read());  // active-low controls rest high
+    EXPECT_EQ(pins.signals().out[1], &pins.pin_25_y);
+}
+
+TEST(PinBundle, APinNamedPortOfAnotherTypeIsAWiringError) {
+    PinBundle pins;
+    WrongType user("user");
+    EXPECT_THROW(pins.bind(user), std::logic_error);
+}
+
+TEST(PinBundle, APrefixNamesTheNetsAndStillBindsByPinName) {
+    PinBundle pins("net_");
+    Watcher watcher("watcher");
+    Wire other("other");
+    EXPECT_STREQ(pins.pin_34_valid.basename(), "net_pin_34_valid");
+    EXPECT_EQ(pins.bind(watcher), 2);
+}
