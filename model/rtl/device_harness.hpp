@@ -1,9 +1,6 @@
 #pragma once
-// The pin-level device elaborated on its own, every pin bound to a net of its own name, so that
-// its hierarchy can be read (verilog_netlist.hpp) without a testbench.
-#include <memory>
-#include <vector>
-
+// The pin-level device elaborated on its own, its 20 pins bound to a pin bundle, so that its
+// hierarchy can be read (verilog_netlist.hpp) without a testbench.
 #include "device.hpp"
 
 namespace normgen::rtl {
@@ -14,9 +11,8 @@ public:
     const pin::NormalsDevice& device() const { return device_; }
 
 private:
+    pin::PinBundle pins_;
     pin::NormalsDevice device_;
-    std::vector<std::unique_ptr<pin::Bus>> buses_;
-    std::vector<std::unique_ptr<pin::Wire>> wires_;
 };
 
 }  // namespace normgen::rtl
