@@ -69,7 +69,9 @@ gtest_discover_tests(rtl_model_tests TEST_FILTER "*Regression*" PROPERTIES LABEL
 set(cache_test ${CMAKE_CURRENT_SOURCE_DIR}/model_cache_test.sh)
 add_test(NAME rtl_model_without_verilator
   COMMAND ${cache_test} $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/without_verilator missing)
-set_tests_properties(rtl_model_without_verilator PROPERTIES LABELS "integration")
+add_test(NAME rtl_model_build_failure
+  COMMAND ${cache_test} $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/build_failure failing)
+set_tests_properties(rtl_model_without_verilator rtl_model_build_failure PROPERTIES LABELS "integration")
 # Two builds of one entry at once (two compilations, ~25 s of both cores).
 add_test(NAME rtl_model_cache_concurrent
   COMMAND ${cache_test} $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/cache_concurrent concurrent)

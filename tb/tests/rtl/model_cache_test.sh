@@ -1,8 +1,9 @@
 #!/bin/sh
 # --model rtl's cache (docs/rtl.md). missing: without verilator on PATH, one line on standard
-# error and exit 3. concurrent: two runs building the same entry at once both pass and leave one
+# error and exit 3. failing: a compiler that fails (CXX=false), one line naming the build log,
+# exit 3, no entry. concurrent: two runs building the same entry at once both pass and leave one
 # complete entry, no build directory.
-# usage: model_cache_test.sh NORMGEN WORK missing|concurrent
+# usage: model_cache_test.sh NORMGEN WORK missing|failing|concurrent
 normgen=$1 work=$2 mode=$3
 rm -rf "$work" && mkdir -p "$work" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
@@ -13,6 +14,19 @@ if [ "$mode" = missing ]; then
     [ "$(wc -l <"$work/err")" -eq 1 ] || fail "expected one line on stderr: $(cat "$work/err")"
     grep -q "^normgen run: internal error: --model rtl: verilator not found on PATH" "$work/err" || fail "$(cat "$work/err")"
     grep -q "^result:" "$work/out" && fail "a result was printed"
+    echo "PASS: $(cat "$work/err")"
+    exit 0
+fi
+if [ "$mode" = failing ]; then
+    CXX=false NORMGEN_RTL_CACHE="$work/cache" "$normgen" run --model rtl --pixels 4 --width 8 --cos-width 8 >"$work/out" 2>"$work/err"
+    code=$?
+    [ "$code" -eq 3 ] || fail "exit $code, expected 3"
+    [ "$(wc -l <"$work/err")" -eq 1 ] || fail "expected one line on stderr: $(cat "$work/err")"
+    grep -q "^normgen run: internal error: --model rtl: compiling the Verilated device failed (false, log: .*build.log)" "$work/err" ||
+        fail "$(cat "$work/err")"
+    log=$(sed 's/.*log: \(.*\))$/\1/' "$work/err")
+    [ -f "$log" ] || fail "no build log at '$log'"
+    [ "$(find "$work/cache" -name device.so | wc -l)" -eq 0 ] || fail "a failed build left a library"
     echo "PASS: $(cat "$work/err")"
     exit 0
 fi
