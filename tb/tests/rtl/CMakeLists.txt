@@ -76,3 +76,8 @@ set_tests_properties(rtl_model_without_verilator rtl_model_build_failure PROPERT
 add_test(NAME rtl_model_cache_concurrent
   COMMAND ${cache_test} $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/cache_concurrent concurrent)
 set_tests_properties(rtl_model_cache_concurrent PROPERTIES LABELS "regression" TIMEOUT 600)
+
+add_test(NAME rtl_model_run_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.sh $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/run_cli)
+set_tests_properties(rtl_model_run_cli PROPERTIES LABELS "integration" ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache}
+  FIXTURES_REQUIRED rtl_cache)
