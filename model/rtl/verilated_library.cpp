@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 // Bumped when the glue's ABI or the build recipe changes: old entries are then not reused.
-constexpr const char* recipe = "normgen-rtl-glue-1 verilator --cc -O3; c++ -std=c++17 -O2 -fPIC -shared";
+constexpr const char* recipe = "normgen-rtl-2 verilator --cc -O3; c++ -std=c++17 -O2 -fPIC -shared, shared runtime objects";
 constexpr const char* library_name = "device.so";
 
 std::runtime_error failure(const std::string& what) { return std::runtime_error("--model rtl: " + what); }
@@ -118,9 +118,48 @@ std::string glue(const DeviceConfig& config) {
     return s.str();
 }
 
-// Writes the sources into `dir`, Verilates and compiles them into dir/device.so.
+// The compiler with the flags every object of a library is built with.
+std::vector<std::string> compile_command(const std::string& root, const std::string& extra_include) {
+    std::vector<std::string> cxx = compiler();
+    for (const char* flag : {"-std=c++17", "-O2", "-fPIC", "-fvisibility=hidden", "-pthread"}) cxx.push_back(flag);
+    if (!extra_include.empty()) cxx.push_back("-I" + extra_include);
+    for (const std::string& include : {root + "/include", root + "/include/vltstd"}) cxx.push_back("-I" + include);
+    return cxx;
+}
+
+// A fresh build directory beside the entries, renamed to `entry` once complete: another process
+// that completed the same entry first wins, and this copy goes.
+fs::path build_directory(const fs::path& cache) {
+    std::string pattern = (cache / ".build-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw failure("cannot create a build directory in '" + cache.string() + "'");
+    return pattern;
+}
+void move_into_place(const fs::path& dir, const fs::path& entry, const char* marker) {
+    if (std::rename(dir.c_str(), entry.c_str()) == 0) return;
+    std::error_code error;
+    fs::remove_all(dir, error);
+    if (!fs::exists(entry / marker)) throw failure("cannot move the build into '" + entry.string() + "'");
+}
+
+// Verilator's runtime (verilated.cpp, verilated_threads.cpp), compiled once for this Verilator
+// and compiler and linked into every library: half of an entry's build time.
+fs::path runtime_objects(const fs::path& cache, const std::string& key_text, const std::string& root) {
+    const fs::path entry = cache / ("runtime-" + hex(fnv1a(key_text + '\n' + root)));
+    if (fs::exists(entry / "verilated_threads.o")) return entry;
+    const fs::path dir = build_directory(cache), log = dir / "build.log";
+    for (const char* name : {"verilated", "verilated_threads"}) {
+        std::vector<std::string> cxx = compile_command(root, "");
+        cxx.insert(cxx.end(), {"-c", root + "/include/" + name + ".cpp", "-o", (dir / (std::string(name) + ".o")).string()});
+        if (run_logged(cxx, log) != 0)
+            throw failure("compiling the Verilated device failed (" + cxx[0] + ", log: " + log.string() + ")");
+    }
+    move_into_place(dir, entry, "verilated_threads.o");
+    return entry;
+}
+
+// Writes the sources into `dir`, Verilates and compiles them, with the runtime, into dir/device.so.
 void build(const std::vector<VerilogFile>& files, const std::string& glue_text, const fs::path& dir,
-           const std::string& root) {
+           const std::string& root, const fs::path& runtime) {
     const fs::path log = dir / "build.log";
     std::vector<std::string> verilator{"verilator", "--cc", "-O3", "--top-module", top_module, "--prefix", "Vdevice",
                                        "-Mdir", (dir / "obj").string()};
@@ -137,18 +176,15 @@ void build(const std::vector<VerilogFile>& files, const std::string& glue_text, 
     std::ofstream(dir / "glue.cpp") << glue_text;
     if (run_logged(verilator, log) != 0) throw failure("verilator failed on the generated Verilog (log: " + log.string() + ")");
 
-    std::vector<std::string> cxx = compiler();
-    for (const char* flag : {"-std=c++17", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-Wl,-Bsymbolic", "-pthread"})
-        cxx.push_back(flag);
-    for (const std::string& include : {(dir / "obj").string(), root + "/include", root + "/include/vltstd"})
-        cxx.push_back("-I" + include);
+    std::vector<std::string> cxx = compile_command(root, (dir / "obj").string());
+    cxx.insert(cxx.end(), {"-shared", "-Wl,-Bsymbolic"});
     std::vector<std::string> sources;
     for (const auto& entry : fs::directory_iterator(dir / "obj"))
         if (entry.path().extension() == ".cpp") sources.push_back(entry.path().string());
     std::sort(sources.begin(), sources.end());
-    sources.push_back(root + "/include/verilated.cpp");
-    sources.push_back(root + "/include/verilated_threads.cpp");
     sources.push_back((dir / "glue.cpp").string());
+    sources.push_back((runtime / "verilated.o").string());
+    sources.push_back((runtime / "verilated_threads.o").string());
     cxx.insert(cxx.end(), sources.begin(), sources.end());
     cxx.insert(cxx.end(), {"-o", (dir / library_name).string()});
     if (run_logged(cxx, log) != 0)
@@ -174,22 +210,18 @@ fs::path verilated_library(const std::vector<VerilogFile>& files, const DeviceCo
 
     const std::string version = first_line_of({"verilator", "--version"}, cache / (".version-" + std::to_string(getpid())));
     const std::string glue_text = glue(config);
-    std::uint64_t key = fnv1a(std::string(recipe) + '\n' + version + '\n' + environment("CXX") + '\n' + glue_text);
+    const std::string tools = std::string(recipe) + '\n' + version + '\n' + environment("CXX");
+    std::uint64_t key = fnv1a(tools + '\n' + glue_text);
     for (const VerilogFile& f : files) key = fnv1a(f.name + '\n' + f.text, key);
     const fs::path entry = cache / hex(key);
     if (fs::exists(entry / library_name)) return entry / library_name;
 
     const std::string root =
         first_line_of({"verilator", "--getenv", "VERILATOR_ROOT"}, cache / (".root-" + std::to_string(getpid())));
-    std::string pattern = (cache / ".build-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw failure("cannot create a build directory in '" + cache.string() + "'");
-    const fs::path dir = pattern;
-    build(files, glue_text, dir, root);
-    // Atomic: another process that built the same entry first wins, and this copy goes.
-    if (std::rename(dir.c_str(), entry.c_str()) != 0) {
-        fs::remove_all(dir, error);
-        if (!fs::exists(entry / library_name)) throw failure("cannot move the build into '" + entry.string() + "'");
-    }
+    const fs::path runtime = runtime_objects(cache, tools, root);
+    const fs::path dir = build_directory(cache);
+    build(files, glue_text, dir, root, runtime);
+    move_into_place(dir, entry, library_name);
     return entry / library_name;
 }
 

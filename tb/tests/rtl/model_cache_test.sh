@@ -1,8 +1,8 @@
 #!/bin/sh
 # --model rtl's cache (docs/rtl.md). missing: without verilator on PATH, one line on standard
 # error and exit 3. failing: a compiler that fails (CXX=false), one line naming the build log,
-# exit 3, no entry. concurrent: two runs building the same entry at once both pass and leave one
-# complete entry, no build directory.
+# exit 3, no entry. concurrent: two runs building the same entry (and Verilator's runtime) at
+# once both pass and leave one complete entry and one runtime, no build directory.
 # usage: model_cache_test.sh NORMGEN WORK missing|failing|concurrent
 normgen=$1 work=$2 mode=$3
 rm -rf "$work" && mkdir -p "$work" || exit 1
@@ -37,7 +37,9 @@ for k in a b; do
     [ "$(cat "$work/code_$k")" -eq 0 ] || fail "run $k: exit $(cat "$work/code_$k"): $(tail -3 "$work/out_$k")"
     grep -q "^result: PASS" "$work/out_$k" || fail "run $k did not pass"
 done
-entries=$(find "$work/cache" -mindepth 1 -maxdepth 1 | wc -l)
-[ "$entries" -eq 1 ] || fail "expected one cache entry, found: $(ls -a "$work/cache")"
-[ -f "$(find "$work/cache" -mindepth 1 -maxdepth 1)/device.so" ] || fail "the entry has no device.so"
-echo "PASS: two concurrent builds, one entry"
+entries=$(find "$work/cache" -mindepth 1 -maxdepth 1 ! -name 'runtime-*' | wc -l)
+runtimes=$(find "$work/cache" -mindepth 1 -maxdepth 1 -name 'runtime-*' | wc -l)
+[ "$entries" -eq 1 ] && [ "$runtimes" -eq 1 ] || fail "expected one entry and one runtime, found: $(ls -a "$work/cache")"
+[ -f "$(find "$work/cache" -mindepth 1 -maxdepth 1 ! -name 'runtime-*')/device.so" ] || fail "the entry has no device.so"
+[ -f "$(find "$work/cache" -mindepth 1 -maxdepth 1 -name 'runtime-*')/verilated_threads.o" ] || fail "incomplete runtime"
+echo "PASS: two concurrent builds, one entry, one runtime"
