@@ -9,6 +9,7 @@ add_library(normgen_explore STATIC
   form_registry.cpp
   gate_cost.cpp
   ideal_line.cpp
+  lane_engine.cpp
   linear_interpolator.cpp
   linear_renorm_form.cpp
   line_metrics.cpp
@@ -27,6 +28,10 @@ add_library(normgen_explore STATIC
   sweep_shard.cpp
   width_chooser.cpp
   widths_csv.cpp)
+# The lane engine: the vectoriser may evaluate both arms of its selects (it assumes no FP trap is
+# observed; every result is the same IEEE value), and no multiply-add is fused in its AVX-512 and
+# AVX2 functions, so each lane rounds as LineMetrics does.
+set_source_files_properties(lane_engine.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 target_include_directories(normgen_explore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(normgen_explore PUBLIC normgen_ref Threads::Threads)

@@ -1,7 +1,5 @@
 #include "line_metrics.hpp"
 
-#include <limits>
-
 namespace normgen::explore {
 
 namespace {
@@ -23,8 +21,7 @@ LineMetrics::LineMetrics(const IdealLine& ideal, int frac_bits, double threshold
       lsb_(std::ldexp(1.0, -frac_bits)),
       inv_lsb_(std::ldexp(1.0, frac_bits)),
       threshold_dist2_((threshold_shade8 / shade8_levels) * (threshold_shade8 / shade8_levels)),
-      trace_(trace),
-      min_g2_(std::numeric_limits<double>::infinity()) {}
+      trace_(trace) {}
 
 void LineMetrics::record(long long t, const std::array<ref::code_t, 3>& code, bool overflow, double component,
                          double dist2, double g2, double theta2) {
@@ -32,17 +29,17 @@ void LineMetrics::record(long long t, const std::array<ref::code_t, 3>& code, bo
                        shade8_levels * std::sqrt(dist2), std::sqrt(g2) - 1.0, overflow});
 }
 
-LineSummary LineMetrics::summary() const {
+LineSummary summarise(const MetricTotals& m, double inv_lsb) {
     LineSummary s;
-    s.pixels = count_;
-    if (count_ == 0) return s;
-    s.max_angle_deg = std::sqrt(max_theta2_) * degrees_per_radian;
-    s.rms_angle_deg = std::sqrt(sum_theta2_ / static_cast<double>(count_)) * degrees_per_radian;
-    s.max_err_lsb = max_component_ * inv_lsb_;
-    s.max_err_shade8_lsb = shade8_levels * std::sqrt(max_dist2_);
-    s.max_norm_err = norm_error(min_g2_, max_g2_);
-    s.first_pixel_over_threshold = first_over_;
-    s.overflow_count = overflow_count_;
+    s.pixels = m.count;
+    if (m.count == 0) return s;
+    s.max_angle_deg = std::sqrt(m.max_theta2) * degrees_per_radian;
+    s.rms_angle_deg = std::sqrt(m.sum_theta2 / static_cast<double>(m.count)) * degrees_per_radian;
+    s.max_err_lsb = m.max_component * inv_lsb;
+    s.max_err_shade8_lsb = shade8_levels * std::sqrt(m.max_dist2);
+    s.max_norm_err = norm_error(m.min_g2, m.max_g2);
+    s.first_pixel_over_threshold = m.first_over;
+    s.overflow_count = m.overflow_count;
     return s;
 }
 

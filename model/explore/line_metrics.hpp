@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "fixed_point.hpp"
@@ -41,19 +42,32 @@ struct PixelTrace {
 // 0.01 (5.7 degrees), where the first omitted term is under 1e-17 relative. Larger angles take
 // atan2. The short chain matters: it is the latency of the sweep's inner loop.
 double angle_squared_general(double cross2, double dot, double g2);
+namespace asin2 {
+constexpr double a2 = 1.0 / 3, a3 = a2 * 8 / 15, a4 = a3 * 18 / 28, a5 = a4 * 32 / 45, a6 = a5 * 50 / 66,
+                 a7 = a6 * 72 / 91, a8 = a7 * 98 / 120, a9 = a8 * 128 / 153;
+constexpr double short_below = 1e-4, long_below = 0.01;  // x = sin^2 where 4 and 9 terms suffice
+inline double short_series(double x) { return x * ((1 + a2 * x) + x * x * (a3 + a4 * x)); }
+inline double long_series(double x) {
+    const double x2 = x * x, x4 = x2 * x2;
+    return x * ((1 + a2 * x) + x2 * (a3 + a4 * x) + x4 * ((a5 + a6 * x) + x2 * (a7 + a8 * x)) + x4 * x4 * a9);
+}
+}  // namespace asin2
 inline double angle_squared(double cross2, double dot, double g2, double i2) {
     if (g2 > 0 && dot > 0) {
-        constexpr double a2 = 1.0 / 3, a3 = a2 * 8 / 15, a4 = a3 * 18 / 28, a5 = a4 * 32 / 45, a6 = a5 * 50 / 66,
-                         a7 = a6 * 72 / 91, a8 = a7 * 98 / 120, a9 = a8 * 128 / 153;
         const double x = cross2 / (g2 * i2);
-        if (x < 1e-4) return x * ((1 + a2 * x) + x * x * (a3 + a4 * x));
-        if (x < 0.01) {
-            const double x2 = x * x, x4 = x2 * x2;
-            return x * ((1 + a2 * x) + x2 * (a3 + a4 * x) + x4 * ((a5 + a6 * x) + x2 * (a7 + a8 * x)) + x4 * x4 * a9);
-        }
+        if (x < asin2::short_below) return asin2::short_series(x);
+        if (x < asin2::long_below) return asin2::long_series(x);
     }
     return angle_squared_general(cross2, dot, g2);
 }
+
+// The per-pixel extremes and sums a line's summary is made of, accumulated in pixel order.
+struct MetricTotals {
+    double max_component = 0, max_dist2 = 0, min_g2 = std::numeric_limits<double>::infinity(), max_g2 = 0, max_theta2 = 0, sum_theta2 = 0;
+    long long first_over = -1, count = 0, overflow_count = 0;
+};
+// The summary of those totals for normals with 2^-frac_bits = 1 / inv_lsb (LineMetrics and the lane engine).
+LineSummary summarise(const MetricTotals& m, double inv_lsb);
 
 class LineMetrics {
 public:
@@ -72,19 +86,20 @@ public:
         const double g2 = gx * gx + gy * gy + gz * gz;
         const double cx = gy * i.z - gz * i.y, cy = gz * i.x - gx * i.z, cz = gx * i.y - gy * i.x;
         const double theta2 = angle_squared(cx * cx + cy * cy + cz * cz, gx * i.x + gy * i.y + gz * i.z, g2, i.norm2);
-        max_component_ = std::max(max_component_, component);
-        max_dist2_ = std::max(max_dist2_, dist2);
-        if (first_over_ < 0 && dist2 > threshold_dist2_) first_over_ = t;
-        min_g2_ = std::min(min_g2_, g2);
-        max_g2_ = std::max(max_g2_, g2);
-        max_theta2_ = std::max(max_theta2_, theta2);
-        sum_theta2_ += theta2;
-        ++count_;
-        overflow_count_ += overflow ? 1 : 0;
+        MetricTotals& m = totals_;
+        m.max_component = std::max(m.max_component, component);
+        m.max_dist2 = std::max(m.max_dist2, dist2);
+        if (m.first_over < 0 && dist2 > threshold_dist2_) m.first_over = t;
+        m.min_g2 = std::min(m.min_g2, g2);
+        m.max_g2 = std::max(m.max_g2, g2);
+        m.max_theta2 = std::max(m.max_theta2, theta2);
+        m.sum_theta2 += theta2;
+        ++m.count;
+        m.overflow_count += overflow ? 1 : 0;
         if (trace_) record(t, code, overflow, component, dist2, g2, theta2);
     }
 
-    LineSummary summary() const;
+    LineSummary summary() const { return summarise(totals_, inv_lsb_); }
 
 private:
     void record(long long t, const std::array<ref::code_t, 3>& code, bool overflow, double component, double dist2,
@@ -94,8 +109,7 @@ private:
     double lsb_, inv_lsb_;
     double threshold_dist2_;
     std::vector<PixelTrace>* trace_;
-    double max_component_ = 0, max_dist2_ = 0, min_g2_, max_g2_ = 0, max_theta2_ = 0, sum_theta2_ = 0;
-    long long first_over_ = -1, count_ = 0, overflow_count_ = 0;
+    MetricTotals totals_;
 };
 
 }  // namespace normgen::explore

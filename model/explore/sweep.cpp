@@ -9,6 +9,8 @@
 #include <mutex>
 #include <thread>
 
+#include "lane_engine.hpp"
+
 namespace normgen::explore {
 
 ref::LineSetup line_setup(const LinePoint& line) { return patent_setup(line.na, line.nb, line.pixels, ref::ArithConfig{}); }
@@ -52,12 +54,19 @@ public:
                 }
                 const LineInput input{setup, *ideal};
                 const std::size_t end = std::min(points_.size(), (chunk + 1) * chunk_size_);
+                Batch batch;
                 for (std::size_t p = chunk * chunk_size_; p < end && !stop_; ++p) {
+                    if (options_.lane_engine && !options_.trace_pixels && lane_eligible(points_[p])) {
+                        batch.index[batch.count++] = p;
+                        if (batch.count == lane_count) run_batch(input, line, batch);
+                        continue;
+                    }
                     results_[p * lines_.size() + line] =
                         run_point(input, points_[p], options_.threshold_shade8, options_.trace_pixels);
                     ++points_done_;
                     normals_done_ += setup.pixels;
                 }
+                if (batch.count > 0 && !stop_) run_batch(input, line, batch);
                 finish_unit();
             }
         } catch (...) {
@@ -94,6 +103,27 @@ public:
     std::exception_ptr error() const { return error_; }
 
 private:
+    // Lane-eligible points of one line waiting for the lane engine.
+    struct Batch {
+        std::size_t index[lane_count];
+        int count = 0;
+    };
+
+    void run_batch(const LineInput& input, std::size_t line, Batch& batch) {
+        const FormPoint* points[lane_count];
+        LineSummary summaries[lane_count];
+        for (int k = 0; k < batch.count; ++k) points[k] = &points_[batch.index[k]];
+        run_patent_lanes(input, points, batch.count, options_.threshold_shade8, summaries);
+        for (int k = 0; k < batch.count; ++k) {
+            SweepResult& r = results_[batch.index[k] * lines_.size() + line];
+            r.summary = summaries[k];
+            r.cost = points[k]->form->cost(points[k]->arith, input.setup.pixels);
+        }
+        points_done_ += batch.count;
+        normals_done_ += batch.count * input.setup.pixels;
+        batch.count = 0;
+    }
+
     void finish_unit() {
         std::lock_guard<std::mutex> lock(mutex_);
         if (++units_finished_ == units_) done_.notify_all();

@@ -24,6 +24,7 @@ struct SweepProgress {
 struct SweepOptions {
     int threads = 1;
     bool trace_pixels = false;
+    bool lane_engine = true;  // the patent form's points through run_patent_lanes (same results; off: one by one)
     double threshold_shade8 = 0.5;
     double progress_interval_s = 1.0;
     std::function<void(const SweepProgress&)> progress;  // called from the calling thread

@@ -1,6 +1,7 @@
-// Throughput of the sweep engine on lines of 256 pixels, metrics included, against the
-// straightforward use of the reference API (ref::setup_line, ref::reference_line, per-pixel
-// LineSetup::ideal and ref::measure_error) in the same run. Usage: sweep_bench [seconds per case]
+// Throughput of the sweep engine on lines of 256 pixels, metrics included, with the lane engine
+// and one point at a time, against the straightforward use of the reference API
+// (ref::setup_line, ref::reference_line, per-pixel LineSetup::ideal and ref::measure_error) in
+// the same run. Usage: sweep_bench [seconds per case]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <thread>
 
 #include "form_registry.hpp"
+#include "lane_engine.hpp"
 #include "reference_line.hpp"
 #include "sweep.hpp"
 
@@ -66,6 +68,13 @@ BaselineSummary baseline_point(const LinePoint& line, const FormPoint& point) {
     return b;
 }
 
+bool same_summary(const LineSummary& a, const LineSummary& b) {
+    return a.max_angle_deg == b.max_angle_deg && a.rms_angle_deg == b.rms_angle_deg && a.max_err_lsb == b.max_err_lsb &&
+           a.max_err_shade8_lsb == b.max_err_shade8_lsb && a.max_norm_err == b.max_norm_err &&
+           a.first_pixel_over_threshold == b.first_pixel_over_threshold && a.overflow_count == b.overflow_count &&
+           a.pixels == b.pixels;
+}
+
 long long normals_of(const std::vector<LinePoint>& lines, std::size_t points) {
     long long n = 0;
     for (const auto& l : lines) n += l.pixels * static_cast<long long>(points);
@@ -100,8 +109,22 @@ int main(int argc, char** argv) {
     std::printf("grid: %zu lines of 256 pixels x %zu patent configurations; metric disagreements: %d\n", lines.size(),
                 points.size(), disagreements);
 
+    SweepOptions scalar_engine;
+    scalar_engine.lane_engine = false;
+    const auto scalar_results = run_sweep(lines, points, scalar_engine);
+    for (std::size_t k = 0; k < results.size(); ++k)
+        if (!same_summary(results[k].summary, scalar_results[k].summary)) ++disagreements;
+    const LaneIsa isa = best_lane_isa();
+    std::printf("lane engine (%s) against the scalar engine: %s\n",
+                isa == LaneIsa::avx512 ? "AVX-512" : isa == LaneIsa::avx2 ? "AVX2" : "SSE2",
+                disagreements == 0 ? "every summary equal" : "DIFFERENT");
+
     const double engine = normals_per_second(seconds, [&] {
         run_sweep(lines, points, one_thread);
+        return per_pass;
+    });
+    const double scalar = normals_per_second(seconds, [&] {
+        run_sweep(lines, points, scalar_engine);
         return per_pass;
     });
     const double baseline = normals_per_second(seconds, [&] {
@@ -110,8 +133,9 @@ int main(int argc, char** argv) {
             for (const auto& line : lines) sink += baseline_point(line, point).sum_angle2;
         return sink >= 0 ? per_pass : 0;
     });
-    std::printf("patent, 1 thread: sweep engine %.3g normals/s, baseline (reference API) %.3g normals/s, ratio %.1f\n",
-                engine, baseline, engine / baseline);
+    std::printf("patent, 1 thread: sweep engine %.3g normals/s (lanes), %.3g (one point at a time, %.2fx), baseline "
+                "(reference API) %.3g normals/s, ratio %.1f\n",
+                engine, scalar, engine / scalar, baseline, engine / baseline);
 
     SweepGrid accurate = patent_grid();
     accurate.widths = {26, 27, 28, 29};
@@ -121,8 +145,13 @@ int main(int argc, char** argv) {
         run_sweep(lines, accurate_points, one_thread);
         return normals_of(lines, accurate_points.size());
     });
-    std::printf("patent, 1 thread, accurate configurations only (W, C 26..29, errors < 0.6 degrees): %.3g normals/s\n",
-                accurate_rate);
+    const double accurate_scalar = normals_per_second(seconds, [&] {
+        run_sweep(lines, accurate_points, scalar_engine);
+        return normals_of(lines, accurate_points.size());
+    });
+    std::printf("patent, 1 thread, accurate configurations only (W, C 26..29, errors < 0.6 degrees): %.3g normals/s "
+                "(lanes), %.3g (one point at a time, %.2fx)\n",
+                accurate_rate, accurate_scalar, accurate_rate / accurate_scalar);
 
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     SweepOptions all_cores;

@@ -1,5 +1,6 @@
 add_executable(explore_tests
   forms_accuracy_test.cpp
+  lane_engine_test.cpp
   line_metrics_test.cpp
   list_parse_test.cpp
   patent_crosscheck_test.cpp
