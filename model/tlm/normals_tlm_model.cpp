@@ -23,7 +23,7 @@ void NormalsTlmModel::advance_to(sc_time t) {
     Line& l = *line_;
     const long long seen_strobes = strobes_seen(l.times);
     if (seen_strobes > l.delivered) {
-        l.datapath.run(seen_strobes - l.delivered, [this](const std::array<ref::code_t, 3>& codes) { push_result(codes); });
+        push_results(seen_strobes - l.delivered, [&l](long long k, auto&& consume) { l.datapath.run(k, consume); });
         l.delivered = seen_strobes;
     }
     if (seen(l.times.busy_fall)) line_.reset();

@@ -7,6 +7,7 @@
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -34,6 +35,10 @@ public:
     const ResultEntry& operator[](std::size_t i) const { return entries_[head_ + i]; }
     const ResultEntry& front() const { return entries_[head_]; }
     void push_back(const ResultEntry& e) { entries_.push_back(e); }
+    ResultEntry* grow(std::size_t k) {  // k new entries at the back, to be written
+        entries_.resize(entries_.size() + k);
+        return entries_.data() + entries_.size() - k;
+    }
     void pop_front(std::size_t k = 1) {
         head_ += k;
         if (head_ == entries_.size()) {
@@ -85,6 +90,22 @@ protected:
             return;
         }
         fifo_.push_back({t, code});
+    }
+    // `count` strobes at once, as many push_result calls would: run(k, consume) hands consume the
+    // next k codes. Those that fit are written into the FIFO in place, the rest overflow.
+    template <typename Run>
+    void push_results(long long count, Run&& run) {
+        const std::size_t level = fifo_.size();
+        const long long room = level < fifo_depth_ ? static_cast<long long>(fifo_depth_ - level) : 0;
+        const long long fit = std::min(count, room);
+        ResultEntry* slot = fifo_.grow(static_cast<std::size_t>(fit));
+        long long t = 2 + strobes_;
+        run(fit, [&slot, &t](const std::array<ref::code_t, 3>& code) { *slot++ = {t++, code}; });
+        if (count > fit) {
+            run(count - fit, [](const std::array<ref::code_t, 3>&) {});
+            sticky_ |= status_bits::fifo_overflow;
+        }
+        strobes_ += count;
     }
     long long strobes_in_line() const { return strobes_; }
     bool fifo_empty() const { return fifo_.empty(); }

@@ -120,9 +120,9 @@ void run_tlm(const CaseRequest& r, const DeviceConfig& config, const std::vector
     // Streaming, as the pin case runs without records: each normal read is digested, none stored.
     NormalDigest digest;
     tb::LineInitiator& initiator = bench.initiator(0);
-    initiator.stream_normals([&digest, &out](const tb::TlmNormal& normal) {
-        digest.add(normal.entry.code);
-        ++out.normals;
+    initiator.stream_normals([&digest, &out](const tb::TlmNormal* normals, std::size_t count) {
+        for (std::size_t i = 0; i < count; ++i) digest.add(normals[i].entry.code);
+        out.normals += static_cast<long long>(count);
     });
     out.elaborate_s = seconds_since(start);
     const Stopwatch watch;

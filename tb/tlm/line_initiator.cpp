@@ -44,7 +44,7 @@ void LineInitiator::advance_to_phase(const std::optional<Phase>& phase) {
 tlm::tlm_response_status LineInitiator::access(tlm::tlm_command command, std::uint32_t address, std::uint32_t& value) {
     unsigned char data[4];
     for (int i = 0; i < 4; ++i) data[i] = static_cast<unsigned char>(value >> (8 * i));
-    tlm::tlm_generic_payload tx;
+    tlm::tlm_generic_payload& tx = payload_;
     tx.set_command(command);
     tx.set_address(address);
     tx.set_data_ptr(data);
@@ -130,7 +130,7 @@ void LineInitiator::read_words(TlmLineOutcome& out) {
             n.entry.code[i] = static_cast<ref::code_t>(lo | hi << 32);
         }
         write(reg::control, tlm_model::control_bits::pop);
-        keep(n, out);
+        keep(&n, 1, out);
     }
 }
 
@@ -149,7 +149,7 @@ void LineInitiator::read_blocks(std::uint32_t count, TlmLineOutcome& out) {
     if (!sink_) out.normals.reserve(out.normals.size() + count);
     for (std::uint32_t got = 0; got < count;) {
         const std::uint32_t k = std::min(count - got, per_burst);
-        tlm::tlm_generic_payload tx;
+        tlm::tlm_generic_payload& tx = payload_;
         tx.set_command(tlm::TLM_READ_COMMAND);
         tx.set_address(reg::result_block);
         tx.set_data_ptr(block_.data());
@@ -159,12 +159,15 @@ void LineInitiator::read_blocks(std::uint32_t count, TlmLineOutcome& out) {
         transport(tx);
         if (tx.is_response_error()) return;
         const sc_time done = now();  // every normal of the burst arrived with it
+        burst_.resize(k);
         for (std::uint32_t i = 0; i < k; ++i) {
             const unsigned char* r = block_.data() + i * reg::block_record;
-            TlmNormal n{{static_cast<long long>(field(r + 24)), {}}, done};
+            TlmNormal& n = burst_[i];
+            n.entry.t = static_cast<long long>(field(r + 24));
             for (int c = 0; c < 3; ++c) n.entry.code[c] = static_cast<ref::code_t>(field(r + 8 * c));
-            keep(n, out);
+            n.time = done;
         }
+        keep(burst_.data(), k, out);
         got += k;
     }
 }

@@ -62,9 +62,11 @@ public:
 
     void add_line(const TlmLine& line) { lines_.push_back(line); }
     void on_finished(std::function<void()> callback) { on_finished_ = std::move(callback); }
-    // Streaming: every normal goes to `sink` as it is read, none is kept in outcomes() (their
-    // `normals` stay empty; the rest of each outcome is kept). For long runs (sim_bench).
-    void stream_normals(std::function<void(const TlmNormal&)> sink) { sink_ = std::move(sink); }
+    // Streaming: the normals go to `sink` as they are read (a burst's at once, in order), none is
+    // kept in outcomes() (their `normals` stay empty; the rest of each outcome is kept). For long
+    // runs (sim_bench).
+    using NormalSink = std::function<void(const TlmNormal* normals, std::size_t count)>;
+    void stream_normals(NormalSink sink) { sink_ = std::move(sink); }
     bool finished() const { return finished_; }
     const std::vector<TlmLineOutcome>& outcomes() const { return outcomes_; }
     long long bus_errors() const { return bus_errors_; }
@@ -74,11 +76,11 @@ private:
     void run_line(const TlmLine& line, TlmLineOutcome& out);
     void read_words(TlmLineOutcome& out);
     void read_blocks(std::uint32_t count, TlmLineOutcome& out);
-    void keep(const TlmNormal& n, TlmLineOutcome& out) {  // to the sink, or into the outcome
+    void keep(const TlmNormal* n, std::size_t count, TlmLineOutcome& out) {  // to the sink, or into the outcome
         if (sink_)
-            sink_(n);
+            sink_(n, count);
         else
-            out.normals.push_back(n);
+            out.normals.insert(out.normals.end(), n, n + count);
     }
     std::uint32_t read(std::uint32_t address);
     tlm::tlm_response_status write(std::uint32_t address, std::uint32_t value);
@@ -93,11 +95,13 @@ private:
     std::uint64_t fifo_depth_ = 0;  // FIFO_DEPTH and counter 14's width K, read first on the block path
     int counter_width_ = 0;
     std::vector<unsigned char> block_;
+    std::vector<TlmNormal> burst_;
+    tlm::tlm_generic_payload payload_;  // every transaction's: a new one allocates its extension array
     tlm_utils::tlm_quantumkeeper keeper_;
     std::vector<TlmLine> lines_;
     std::vector<TlmLineOutcome> outcomes_;
     std::function<void()> on_finished_;
-    std::function<void(const TlmNormal&)> sink_;
+    NormalSink sink_;
     bool finished_ = false;
     long long bus_errors_ = 0;
 };

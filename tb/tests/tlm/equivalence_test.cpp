@@ -226,3 +226,46 @@ TEST(OutcomeComparison, FindsADifferentCodeTimeOrStatus) {
     EXPECT_EQ(tb::compare_outcomes(same, time, 10, false).differences, 0);  // the read time alone is ignored
     EXPECT_EQ(tb::compare_outcomes(same, code, 10, false).differences, 1);
 }
+
+// stream_normals (sim_bench's path): every normal of every line reaches the sink, in order, with
+// its read time, on both read paths, and none is stored; the outcomes are otherwise the same.
+TEST(TlmStreaming, TheSinkGetsTheNormalsTheOutcomesWouldHold) {
+    const DeviceConfig c = DeviceConfig::preset("corrected");
+    const sc_time period(100, SC_NS);
+    tb::TlmBenchOptions options;
+    options.config = c;
+    options.clock_period = period;
+    options.fifo_depth = 100;  // lines longer than that are read by words on the block path
+    using tb::ReadPath;
+    using tb::TlmTarget;
+    tb::TlmBench bench("bench", options,
+                       {{TlmTarget::tlm_model, ReadPath::block}, {TlmTarget::tlm_model, ReadPath::block},
+                        {TlmTarget::tlm_model, ReadPath::word}, {TlmTarget::tlm_model, ReadPath::word}});
+    add_random_lines(bench, c, period, 21, 40);
+    std::vector<tb::TlmNormal> streamed[2];
+    for (int k = 0; k < 2; ++k)
+        bench.initiator(2 * k + 1).stream_normals([&streamed, k](const tb::TlmNormal* normals, std::size_t count) {
+            streamed[k].insert(streamed[k].end(), normals, normals + count);
+        });
+    ASSERT_TRUE(bench.run());
+    for (int k = 0; k < 2; ++k) {
+        std::vector<tb::TlmNormal> stored;
+        for (const auto& line : bench.initiator(2 * k).outcomes())
+            stored.insert(stored.end(), line.normals.begin(), line.normals.end());
+        ASSERT_GT(stored.size(), 1000u);
+        ASSERT_EQ(streamed[k].size(), stored.size()) << k;
+        for (std::size_t i = 0; i < stored.size(); ++i) {
+            EXPECT_EQ(streamed[k][i].entry.t, stored[i].entry.t) << k << ' ' << i;
+            EXPECT_EQ(streamed[k][i].entry.code, stored[i].entry.code) << k << ' ' << i;
+            EXPECT_EQ(streamed[k][i].time, stored[i].time) << k << ' ' << i;
+        }
+        const auto &kept = bench.initiator(2 * k).outcomes(), &streaming = bench.initiator(2 * k + 1).outcomes();
+        ASSERT_EQ(streaming.size(), kept.size());
+        for (std::size_t l = 0; l < kept.size(); ++l) {
+            EXPECT_TRUE(streaming[l].normals.empty());
+            EXPECT_EQ(streaming[l].strobes, kept[l].strobes) << l;
+            EXPECT_EQ(streaming[l].status, kept[l].status) << l;
+            EXPECT_EQ(streaming[l].done_time, kept[l].done_time) << l;
+        }
+    }
+}
