@@ -115,6 +115,14 @@ template <int L>
 }
 
 template <int L>
+void copy_lane(Lanes<L>& s, int from, int to) {
+    for (std::uint64_t* a : {s.cos, s.round, s.offset, s.cut, s.bias_cut, s.half, s.mask, s.prev[0], s.prev[1], s.prev[2],
+                             s.cur[0], s.cur[1], s.cur[2]})
+        a[to] = a[from];
+    for (double* a : {s.lsb, s.min_g2, s.first_over}) a[to] = a[from];
+}
+
+template <int L>
 [[gnu::always_inline]] inline void run_lanes(const LineInput& line, const FormPoint* const* points, int count, double threshold_shade8,
                LineSummary* out) {
     // The set-up's real-valued part depends on the line alone: one setup_line, then each lane's codes.
@@ -122,8 +130,8 @@ template <int L>
     const ref::Vec3 n1 = setup.ideal(1);
     const double cos_phi = std::cos(setup.phi);
     Lanes<L> s{};
-    for (int l = 0; l < L; ++l) {
-        const ref::ArithConfig& a = points[l < count ? l : 0]->arith;  // spare lanes repeat lane 0
+    for (int l = 0; l < count; ++l) {
+        const ref::ArithConfig& a = points[l]->arith;
         const int cut = a.cos_frac_bits();
         s.cos[l] = static_cast<std::uint64_t>(ref::quantize(cos_phi, cut, 0, a.cos_max_code()));
         s.cut[l] = static_cast<std::uint64_t>(cut);
@@ -141,6 +149,7 @@ template <int L>
         s.min_g2[l] = std::numeric_limits<double>::infinity();
         s.first_over[l] = -1;
     }
+    for (int l = count; l < L; ++l) copy_lane(s, 0, l);  // spare lanes repeat lane 0
     const double threshold = (threshold_shade8 / shade8_levels) * (threshold_shade8 / shade8_levels);
     const IdealLine& ideal = line.ideal;
     decode(s, s.prev);  // N(0)

@@ -110,6 +110,14 @@ private:
     };
 
     void run_batch(const LineInput& input, std::size_t line, Batch& batch) {
+        if (batch.count == 1) {  // a lone point gains nothing from lanes (one configuration per line)
+            results_[batch.index[0] * lines_.size() + line] =
+                run_point(input, points_[batch.index[0]], options_.threshold_shade8, false);
+            ++points_done_;
+            normals_done_ += input.setup.pixels;
+            batch.count = 0;
+            return;
+        }
         const FormPoint* points[lane_count];
         LineSummary summaries[lane_count];
         for (int k = 0; k < batch.count; ++k) points[k] = &points_[batch.index[k]];
