@@ -1,5 +1,6 @@
 #include "register_target.hpp"
 
+#include <cstddef>
 #include <cstring>
 
 #include "register_map.hpp"
@@ -37,15 +38,14 @@ std::uint32_t load_le(const unsigned char* p) {
 void store_le(unsigned char* p, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) p[i] = static_cast<unsigned char>(v >> (8 * i));
 }
-// Bits 31:0 then 63:32, each little-endian: the 64-bit value little-endian (one store on such a host).
+#if !(defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__)
+// Bits 31:0 then 63:32, each little-endian: the 64-bit value little-endian (a little-endian host
+// copies whole entries instead, read_block).
 void store_le64(unsigned char* p, std::uint64_t v) {
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-    std::memcpy(p, &v, sizeof v);
-#else
     store_le(p, half_of(v, 0));
     store_le(p + 4, half_of(v, 1));
-#endif
 }
+#endif
 }  // namespace
 
 RegisterTarget::RegisterTarget(sc_core::sc_module_name name, const DeviceConfig& config, std::uint64_t fifo_depth)
@@ -139,12 +139,17 @@ tlm_response_status RegisterTarget::read_block(unsigned char* data, unsigned int
         sticky_ |= status_bits::fifo_underflow;  // as a RESULT read of an empty FIFO; nothing popped
         return tlm::TLM_GENERIC_ERROR_RESPONSE;
     }
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    static_assert(sizeof(ResultEntry) == reg::block_record && offsetof(ResultEntry, t) == 24, "a record is an entry");
+    if (k > 0) std::memcpy(data, fifo_.data(), k * reg::block_record);
+#else
     for (std::size_t i = 0; i < k; ++i, data += reg::block_record) {
         const ResultEntry& e = fifo_[i];
         const std::uint64_t fields[] = {static_cast<std::uint64_t>(e.code[0]), static_cast<std::uint64_t>(e.code[1]),
                                         static_cast<std::uint64_t>(e.code[2]), static_cast<std::uint64_t>(e.t)};
         for (int f = 0; f < 4; ++f) store_le64(data + 8 * f, fields[f]);
     }
+#endif
     fifo_.pop_front(k);
     return tlm::TLM_OK_RESPONSE;
 }

@@ -19,9 +19,11 @@
 
 namespace normgen::tlm_model {
 
+// In the order of a RESULT_BLOCK record (X, Y, Z, t), so that on a little-endian host a burst
+// is the FIFO's bytes.
 struct ResultEntry {
-    long long t = 0;                       // pixel index: the first strobe of a line is N(2)
     std::array<ref::code_t, 3> code{};     // pins 24-26 at 34's rising edge
+    long long t = 0;                       // pixel index: the first strobe of a line is N(2)
 };
 
 // The result FIFO: a vector read from a moving head, so a push is a store and a pop an increment
@@ -33,6 +35,7 @@ public:
     bool empty() const { return head_ == entries_.size(); }
     std::size_t size() const { return entries_.size() - head_; }
     const ResultEntry& operator[](std::size_t i) const { return entries_[head_ + i]; }
+    const ResultEntry* data() const { return entries_.data() + head_; }  // size() entries
     const ResultEntry& front() const { return entries_[head_]; }
     void push_back(const ResultEntry& e) { entries_.push_back(e); }
     ResultEntry* grow(std::size_t k) {  // k new entries at the back, to be written
@@ -89,7 +92,7 @@ protected:
             sticky_ |= status_bits::fifo_overflow;
             return;
         }
-        fifo_.push_back({t, code});
+        fifo_.push_back({code, t});
     }
     // `count` strobes at once, as many push_result calls would: run(k, consume) hands consume the
     // next k codes. Those that fit are written into the FIFO in place, the rest overflow.
@@ -100,7 +103,7 @@ protected:
         const long long fit = std::min(count, room);
         ResultEntry* slot = fifo_.grow(static_cast<std::size_t>(fit));
         long long t = 2 + strobes_;
-        run(fit, [&slot, &t](const std::array<ref::code_t, 3>& code) { *slot++ = {t++, code}; });
+        run(fit, [&slot, &t](const std::array<ref::code_t, 3>& code) { *slot++ = {code, t++}; });
         if (count > fit) {
             run(count - fit, [](const std::array<ref::code_t, 3>&) {});
             sticky_ |= status_bits::fifo_overflow;

@@ -123,7 +123,7 @@ void LineInitiator::run_line(const TlmLine& line, TlmLineOutcome& out) {
 
 void LineInitiator::read_words(TlmLineOutcome& out) {
     while (read(reg::wait_result) != 0) {  // stalls until 34 strobes a normal or 35 falls
-        TlmNormal n{{read(reg::result_index), {}}, now()};
+        TlmNormal n{{{}, read(reg::result_index)}, now()};
         for (int i = 0; i < 3; ++i) {
             const std::uint64_t lo = read(reg::lo(reg::result_base, i));
             const std::uint64_t hi = read(reg::lo(reg::result_base, i) + 4);

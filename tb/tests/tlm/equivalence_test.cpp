@@ -209,7 +209,7 @@ TEST(RegressionEquivalenceBlock, ManyLinesBothPathsBothTargets) {
 
 TEST(OutcomeComparison, FindsADifferentCodeTimeOrStatus) {
     tb::TlmLineOutcome line;
-    line.normals.push_back({{2, {1, 2, 3}}, sc_time(150, SC_NS)});
+    line.normals.push_back({{{1, 2, 3}, 2}, sc_time(150, SC_NS)});
     line.done_time = sc_time(200, SC_NS);
     const std::vector<tb::TlmLineOutcome> same{line};
     EXPECT_EQ(tb::compare_outcomes(same, same).differences, 0);

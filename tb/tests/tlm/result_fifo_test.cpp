@@ -11,7 +11,7 @@ TEST(ResultFifo, FirstInFirstOutThroughCompactionAndClear) {
     ResultFifo fifo;
     long long pushed = 0, popped = 0;
     auto push = [&](int k) {
-        for (int i = 0; i < k; ++i, ++pushed) fifo.push_back({pushed, {pushed, -pushed, 2 * pushed}});
+        for (int i = 0; i < k; ++i, ++pushed) fifo.push_back({{pushed, -pushed, 2 * pushed}, pushed});
     };
     auto pop = [&](std::size_t k) {
         for (std::size_t i = 0; i < k; ++i) {
