@@ -1,5 +1,6 @@
-// `normgen run`: one line (or several back to back) through the pin-level model with the Fig. 5
-// driver and every checker, or through the TLM model (tb::run_session).
+// `normgen run`: one line (or several back to back) through the pin-level model (or the Verilated
+// device in its slot) with the Fig. 5 driver and every checker, or through the TLM model
+// (tb::run_session).
 #include <algorithm>
 #include <iostream>
 
@@ -34,24 +35,28 @@ void add_options(CommandLine& c) {
     add_misuse_options(c);
     add_delay_options(c);
     const char* const group = "Model";
-    c.value("--model", "pin|tlm",
-            "pin-level model with the Fig. 5 driver (default), or the TLM-2.0 model through its register map "
-            "(docs/tlm.md)", group);
+    c.value("--model", "pin|tlm|rtl",
+            "pin-level model with the Fig. 5 driver (default), the TLM-2.0 model through its register map "
+            "(docs/tlm.md), or the generated Verilog, Verilated, on the same pins (zero delays; cache "
+            "NORMGEN_RTL_CACHE, docs/rtl.md)", group);
     c.value("--quantum-ns", "Q", "--model tlm: run the initiator decoupled with this global quantum", group);
 }
 
 tb::RunModel parse_model(const CommandLine& o) {
     const std::string m = o.text("--model", "pin");
     if (m == "tlm") {
-        for (const char* name : {"--delays", "--delay", "--timing-limits", "--vcd"})
+        for (const char* name : {"--delay", "--delays", "--timing-limits", "--vcd"})
             if (o.has(name)) throw InputError(std::string(name) + " applies to --model pin only (the TLM model has no pins or delays)");
         if (o.has("--misuse"))
             throw InputError("--misuse applies to --model pin only (the TLM model has no pins); --reset-after works on both");
         return tb::RunModel::tlm;
     }
-    if (m != "pin") throw InputError("--model must be pin or tlm, got '" + m + "'");
+    if (m != "pin" && m != "rtl") throw InputError("--model must be pin, tlm or rtl, got '" + m + "'");
     if (o.has("--quantum-ns")) throw InputError("--quantum-ns applies to --model tlm only");
-    return tb::RunModel::pin;
+    if (m == "pin") return tb::RunModel::pin;
+    for (const char* name : {"--delay", "--delays", "--timing-limits"})
+        if (o.has(name)) throw InputError(std::string(name) + " applies to --model pin only (the rtl device has zero delays)");
+    return tb::RunModel::rtl;
 }
 
 tb::RunRequest parse_request(const CommandLine& o, report::RunReportLayout& layout) {

@@ -24,6 +24,7 @@ struct TimingFindings {
     tb::ErrorLog errors;
     std::vector<tb::TimingPath> paths;
     std::vector<tb::Op10Capture> op10;
+    bool watches_registers = true;  // false with the Verilated device: no inner nets to watch
 };
 
 struct PinFindings {

@@ -7,7 +7,8 @@
 
 namespace normgen::tb {
 
-// The pin-level model with the Fig. 5 driver, scoreboard, handshake, protocol and timing checkers.
+// The pin-level model (or, for RunModel::rtl, the Verilated device in its slot) with the Fig. 5
+// driver, scoreboard, handshake, protocol and timing checkers.
 report::RunOutcome run_pin(const RunRequest& request);
 // The TLM-2.0 model through its register map, its lines checked against the reference here.
 report::RunOutcome run_tlm(const RunRequest& request);

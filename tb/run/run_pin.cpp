@@ -8,13 +8,15 @@ namespace normgen::tb {
 
 namespace {
 report::TimingFindings findings_of(const TimingChecker& c) {
-    return {c.limits(), c.record().checked_edges, c.record().ready_to_load, c.errors(), c.paths(), c.op10()};
+    return {c.limits(), c.record().checked_edges, c.record().ready_to_load, c.errors(), c.paths(), c.op10(),
+            c.watches_registers()};
 }
 }  // namespace
 
 report::RunOutcome run_pin(const RunRequest& r) {
     TestbenchOptions options;
     options.config = r.config;
+    options.model = r.model == RunModel::rtl ? DeviceModel::rtl : DeviceModel::pin;
     options.clock_period = r.clock_period();
     options.delays = r.delays;
     options.timing_checks = r.timing_limits;
@@ -44,7 +46,8 @@ report::RunOutcome run_pin(const RunRequest& r) {
 report::RunOutcome run_model(const RunRequest& r) {
     switch (r.model) {
         case RunModel::tlm: return run_tlm(r);
-        case RunModel::pin: break;
+        case RunModel::pin:
+        case RunModel::rtl: break;  // the same testbench, the model in its device slot
     }
     return run_pin(r);
 }

@@ -14,8 +14,9 @@
 
 namespace normgen::tb {
 
-// The model a run goes through; a new kind is one more case in run_model().
-enum class RunModel { pin, tlm };
+// The model a run goes through; a new kind is one more case in run_model(). rtl: the generated
+// Verilog, Verilated, in the pin-level testbench's device slot (zero delays, docs/rtl.md).
+enum class RunModel { pin, tlm, rtl };
 
 struct RunRequest {
     RunModel model = RunModel::pin;
@@ -26,7 +27,7 @@ struct RunRequest {
     int misused_line = -1;  // index in jobs of the misused line, or -1
     bool show_line_after_misuse = false;  // show the clean line after the misused one (--reset-after)
     double clock_ns = 100;
-    // --model pin
+    // --model pin (and rtl, at zero delays)
     pin::DelayProfile delays;
     std::optional<TimingLimits> timing_limits;
     std::string vcd_path;  // empty: no VCD

@@ -50,7 +50,7 @@ int run_session(RunRequest request, const RunFiles& files, const report::RunRepo
         vcd.emplace(vcd_text ? *vcd_text : *wave);
         request.vcd_path = vcd->tracer_path();
     }
-    report::print_run_preamble(out, request.config, request.model == RunModel::pin ? &request.delays : nullptr);
+    report::print_run_preamble(out, request.config, request.model != RunModel::tlm ? &request.delays : nullptr);
     const report::RunOutcome outcome = run_model(request);  // the bench, and with it the tracer, is closed
     report::print_run_report(out, request.config, outcome, layout);
     if (csv && outcome.shown) {
