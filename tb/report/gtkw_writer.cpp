@@ -125,7 +125,9 @@ std::string gtkw_path_for(const std::string& vcd_path) {
     return base + ".gtkw";
 }
 
-std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config, std::uint64_t end_ps) {
+std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config, std::uint64_t end_ps,
+                         TracedSignals traced) {
+    const bool blocks = traced == TracedSignals::pins_and_blocks;
     const std::string vcd = vcd_path_for(vcd_path);
     const Format count{false, 0}, cos_phi{false, config.arith.cos_width - 1};
     const int w = config.arith.width, k = config.counter_width;
@@ -145,19 +147,21 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
     s.bus("pin_22_cos", "22 cos phi", config.arith.cos_width, cos_phi);
     s.bus("pin_23_count", "23 pixel count", k, count);
     s.end_group("Load pins");
-    s.group("Control unit 15 (Fig. 2) and counter 14", true);
-    s.wire("control_unit_15.and_38.out", "AND 38: reset of flip-flop 39");
-    s.wire("control_unit_15.dff_39.q", "flip-flop 39 Q");
-    s.wire("control_unit_15.inverter_40.out", "inverter 40: clock of flip-flop 41");
-    s.wire("pin_35_busy", "35 flip-flop 41 Q (End)");
-    s.wire("pin_34_valid", "34 AND 42 (data valid)");
-    s.wire("net_36", "36 inverter 43 (write)");
-    s.wire("net_37", "37 borrow of counter 14");
-    s.bus("counter_14.count", "counter 14 count", k, count);
-    s.end_group("Control unit 15");
-    s.group("Register 13 (cos phi)", false);
-    s.bus("register_13.out", "register 13 Q: cos phi", config.arith.cos_width, cos_phi);
-    s.end_group("Register 13");
+    if (blocks) {
+        s.group("Control unit 15 (Fig. 2) and counter 14", true);
+        s.wire("control_unit_15.and_38.out", "AND 38: reset of flip-flop 39");
+        s.wire("control_unit_15.dff_39.q", "flip-flop 39 Q");
+        s.wire("control_unit_15.inverter_40.out", "inverter 40: clock of flip-flop 41");
+        s.wire("pin_35_busy", "35 flip-flop 41 Q (End)");
+        s.wire("pin_34_valid", "34 AND 42 (data valid)");
+        s.wire("net_36", "36 inverter 43 (write)");
+        s.wire("net_37", "37 borrow of counter 14");
+        s.bus("counter_14.count", "counter 14 count", k, count);
+        s.end_group("Control unit 15");
+        s.group("Register 13 (cos phi)", false);
+        s.bus("register_13.out", "register 13 Q: cos phi", config.arith.cos_width, cos_phi);
+        s.end_group("Register 13");
+    }
     s.group("Outputs 24-26", true);
     s.bus("pin_24_x", "24 N(t+1) x", w, s.normal());
     s.bus("pin_25_y", "25 N(t+1) y", w, s.normal());
@@ -168,9 +172,20 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
     s.bus("pin_25_y", "25 N(t+1) y analog", w, s.normal(), true);
     s.bus("pin_26_z", "26 N(t+1) z analog", w, s.normal(), true);
     s.end_group("Outputs 24-26, analog");
-    s.slice('x', 1, 16, 24);
-    s.slice('y', 5, 18, 25);
-    s.slice('z', 9, 20, 26);
+    if (blocks) {
+        s.slice('x', 1, 16, 24);
+        s.slice('y', 5, 18, 25);
+        s.slice('z', 9, 20, 26);
+    } else {
+        s.group("Load pins 16-21: N(0), N(1)", true);
+        for (int axis = 0; axis < 3; ++axis) {
+            const std::string a(1, static_cast<char>('x' + axis)), n0 = std::to_string(16 + 2 * axis);
+            const std::string n1 = std::to_string(17 + 2 * axis);
+            s.bus("pin_" + n0 + "_" + a + "_n0", n0 + " N(0) " + a, w, s.normal());
+            s.bus("pin_" + n1 + "_" + a + "_n1", n1 + " N(1) " + a, w, s.normal());
+        }
+        s.end_group("Load pins 16-21");
+    }
 
     std::ostringstream out;
     out << "[*] GTKWave save file written by normgen run (docs/timing.md)\n"

@@ -16,7 +16,13 @@ std::string vcd_path_for(const std::string& vcd_option);
 // FILE.vcd or FILE.fst -> FILE.gtkw (any other name gets ".gtkw" appended).
 std::string gtkw_path_for(const std::string& vcd_path);
 
-// The save-file text for a VCD of a device with this configuration whose run ended at end_ps.
-std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config, std::uint64_t end_ps);
+// What the VCD holds: the pin model's pins, nets and block outputs, or the 20 pins alone (the
+// Verilated device of --model rtl has no inner signals in the VCD).
+enum class TracedSignals { pins_and_blocks, pins_only };
+
+// The save-file text for a VCD of a device with this configuration whose run ended at end_ps;
+// it names only signals the VCD has, so GTKWave finds every one.
+std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config, std::uint64_t end_ps,
+                         TracedSignals traced = TracedSignals::pins_and_blocks);
 
 }  // namespace normgen::report

@@ -63,8 +63,9 @@ int run_session(RunRequest request, const RunFiles& files, const report::RunRepo
     if (vcd) vcd->finish();
     if (vcd_text) output::convert_to_fst(vcd2fst, *vcd_text, *wave);
     if (gtkw)
-        gtkw->stream() << report::gtkw_session(files.vcd->path, request.config,
-                                               static_cast<std::uint64_t>(outcome.end_time / sc_core::sc_time(1, sc_core::SC_PS)));
+        gtkw->stream() << report::gtkw_session(
+            files.vcd->path, request.config, static_cast<std::uint64_t>(outcome.end_time / sc_core::sc_time(1, sc_core::SC_PS)),
+            request.model == RunModel::rtl ? report::TracedSignals::pins_only : report::TracedSignals::pins_and_blocks);
     outputs.commit();
     return outcome.errors == 0 ? 0 : 1;
 }

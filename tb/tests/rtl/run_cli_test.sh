@@ -1,6 +1,6 @@
 #!/bin/sh
 # normgen run --model rtl end to end: the same per-pixel CSV as --model pin (but its model line),
-# PASS, and a VCD of the 20 pins beside its GTKWave session.
+# PASS, and a VCD of the 20 pins beside a GTKWave session that shows exactly those.
 # usage: run_cli_test.sh NORMGEN WORK (NORMGEN_RTL_CACHE set by ctest)
 normgen=$1 work=$2
 rm -rf "$work" && mkdir -p "$work" || exit 1
@@ -16,4 +16,10 @@ grep -v "^# model=" "$work/rtl.csv" >"$work/rtl.rows"
 cmp -s "$work/pin.rows" "$work/rtl.rows" || fail "CSVs differ: $(diff "$work/pin.rows" "$work/rtl.rows" | head -4)"
 [ "$(grep -c '\$var' "$work/rtl.vcd")" -eq 20 ] || fail "the VCD does not have the 20 pins"
 [ -f "$work/rtl.gtkw" ] || fail "no GTKWave session"
-echo "PASS: $(grep -c . "$work/rtl.rows") CSV lines equal, 20 pins traced"
+# Every trace of the session ("+{alias} SystemC.device.NAME[...]") names a $var of the VCD.
+grep '^+{' "$work/rtl.gtkw" | sed 's/^+{[^}]*} SystemC\.device\.//; s/\[.*//' | sort -u >"$work/gtkw.names"
+grep '\$var' "$work/rtl.vcd" | awk '{print $5}' | sort -u >"$work/vcd.names"
+missing=$(comm -23 "$work/gtkw.names" "$work/vcd.names")
+[ -z "$missing" ] || fail "the session names signals the VCD lacks: $(echo $missing | head -c 200)"
+[ "$(grep -c . "$work/gtkw.names")" -eq 20 ] || fail "the session does not show the 20 pins"
+echo "PASS: $(grep -c . "$work/rtl.rows") CSV lines equal, 20 pins traced, the session shows those 20"
