@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <typeinfo>
 
 namespace normgen::pin {
@@ -27,6 +28,21 @@ public:
                                             " and " + port.name())
                                                .c_str());
         driver_ = &port;
+    }
+
+    // The update phase of sc_signal (and sc_signal<bool>) in one inline body: the same value
+    // change, change stamp and event notifications in the same order, without the library's
+    // out-of-line update() and do_update() calls (about 7 % of a pin-level run).
+    void update() override {
+        if constexpr (std::is_same_v<T, bool>) {
+            if (this->m_reset_p) return Base::update();  // reset signals: the library's own path
+        }
+        if (this->m_new_val == this->m_cur_val) return;
+        this->m_cur_val = this->m_new_val;
+        this->m_change_stamp = this->simcontext()->change_stamp();
+        this->notify_next_delta(this->m_change_event_p);
+        if constexpr (std::is_same_v<T, bool>)
+            this->notify_next_delta(this->m_cur_val ? this->m_posedge_event_p : this->m_negedge_event_p);
     }
 
 private:
