@@ -30,6 +30,15 @@ public:
         driver_ = &port;
     }
 
+    // sc_signal's read and (unchecked) write, compiled here: the library's explicit instances
+    // for bool are out of line.
+    const T& read() const override { return this->m_cur_val; }
+    void write(const T& value) override {
+        const bool changed = !(this->m_cur_val == value);
+        this->m_new_val = value;
+        if (changed) this->request_update();
+    }
+
     // The update phase of sc_signal (and sc_signal<bool>) in one inline body: the same value
     // change, change stamp and event notifications in the same order, without the library's
     // out-of-line update() and do_update() calls (about 7 % of a pin-level run).
