@@ -6,6 +6,7 @@ ClockSource::ClockSource(sc_core::sc_module_name name, sc_core::sc_time period)
     : sc_module(name), clock("clock"), period_(period), half_(period / 2) {
     SC_HAS_PROCESS(ClockSource);
     SC_METHOD(toggle);  // runs at time 0: drives the clock low, then toggles every half period
+    sensitive << tick_;
 }
 
 void ClockSource::start() {
@@ -22,7 +23,7 @@ void ClockSource::toggle() {
     clock.write(level_);
     if (level_) ++rising_edges_;
     level_ = !level_;
-    next_trigger(half_);
+    tick_.notify(half_);
 }
 
 }  // namespace normgen::tb

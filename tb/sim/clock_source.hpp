@@ -21,6 +21,7 @@ private:
     bool running_ = true, level_ = false;
     unsigned long long rising_edges_ = 0;
     sc_core::sc_event restart_;
+    sc_core::sc_event tick_;  // the next half period (static sensitivity: cheaper than next_trigger(time))
 };
 
 }  // namespace normgen::tb
