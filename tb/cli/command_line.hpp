@@ -1,8 +1,6 @@
 #pragma once
 // One command's options on CLI11: CLI11 holds the definitions and prints the help; the values
-// arrive as text and are typed here, so every error is the one-line contract of
-// docs/robustness.md ("--width must be an integer in [6, 48], got 5"), naming the option.
-#include <map>
+// arrive as text, typed by tb::OptionValues.
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,10 +8,11 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "option_values.hpp"
 
 namespace normgen::cli {
 
-class CommandLine {
+class CommandLine : public tb::OptionValues {
 public:
     CommandLine(const std::string& program, const std::string& description);  // program: "normgen run"
 
@@ -26,21 +25,11 @@ public:
     // on. Unknown options, missing values and options given twice are InputErrors.
     std::optional<int> parse(const Args& args);
 
-    bool has(const std::string& name) const { return values_.at(name).has_value(); }
-    bool flag(const std::string& name) const { return flags_.at(name); }
-    const std::optional<std::string>& value(const std::string& name) const { return values_.at(name); }
-    std::string text(const std::string& name, const std::string& fallback) const;
-    // `why`, if given, follows the message in parentheses: where a bound comes from.
-    long long integer(const std::string& name, long long fallback, long long min, long long max,
-                      const std::string& why = "") const;
-    // A finite number in (min, max], or [min, max] with Lower::closed.
-    enum class Lower { open, closed };
-    double real(const std::string& name, double fallback, double min, double max, Lower lower = Lower::open) const;
+    using tb::OptionValues::flag;
+    using tb::OptionValues::value;
 
 private:
     CLI::App app_;
-    std::map<std::string, std::optional<std::string>> values_;
-    std::map<std::string, bool> flags_;
 };
 
 }  // namespace normgen::cli

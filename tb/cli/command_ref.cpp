@@ -1,9 +1,6 @@
 // `normgen ref`: the reference arithmetic on one line, no simulation kernel.
-#include <iostream>
-
 #include "commands.hpp"
 #include "device_options.hpp"
-#include "input_error.hpp"
 #include "ref_session.hpp"
 #include "thin_cli.hpp"
 
@@ -20,15 +17,8 @@ int command_ref(const Args& args) {
     o.value("--rows", "R", "rows printed, 0 for none (default 40)");
     o.flag("--quiet", "no report on standard output, no 'wrote FILE' lines; errors and the exit code stay");
     if (const auto done = o.parse(args)) return *done;
-    if (o.has("--lines") && !lines_from_file(o)) throw InputError("--lines takes a FILE of lines (write ./" + *o.value("--lines") + " for a file of that name)");
-    const DeviceConfig config = parse_device_config(o);
-    const std::vector<ref::LineSetup> setups = parse_line_setups(o, config);
-    report::RunReportLayout layout;
-    layout.rows = static_cast<std::size_t>(o.integer("--rows", 40, 0, 1LL << 40));
-    layout.line_table = lines_from_file(o);
-    std::optional<tb::NamedFile> csv;
-    if (o.has("--csv")) csv = tb::NamedFile{*o.value("--csv"), "--csv"};
-    tb::ref_session(config, setups, layout, csv, report_out(o.flag("--quiet")));
+    const tb::RefJob job = tb::ref_job(o);
+    tb::ref_session(job, report_out(o.flag("--quiet")));
     return 0;
 }
 

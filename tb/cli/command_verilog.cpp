@@ -1,17 +1,12 @@
 // `normgen verilog`: synthesizable Verilog-2005 of the device in one configuration, read from
 // the elaborated pin-level model (model/rtl, docs/rtl.md). Its device options are run's.
-#include <filesystem>
-#include <iostream>
-
-#include "device_harness.hpp"
 #include "device_options.hpp"
+#include "device_request.hpp"
 #include "input_error.hpp"
-#include "output_set.hpp"
 #include "thin_cli.hpp"
-#include "verilog_netlist.hpp"
+#include "verilog_session.hpp"
 
 namespace normgen::cli {
-
 
 int command_verilog(const Args& args) {
     CommandLine o("normgen verilog",
@@ -24,20 +19,8 @@ int command_verilog(const Args& args) {
     if (const auto done = o.parse(args)) return *done;
     if (!o.has("--out")) throw InputError("--out is required: the directory for the .v files");
     const std::string dir = *o.value("--out");
-    const DeviceConfig config = parse_device_config(o);
-    std::ostream& out = report_out(o.flag("--quiet"));
-
-    std::error_code error;
-    std::filesystem::create_directories(dir, error);
-    if (error) throw InputError("--out: cannot create directory '" + dir + "': " + error.message());
-    rtl::DeviceHarness harness("rtl", config);
-    sc_core::sc_start(sc_core::SC_ZERO_TIME);  // completes port binding
-    const auto files = rtl::device_verilog(harness.device(), rtl::verilog_header(config));
-
-    output::OutputSet outputs;
-    for (const rtl::VerilogFile& f : files) outputs.add((std::filesystem::path(dir) / f.name).string(), "--out").stream() << f.text;
-    outputs.commit();
-    out << "wrote " << files.size() << " files to " << dir << " (top module " << rtl::top_module << ")\n";
+    const DeviceConfig config = tb::parse_device_config(o);
+    tb::verilog_session(config, dir, report_out(o.flag("--quiet")));
     check_stdout("the summary");
     return 0;
 }

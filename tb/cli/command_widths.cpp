@@ -6,9 +6,6 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "form_registry.hpp"
-#include "input_error.hpp"
-#include "list_parse.hpp"
 #include "output_set.hpp"
 #include "standard_output.hpp"
 #include "sweep_grid.hpp"
@@ -17,38 +14,14 @@
 
 namespace normgen::cli {
 
-namespace {
-// Every form the sweep has, with the sweep's documented example parameters.
-const char* const default_forms =
-    "patent,feedback,reinsch,reinsch-scaled:12,restart:16,lyon,deering:256,linear-renorm,slerp";
-// The search tries about 1.4e4 lines of n pixels per configuration it searches in full.
-constexpr long long max_widths_pixels = 16384;
-
-struct WidthsRequest {
-    std::string pixels, forms = default_forms, csv;
-    double target_shade8 = 0.5, psi_min_deg = 0, psi_max_deg = explore::max_psi_deg;
-    std::optional<double> target_deg;
-    int threads = 1;
-    long long seed = 1;
-    bool no_progress = false;
-};
-
-std::string command_line(const Args& args) {
-    std::string line = "normgen widths";
-    for (const auto& a : args) line += " " + a;
-    return line;
-}
-
-}  // namespace
-
 int command_widths(const Args& args) {
-    WidthsRequest r;
+    tb::WidthsRequest r;
     r.threads = static_cast<int>(std::min(256u, std::max(1u, std::thread::hardware_concurrency())));
     CLI::App app{"For each form and pixel count: the cheapest configuration whose proven error bound meets the\n"
                  "target (kind certified) and the cheapest one the adversarial search cannot break (kind\n"
                  "unbroken). One CSV row per (form, pixels, kind); columns: docs/exploration.md.",
                  "widths"};
-    app.add_option("--pixels", r.pixels, "n, pixels per line: a list, ranges A..B[:STEP], 3.." + std::to_string(max_widths_pixels))
+    app.add_option("--pixels", r.pixels, "n, pixels per line: a list, ranges A..B[:STEP], 3.." + std::to_string(tb::max_widths_pixels))
         ->required();
     app.add_option("--target-shade8", r.target_shade8, "largest error 255|N - ideal| allowed, 8-bit shade LSB")
         ->check(CLI::Range(1e-9, 255.0))
@@ -65,19 +38,7 @@ int command_widths(const Args& args) {
     app.add_flag("--no-progress", r.no_progress, "no progress lines on standard error");
     if (const auto done = parse_thin(app, args)) return *done;
 
-    if (r.psi_min_deg > r.psi_max_deg) throw InputError("--psi-min-deg must not exceed --psi-max-deg");
-    tb::WidthsJob job;
-    job.pixels = explore::parse_int_list(r.pixels, "--pixels", 3, max_widths_pixels);
-    job.forms = explore::parse_forms(r.forms);
-    job.target.shade8 = r.target_shade8;
-    job.target.degrees = r.target_deg;
-    job.psi_min_deg = r.psi_min_deg;
-    job.psi_max_deg = r.psi_max_deg;
-    job.threads = r.threads;
-    job.seed = static_cast<std::uint64_t>(r.seed);
-    job.progress = !r.no_progress;
-    job.command_line = command_line(args);
-    if (!r.csv.empty()) job.csv = tb::NamedFile{r.csv, "--csv"};
+    const tb::WidthsJob job = tb::widths_job(r, command_text("normgen widths", args));
     output::announce_written_files(job.progress);
     tb::widths_session(job, std::cout);
     if (!job.csv) output::finish_standard_output();

@@ -1,36 +1,11 @@
 #pragma once
-// The options every command shares: device configuration (widths, rounding, variant and its
+// The options every command shares (tb/run/device_request reads them): device configuration (widths, rounding, variant and its
 // per-open-point switches) and the line (N_A, N_B, pixel count).
-#include <string>
-#include <vector>
-
-#include "device_config.hpp"
-#include "line_setup.hpp"
 #include "command_line.hpp"
-#include "vec3.hpp"
 
 namespace normgen::cli {
 
 void add_device_options(CommandLine& c);  // --variant, --width, ...
 void add_line_options(CommandLine& c);    // --na, --nb, --pixels
-
-DeviceConfig parse_device_config(const CommandLine& options);
-
-// `run` and `ref` keep every normal of a run in memory, so a run has at most this many: measured
-// at the limit, 0.7 GB and 12 s through the pin-level model, 1 GB and 5 s through the TLM model.
-constexpr long long max_recorded_normals = 1LL << 22;
-
-struct LineRequest {
-    ref::Vec3 na, nb;
-    long long pixels;
-};
-// --pixels in [3, the largest count counter 14 holds, at most max_recorded_normals].
-LineRequest parse_line(const CommandLine& options, const DeviceConfig& config);
-
-// The lines of `run` and `ref`: --lines FILE (one row `ax,ay,az bx,by,bz` each, --pixels
-// pixels, excluding --na/--nb), else the line of --na/--nb. A --lines value of digits only is not
-// a file: `run` reads it as a repeat count (write ./K for a file named K).
-bool lines_from_file(const CommandLine& options);
-std::vector<ref::LineSetup> parse_line_setups(const CommandLine& options, const DeviceConfig& config);
 
 }  // namespace normgen::cli

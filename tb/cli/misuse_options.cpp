@@ -1,7 +1,5 @@
 #include "misuse_options.hpp"
 
-#include "device_options.hpp"
-
 namespace normgen::cli {
 
 void add_misuse_options(CommandLine& c) {
@@ -14,11 +12,6 @@ void add_misuse_options(CommandLine& c) {
     c.value("--misuse-after", "S", "commit it after S strobes of the line (default 5; below the strobes)", group);
     c.value("--stop-cycles", "K", "clock-stopped: periods clock 32 stays stopped (default 4)", group);
     c.value("--reset-after", "S", "the same as --misuse reset-mid-line --misuse-after S", group);
-}
-
-tb::MisusePlan plan_misuse(const CommandLine& o, const tb::LineJob& clean, long long lines, const DeviceConfig& config) {
-    const tb::MisuseAsk ask{o.value("--misuse"), o.value("--misuse-after"), o.value("--stop-cycles"), o.value("--reset-after")};
-    return tb::plan_misuse(ask, clean, lines, config, max_recorded_normals);
 }
 
 }  // namespace normgen::cli

@@ -27,6 +27,12 @@ std::optional<int> parse_thin(CLI::App& app, const Args& args) {
     return std::nullopt;
 }
 
+std::string command_text(const std::string& program, const Args& args) {
+    std::string line = program;
+    for (const auto& a : args) line += " " + a;
+    return line;
+}
+
 std::ostream& report_out(bool quiet) {
     static std::ostream nowhere(nullptr);  // no buffer: every write is dropped
     output::announce_written_files(!quiet);

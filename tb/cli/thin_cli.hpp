@@ -4,6 +4,7 @@
 // messages through CommandLine (command_line.hpp); both report the same way.
 #include <optional>
 #include <ostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -15,6 +16,9 @@ namespace normgen::cli {
 // standard output, checked: InputError if it cannot be written), 2 after a parse error (one line on standard error). Returns nullopt
 // when the command should go on.
 std::optional<int> parse_thin(CLI::App& app, const Args& args);
+
+// "normgen sweep --widths 8..10": the command as given, for a CSV header.
+std::string command_text(const std::string& program, const Args& args);
 
 // Where a command prints its report: standard output, or with --quiet nowhere (and no "wrote"
 // lines on standard error); errors and exit codes are the same either way.

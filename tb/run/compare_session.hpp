@@ -4,6 +4,7 @@
 // Returns the exit code (0 identical, 1 a difference).
 #include <ostream>
 
+#include "option_values.hpp"
 #include "random_tlm_lines.hpp"
 #include "tlm_bench.hpp"
 
@@ -14,6 +15,9 @@ struct CompareJob {
     RandomLineOptions lines;
     std::size_t shown = 10;  // differences printed
 };
+
+// The job of compare's options (tb/cli declares them): the device, the random lines, the clock.
+CompareJob compare_job(const OptionValues& options);
 
 int compare_session(const CompareJob& job, std::ostream& out);
 

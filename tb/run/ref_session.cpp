@@ -1,14 +1,31 @@
 #include "ref_session.hpp"
 
 #include "csv_writer.hpp"
+#include "device_request.hpp"
+#include "input_error.hpp"
 #include "output_set.hpp"
 #include "reference_line.hpp"
 #include "text_report.hpp"
 
 namespace normgen::tb {
 
-void ref_session(const DeviceConfig& config, const std::vector<ref::LineSetup>& lines,
-                 const report::RunReportLayout& layout, const std::optional<NamedFile>& csv_file, std::ostream& out) {
+RefJob ref_job(const OptionValues& o) {
+    if (o.has("--lines") && !lines_from_file(o)) throw InputError("--lines takes a FILE of lines (write ./" + *o.value("--lines") + " for a file of that name)");
+    RefJob job;
+    job.config = parse_device_config(o);
+    job.lines = parse_line_setups(o, job.config);
+    report::RunReportLayout& layout = job.layout;
+    layout.rows = static_cast<std::size_t>(o.integer("--rows", 40, 0, 1LL << 40));
+    layout.line_table = lines_from_file(o);
+    if (o.has("--csv")) job.csv = NamedFile{*o.value("--csv"), "--csv"};
+    return job;
+}
+
+void ref_session(const RefJob& job, std::ostream& out) {
+    const DeviceConfig& config = job.config;
+    const std::vector<ref::LineSetup>& lines = job.lines;
+    const report::RunReportLayout& layout = job.layout;
+    const std::optional<NamedFile>& csv_file = job.csv;
     output::OutputSet outputs;
     output::AtomicFile* csv = csv_file ? &outputs.add(csv_file->path, csv_file->name) : nullptr;
     std::vector<report::LineRecord> records;

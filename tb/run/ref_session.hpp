@@ -5,12 +5,22 @@
 #include <ostream>
 #include <vector>
 
+#include "option_values.hpp"
 #include "run_report.hpp"
 #include "run_session.hpp"
 
 namespace normgen::tb {
 
-void ref_session(const DeviceConfig& config, const std::vector<ref::LineSetup>& lines,
-                 const report::RunReportLayout& layout, const std::optional<NamedFile>& csv, std::ostream& out);
+struct RefJob {
+    DeviceConfig config;
+    std::vector<ref::LineSetup> lines;
+    report::RunReportLayout layout;
+    std::optional<NamedFile> csv;
+};
+
+// The job of ref's options (tb/cli declares them): the device, the lines, the layout, the CSV.
+RefJob ref_job(const OptionValues& options);
+
+void ref_session(const RefJob& job, std::ostream& out);
 
 }  // namespace normgen::tb

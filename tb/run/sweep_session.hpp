@@ -6,6 +6,7 @@
 #include <ostream>
 #include <string>
 
+#include "option_values.hpp"
 #include "run_session.hpp"
 #include "sweep_grid.hpp"
 #include "sweep_shard.hpp"
@@ -20,6 +21,9 @@ struct SweepJob {
     std::string command_line;  // for the CSV header
     std::optional<NamedFile> csv, per_pixel_csv;
 };
+
+// The job of sweep's options (tb/cli declares them); `command_line` heads the CSV.
+SweepJob sweep_job(const OptionValues& options, const std::string& command_line);
 
 void sweep_session(const SweepJob& job, std::ostream& out);
 

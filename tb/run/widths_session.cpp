@@ -3,6 +3,9 @@
 #include <cstdio>
 #include <sstream>
 
+#include "form_registry.hpp"
+#include "input_error.hpp"
+#include "list_parse.hpp"
 #include "output_set.hpp"
 #include "widths_csv.hpp"
 
@@ -15,6 +18,23 @@ std::string text_of(double value) {
     return s.str();
 }
 }  // namespace
+
+WidthsJob widths_job(const WidthsRequest& r, const std::string& command_line) {
+    if (r.psi_min_deg > r.psi_max_deg) throw InputError("--psi-min-deg must not exceed --psi-max-deg");
+    WidthsJob job;
+    job.pixels = explore::parse_int_list(r.pixels, "--pixels", 3, max_widths_pixels);
+    job.forms = explore::parse_forms(r.forms);
+    job.target.shade8 = r.target_shade8;
+    job.target.degrees = r.target_deg;
+    job.psi_min_deg = r.psi_min_deg;
+    job.psi_max_deg = r.psi_max_deg;
+    job.threads = r.threads;
+    job.seed = static_cast<std::uint64_t>(r.seed);
+    job.progress = !r.no_progress;
+    job.command_line = command_line;
+    if (!r.csv.empty()) job.csv = NamedFile{r.csv, "--csv"};
+    return job;
+}
 
 void widths_session(const WidthsJob& job, std::ostream& standard_output) {
     output::OutputSet outputs;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "form.hpp"
+#include "sweep_grid.hpp"
 #include "run_session.hpp"
 #include "width_chooser.hpp"
 
@@ -24,6 +25,25 @@ struct WidthsJob {
     std::string command_line;  // for the CSV header
     std::optional<NamedFile> csv;
 };
+
+// The request as tb/cli's CLI11 binds widths' options.
+// Every form the sweep has, with the sweep's documented example parameters.
+const char* const default_forms =
+    "patent,feedback,reinsch,reinsch-scaled:12,restart:16,lyon,deering:256,linear-renorm,slerp";
+// The search tries about 1.4e4 lines of n pixels per configuration it searches in full.
+constexpr long long max_widths_pixels = 16384;
+
+struct WidthsRequest {
+    std::string pixels, forms = default_forms, csv;
+    double target_shade8 = 0.5, psi_min_deg = 0, psi_max_deg = explore::max_psi_deg;
+    std::optional<double> target_deg;
+    int threads = 1;
+    long long seed = 1;
+    bool no_progress = false;
+};
+
+// The job of a request: lists parsed, the psi range checked; `command_line` heads the CSV.
+WidthsJob widths_job(const WidthsRequest& request, const std::string& command_line);
 
 void widths_session(const WidthsJob& job, std::ostream& out);
 

@@ -1,0 +1,51 @@
+#include "render_request.hpp"
+
+#include "form_registry.hpp"
+#include "input_error.hpp"
+#include "render_session.hpp"
+#include "supported_config.hpp"
+
+namespace normgen::tb {
+
+namespace {
+// make_form names the sweep's --forms; here the option is --form.
+std::unique_ptr<explore::Form> make_one_form(const std::string& spec) {
+    try {
+        return explore::make_form(spec);
+    } catch (const InputError& e) {
+        std::string message = e.what();
+        const std::string sweep_option = "--forms";
+        if (message.rfind(sweep_option, 0) == 0) message.erase(0, sweep_option.size());
+        throw InputError("--form" + message);
+    }
+}
+
+// The device the SystemC models stand for: the corrected preset at the requested arithmetic.
+DeviceConfig simulated_config(const RenderRequest& r, const ref::ArithConfig& arith, const render::SpanDevice& device) {
+    DeviceConfig config = DeviceConfig::preset("corrected");
+    config.arith = arith;
+    if (r.model == "ref") return config;
+    if (r.model != "pin" && r.model != "tlm") throw InputError("--model must be ref, pin or tlm, got '" + r.model + "'");
+    if (device.form().name() != "patent")
+        throw InputError("--model " + r.model + " simulates the patent's device: it needs --form patent, got '" +
+                         device.form().name() + "'");
+    if (r.size > max_simulated_size)
+        throw InputError("--size must be at most " + std::to_string(max_simulated_size) + " with --model " + r.model +
+                         " (one simulated line per span), got " + std::to_string(r.size));
+    if (const std::string why = tlm_model::unsupported_reason(config); !why.empty())
+        throw InputError("--model " + r.model + ": the SystemC models do not run this configuration (" + why + ")");
+    return config;
+}
+}  // namespace
+
+void render_command(const RenderRequest& r, const std::string& command_line, std::ostream& out) {
+    ref::ArithConfig arith = r.arith;
+    arith.rounding = ref::parse_rounding(r.rounding);
+    const render::SpanDevice device(make_one_form(r.form), arith);
+    RenderJob job{command_line, r.surface, r.size, RenderModel::ref, simulated_config(r, arith, device),
+                  r.rounding, r.specular_exp, r.csv, "--csv"};
+    if (r.model != "ref") job.model = r.model == "pin" ? RenderModel::pin : RenderModel::tlm;
+    render_session(job, device, out);
+}
+
+}  // namespace normgen::tb

@@ -1,0 +1,78 @@
+#include "run_command.hpp"
+
+#include <algorithm>
+
+#include "device_request.hpp"
+#include "input_error.hpp"
+#include "misuse_plan.hpp"
+#include "timing_request.hpp"
+
+namespace normgen::tb {
+
+namespace {
+RunModel parse_model(const OptionValues& o) {
+    const std::string m = o.text("--model", "pin");
+    if (m == "tlm") {
+        for (const char* name : {"--delay", "--delays", "--timing-limits", "--vcd"})
+            if (o.has(name)) throw InputError(std::string(name) + " applies to --model pin only (the TLM model has no pins or delays)");
+        if (o.has("--misuse"))
+            throw InputError("--misuse applies to --model pin only (the TLM model has no pins); --reset-after works on both");
+        return RunModel::tlm;
+    }
+    if (m != "pin" && m != "rtl") throw InputError("--model must be pin, tlm or rtl, got '" + m + "'");
+    if (o.has("--quantum-ns")) throw InputError("--quantum-ns applies to --model tlm only");
+    if (m == "pin") return RunModel::pin;
+    for (const char* name : {"--delay", "--delays", "--timing-limits"})
+        if (o.has(name)) throw InputError(std::string(name) + " applies to --model pin only (the rtl device has zero delays)");
+    return RunModel::rtl;
+}
+
+RunRequest parse_request(const OptionValues& o, report::RunReportLayout& layout) {
+    RunRequest r;
+    r.config = parse_device_config(o);
+    const LineRequest line = parse_line(o, r.config);
+    r.clock_ns = run_clock_ns(o, r.config.arith.width);
+    const long long strobes = r.config.variant.strobes_per_line(line.pixels);
+    const bool file = lines_from_file(o);
+    for (const char* option : {"--misuse", "--reset-after"})
+        if (file && o.has(option)) throw InputError(std::string(option) + " applies to one line (--na/--nb), not to --lines FILE");
+    const long long reset_after =
+        o.integer("--reset-after", -1, 0, strobes - 1, "the line has " + std::to_string(strobes) + " strobes");
+    // A line's record weighs about as much as 16 normals (measured: 2.7 kB a line of 3 pixels).
+    const long long line_cost = line.pixels + 16;
+    const long long repeats =
+        file ? 1
+             : o.integer("--lines", 1, 1, std::max(1LL, max_recorded_normals / line_cost - (reset_after >= 0)),
+                         "at most " + std::to_string(max_recorded_normals) + " normals per run, a line counting 16 more");
+    layout.rows = static_cast<std::size_t>(o.integer("--rows", 40, 0, 1LL << 40));
+    layout.line_table = file;
+    layout.pixels = line.pixels;
+    const std::vector<ref::LineSetup> setups = parse_line_setups(o, r.config);
+    r.model = parse_model(o);
+    const MisuseAsk ask{o.value("--misuse"), o.value("--misuse-after"), o.value("--stop-cycles"), o.value("--reset-after")};
+    MisusePlan plan = plan_misuse(ask, LineJob{setups.front(), strobes}, repeats, r.config, max_recorded_normals);
+    if (file) {
+        plan.jobs.clear();
+        for (const ref::LineSetup& s : setups) plan.jobs.push_back({s, strobes});
+    }
+    r.jobs = std::move(plan.jobs);
+    r.misused_line = plan.misused_line;
+    r.show_line_after_misuse = reset_after >= 0;
+    if (r.model == RunModel::tlm) {
+        if (o.has("--quantum-ns")) r.quantum = parse_quantum(o);
+    } else {
+        apply_delay_options(o, r.config.arith.width, r);
+    }
+    return r;
+}
+}  // namespace
+
+RunCommand run_command(const OptionValues& o) {
+    RunCommand c;
+    c.request = parse_request(o, c.layout);
+    if (o.has("--csv")) c.files.csv = NamedFile{*o.value("--csv"), "--csv"};
+    if (o.has("--vcd")) c.files.vcd = NamedFile{*o.value("--vcd"), "--vcd"};
+    return c;
+}
+
+}  // namespace normgen::tb
