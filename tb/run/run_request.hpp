@@ -10,7 +10,7 @@
 #include "delay_profile.hpp"
 #include "device_config.hpp"
 #include "line_job.hpp"
-#include "timing_checker.hpp"
+#include "timing_limits.hpp"
 
 namespace normgen::tb {
 

@@ -1,10 +1,12 @@
 # Pin-level testbench: clock, Fig. 5 driver, monitor, scoreboard, handshake and protocol checkers.
 add_library(normgen_tb STATIC
   clock_source.cpp
+  edge_checks.cpp
   error_log.cpp
   handshake_checker.cpp
   line_driver.cpp
   netlist_dump.cpp
+  op10_capture.cpp
   pin_sequence.cpp
   protocol_checker.cpp
   scoreboard.cpp
