@@ -23,47 +23,46 @@ void expect_clean_run(const DeviceConfig& config, unsigned seed, int lines, long
     ASSERT_EQ(per_line.size(), jobs.size());
     for (std::size_t i = 0; i < jobs.size(); ++i) EXPECT_EQ(per_line[i], jobs[i].setup.pixels - 2) << "line " << i;
 }
+
+// One seeded run of the corrected device: widths, rounding, carry-in, and `lines` lines of 3 to
+// `max_pixels` pixels.
+struct CleanRun {
+    const char* name;
+    int width, cos_width;
+    Rounding rounding;
+    int carry_in;  // 0: the patent's literal arithmetic on a working control unit
+    unsigned seed;
+    int lines;
+    long long max_pixels;
+};
+
+class RandomLines : public ::testing::TestWithParam<CleanRun> {};
+
+std::string name_of(const ::testing::TestParamInfo<CleanRun>& info) { return info.param.name; }
 }  // namespace
 
-TEST(RandomLines, CorrectedW16C16Truncate) {
-    expect_clean_run(test::config_with("corrected", 16, 16, Rounding::truncate), 1, 60, 3, 1024);
+TEST_P(RandomLines, BitExactWithEveryHandshake) {
+    const CleanRun& r = GetParam();
+    DeviceConfig config = test::config_with("corrected", r.width, r.cos_width, r.rounding);
+    config.arith.carry_in = r.carry_in;
+    expect_clean_run(config, r.seed, r.lines, 3, r.max_pixels);
 }
 
-TEST(RandomLines, CorrectedW24C20Nearest) {
-    expect_clean_run(test::config_with("corrected", 24, 20, Rounding::nearest), 2, 60, 3, 1024);
-}
-
-TEST(RandomLines, CorrectedW12C10Truncate) {
-    expect_clean_run(test::config_with("corrected", 12, 10, Rounding::truncate), 3, 60, 3, 300);
-}
-
-TEST(RandomLines, CorrectedWidestFormats) {
-    expect_clean_run(test::config_with("corrected", 48, 48, Rounding::nearest), 4, 30, 3, 1024);
-}
-
-TEST(RandomLines, NarrowestFormatsWrapButStayBitExact) {
-    // W = C = 6 overflows on most lines: the scoreboard still matches the wrapped codes.
-    expect_clean_run(test::config_with("corrected", 6, 6, Rounding::truncate), 5, 40, 3, 64);
-}
-
-TEST(RandomLines, LiteralArithmeticOnAWorkingControlUnit) {
-    // Carry-in 0 with a working control unit and counter loaded with n-3: the patent's arithmetic.
-    DeviceConfig c = test::config_with("corrected", 16, 16, Rounding::truncate);
-    c.arith.carry_in = 0;
-    expect_clean_run(c, 6, 60, 3, 1024);
-}
+// W = C = 6 overflows on most lines: the scoreboard still matches the wrapped codes. Carry-in 0
+// with a working control unit and counter loaded with n-3 is the patent's arithmetic.
+INSTANTIATE_TEST_SUITE_P(Corrected, RandomLines,
+                         ::testing::Values(CleanRun{"W16C16Truncate", 16, 16, Rounding::truncate, 1, 1, 60, 1024},
+                                           CleanRun{"W24C20Nearest", 24, 20, Rounding::nearest, 1, 2, 60, 1024},
+                                           CleanRun{"W12C10Truncate", 12, 10, Rounding::truncate, 1, 3, 60, 300},
+                                           CleanRun{"WidestFormats", 48, 48, Rounding::nearest, 1, 4, 30, 1024},
+                                           CleanRun{"NarrowestFormatsWrap", 6, 6, Rounding::truncate, 1, 5, 40, 64},
+                                           CleanRun{"LiteralArithmetic", 16, 16, Rounding::truncate, 0, 6, 60, 1024}),
+                         name_of);
 
 // Larger randomized runs, label "regression" (ctest --preset regression).
-TEST(RegressionRandomLines, CorrectedManyWidths) {
-    expect_clean_run(test::config_with("corrected", 18, 22, Rounding::nearest), 11, 3000, 3, 1024);
-}
+INSTANTIATE_TEST_SUITE_P(Regression, RandomLines,
+                         ::testing::Values(CleanRun{"ManyWidthsW18C22", 18, 22, Rounding::nearest, 1, 11, 3000, 1024},
+                                           CleanRun{"TruncateW32", 32, 32, Rounding::truncate, 1, 12, 3000, 1024},
+                                           CleanRun{"LiteralArithmeticW20", 20, 20, Rounding::truncate, 0, 13, 3000, 1024}),
+                         name_of);
 
-TEST(RegressionRandomLines, CorrectedTruncateW32) {
-    expect_clean_run(test::config_with("corrected", 32, 32, Rounding::truncate), 12, 3000, 3, 1024);
-}
-
-TEST(RegressionRandomLines, LiteralArithmeticW20) {
-    DeviceConfig c = test::config_with("corrected", 20, 20, Rounding::truncate);
-    c.arith.carry_in = 0;
-    expect_clean_run(c, 13, 3000, 3, 1024);
-}
