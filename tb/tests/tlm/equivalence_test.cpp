@@ -132,39 +132,68 @@ void expect_block_path_equivalent(const DeviceConfig& config, sc_time period, un
 }
 }  // namespace
 
-// >= 1,000 lines in the default run over these five processes.
-TEST(Equivalence, CorrectedW16C16Truncate) {
-    expect_equivalent(config_of("corrected", 16, 16, ref::Rounding::truncate), sc_time(100, SC_NS), 1, 250);
-}
-
-TEST(Equivalence, CorrectedW24C20NearestOddPicosecondPeriod) {
-    // 37.501 ns: the half period rounds (18.751 ns), so the clock's edges are not at k * P / 2.
-    expect_equivalent(config_of("corrected", 24, 20, ref::Rounding::nearest), sc_time(37501, SC_PS), 2, 250);
-}
-
-TEST(Equivalence, LiteralArithmeticCarryIn0CounterN2) {
-    DeviceConfig c = config_of("corrected", 12, 10, ref::Rounding::truncate);
+namespace {
+DeviceConfig literal_n2(DeviceConfig c) {  // carry-in 0, counter 14 loaded with n-2
     c.arith.carry_in = 0;
     c.variant.counter_load = CounterLoad::n_minus_2;
-    expect_equivalent(c, sc_time(50, SC_NS), 3, 250);
+    return c;
 }
 
-TEST(Equivalence, FallingStartEdgeWidest) {
-    DeviceConfig c = config_of("corrected", 48, 48, ref::Rounding::nearest);
+DeviceConfig falling_start(DeviceConfig c) {
     c.variant.start_edge = StartEdge::leading_falling;
-    expect_equivalent(c, sc_time(7300, SC_PS), 4, 150);
+    return c;
 }
 
-TEST(Equivalence, NarrowestFormatsFastClock) {
-    // Clock faster than the bus pulses: short lines end before START has returned.
-    expect_equivalent(config_of("corrected", 6, 6, ref::Rounding::truncate), sc_time(3, SC_NS), 5, 100);
+// One word-path equivalence run: the device, clock period and quantum (0: none) in ps, the seed
+// and the number of lines.
+struct EquivalenceRun {
+    const char* name;
+    DeviceConfig config;
+    long long period_ps;
+    unsigned long long seed;
+    long long count;
+    long long quantum_ps = 0;
+};
+
+class Equivalence : public ::testing::TestWithParam<EquivalenceRun> {};
+
+std::string name_of(const ::testing::TestParamInfo<EquivalenceRun>& info) { return info.param.name; }
+}  // namespace
+
+TEST_P(Equivalence, SameNormalsTimesAndStatus) {
+    const EquivalenceRun& r = GetParam();
+    std::optional<sc_time> quantum;
+    if (r.quantum_ps > 0) quantum = sc_time(static_cast<double>(r.quantum_ps), SC_PS);
+    expect_equivalent(r.config, sc_time(static_cast<double>(r.period_ps), SC_PS), r.seed, r.count, quantum);
 }
 
-TEST(Equivalence, TemporalDecouplingKeepsEveryTime) {
-    // The TLM model's initiator runs ahead by up to 1 us; its view and times must not change.
-    expect_equivalent(config_of("corrected", 16, 16, ref::Rounding::truncate), sc_time(100, SC_NS), 6, 100,
-                      sc_time(1, sc_core::SC_US));
-}
+// >= 1,000 lines in the default run. 37.501 ns: the half period rounds (18.751 ns), so the
+// clock's edges are not at k * P / 2. FastClock: faster than the bus pulses, short lines end
+// before START has returned. Decoupled: the TLM model's initiator runs up to 1 us ahead; its view
+// and times must not change.
+INSTANTIATE_TEST_SUITE_P(
+    Corrected, Equivalence,
+    ::testing::Values(
+        EquivalenceRun{"W16C16Truncate", config_of("corrected", 16, 16, ref::Rounding::truncate), 100000, 1, 250},
+        EquivalenceRun{"W24C20NearestOddPicosecondPeriod", config_of("corrected", 24, 20, ref::Rounding::nearest), 37501, 2, 250},
+        EquivalenceRun{"LiteralArithmeticCarryIn0CounterN2", literal_n2(config_of("corrected", 12, 10, ref::Rounding::truncate)),
+                       50000, 3, 250},
+        EquivalenceRun{"FallingStartEdgeWidest", falling_start(config_of("corrected", 48, 48, ref::Rounding::nearest)), 7300, 4, 150},
+        EquivalenceRun{"NarrowestFormatsFastClock", config_of("corrected", 6, 6, ref::Rounding::truncate), 3000, 5, 100},
+        EquivalenceRun{"TemporalDecouplingKeepsEveryTime", config_of("corrected", 16, 16, ref::Rounding::truncate), 100000, 6,
+                       100, 1000000}),
+    name_of);
+
+// >= 100,000 lines, label "regression".
+INSTANTIATE_TEST_SUITE_P(
+    Regression, Equivalence,
+    ::testing::Values(
+        EquivalenceRun{"CorrectedManyLines", config_of("corrected", 18, 22, ref::Rounding::nearest), 100000, 11, 40000},
+        EquivalenceRun{"LiteralArithmeticManyLines", literal_n2(config_of("corrected", 20, 16, ref::Rounding::truncate)), 33333,
+                       12, 40000},
+        EquivalenceRun{"FallingEdgeDecoupledManyLines", falling_start(config_of("corrected", 32, 32, ref::Rounding::truncate)),
+                       10001, 13, 20000, 500000}),
+    name_of);
 
 TEST(EquivalenceBlock, WholeLinesInOneOrMoreBursts) {
     // The default FIFO holds every line; lines above 128 normals take several bursts.
@@ -183,23 +212,6 @@ TEST(EquivalenceBlock, TemporalDecouplingAndAFastClock) {
 }
 
 // >= 100,000 lines, label "regression".
-TEST(RegressionEquivalence, CorrectedManyLines) {
-    expect_equivalent(config_of("corrected", 18, 22, ref::Rounding::nearest), sc_time(100, SC_NS), 11, 40000);
-}
-
-TEST(RegressionEquivalence, LiteralArithmeticManyLines) {
-    DeviceConfig c = config_of("corrected", 20, 16, ref::Rounding::truncate);
-    c.arith.carry_in = 0;
-    c.variant.counter_load = CounterLoad::n_minus_2;
-    expect_equivalent(c, sc_time(33333, SC_PS), 12, 40000);
-}
-
-TEST(RegressionEquivalence, FallingEdgeDecoupledManyLines) {
-    DeviceConfig c = config_of("corrected", 32, 32, ref::Rounding::truncate);
-    c.variant.start_edge = StartEdge::leading_falling;
-    expect_equivalent(c, sc_time(10001, SC_PS), 13, 20000, sc_time(500, SC_NS));
-}
-
 TEST(RegressionEquivalenceBlock, ManyLinesBothPathsBothTargets) {
     DeviceConfig c = config_of("corrected", 20, 16, ref::Rounding::truncate);
     c.arith.carry_in = 0;
