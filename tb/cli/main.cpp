@@ -66,7 +66,7 @@ int sc_main(int argc, char* argv[]) {
         }
         return 0;
     }
-    normgen::cli::install_report_handler();
+    normgen::tb::install_report_handler();
     normgen::output::announce_written_files(true);
     normgen::cli::Args args;
     for (const std::string& a : rest) args.push_back(a == "-h" ? "--help" : a);

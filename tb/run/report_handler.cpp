@@ -5,9 +5,9 @@
 #include <iostream>
 #include <string>
 
-#include "error_line.hpp"
+#include "one_line.hpp"
 
-namespace normgen::cli {
+namespace normgen::tb {
 
 namespace {
 const char* severity_name(sc_core::sc_severity s) {
@@ -27,7 +27,7 @@ void print_report(const sc_core::sc_report& r, const sc_core::sc_actions& action
             if (r.get_process_name() && *r.get_process_name()) line += std::string(" in ") + r.get_process_name();
             line += ")";
         }
-        std::cerr << one_line(line) << '\n';
+        std::cerr << output::one_line(line) << '\n';
     }
     // Logging, stopping, throwing and aborting stay SystemC's.
     sc_core::sc_report_handler::default_handler(r, actions & ~sc_core::SC_DISPLAY);
@@ -36,4 +36,4 @@ void print_report(const sc_core::sc_report& r, const sc_core::sc_actions& action
 
 void install_report_handler() { sc_core::sc_report_handler::set_handler(print_report); }
 
-}  // namespace normgen::cli
+}  // namespace normgen::tb
