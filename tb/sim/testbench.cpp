@@ -4,6 +4,7 @@
 
 #include "device_trace.hpp"
 #include "input_error.hpp"
+#include "main_stack_bounds.hpp"
 
 namespace normgen::tb {
 
@@ -83,6 +84,7 @@ RunResult Testbench::run() {
         static_cast<double>(budget_cycles_) * options_.clock_period +
         static_cast<double>(budget_cycles_) * per_line_loads / 16.0;
     sc_core::sc_start(budget);
+    restore_main_stack_bounds();
     RunResult r;
     r.finished = driver_.finished();
     r.end_time = sc_core::sc_time_stamp();

@@ -1,5 +1,6 @@
 #include "tlm_bench.hpp"
 
+#include "main_stack_bounds.hpp"
 #include "normals_tlm_model.hpp"
 #include "pin_transactor.hpp"
 
@@ -46,6 +47,7 @@ void TlmBench::start_of_simulation() {
 
 bool TlmBench::run() {
     sc_core::sc_start(budget_ + budget_);
+    tb::restore_main_stack_bounds();
     for (const auto& i : initiators_)
         if (!i->finished()) return false;
     return true;
