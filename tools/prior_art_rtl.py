@@ -12,7 +12,6 @@ and fails on any differing code. Depth is Yosys `ltp -noff` after ABC maps onto 
 (tools/synth.py's flow): gate levels on the longest register-to-register path. Area is the same gate
 equivalents as tools/synth.py. One CSV row per datapath."""
 import argparse
-import csv
 import os
 import subprocess
 import sys
@@ -288,10 +287,7 @@ def main():
             rows.append(dict(form=spec, pipelined="yes" if pipelined else "no", width=w, cos_width=c or "",
                              rounding=rounding, depth=depth, ge=ge, flip_flops=ffs))
         print(rows[-1], file=sys.stderr)
-    out = open(args.csv, "w", newline="") if args.csv else sys.stdout
-    writer = csv.DictWriter(out, fieldnames=list(rows[0].keys()))
-    writer.writeheader()
-    writer.writerows(rows)
+    synth.write_rows(rows, args.csv)
     return 0
 
 

@@ -89,6 +89,16 @@ def synthesise(args, w, c, rounding):
     return row
 
 
+def write_rows(rows, path):
+    """One CSV row per dict, the first row's keys as the header, to `path` or standard output."""
+    out = open(path, "w", newline="") if path else sys.stdout
+    writer = csv.DictWriter(out, fieldnames=list(rows[0].keys()))
+    writer.writeheader()
+    writer.writerows(rows)
+    if path:
+        out.close()
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--normgen", required=True, help="the normgen binary")
@@ -103,10 +113,7 @@ def main():
         w, c, rounding = config.split(",")
         rows.append(synthesise(args, int(w), int(c), rounding))
         print(rows[-1], file=sys.stderr)
-    out = open(args.csv, "w", newline="") if args.csv else sys.stdout
-    writer = csv.DictWriter(out, fieldnames=list(rows[0].keys()))
-    writer.writeheader()
-    writer.writerows(rows)
+    write_rows(rows, args.csv)
     return 0
 
 
