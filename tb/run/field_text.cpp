@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <sstream>
 
 #include "input_error.hpp"
 
@@ -18,6 +19,12 @@ long long parse_integer(const std::string& field, const std::string& text, long 
         throw FieldError({field}, field + range + ", got '" + text + "'" + because);
     if (parsed < min || parsed > max) throw FieldError({field}, field + range + ", got " + text + because);
     return parsed;
+}
+
+std::string real_text(double value) {
+    std::ostringstream text;
+    text << value;
+    return text.str();
 }
 
 }  // namespace normgen::tb

@@ -2,8 +2,8 @@
 
 #include <chrono>
 #include <cstdio>
-#include <sstream>
 
+#include "field_text.hpp"
 #include "output_set.hpp"
 #include "rasteriser.hpp"
 #include "render_csv.hpp"
@@ -13,13 +13,7 @@
 namespace normgen::tb {
 
 namespace {
-std::string real(double value) {
-    std::ostringstream text;
-    text << value;
-    return text.str();
-}
-
-std::string vec(ref::Vec3 v) { return real(v.x) + ";" + real(v.y) + ";" + real(v.z); }
+std::string vec(ref::Vec3 v) { return real_text(v.x) + ";" + real_text(v.y) + ";" + real_text(v.z); }
 
 render::HeaderKeys header(const RenderJob& r, const render::SpanDevice& device, const render::Phong& phong,
                           const render::RenderImage& image, const render::RenderSummary& summary) {
@@ -35,10 +29,10 @@ render::HeaderKeys header(const RenderJob& r, const render::SpanDevice& device, 
             {"cos_width", if_used(form.uses_cos_width(), std::to_string(arith.cos_width))},
             {"rounding", if_used(form.uses_rounding(), r.rounding)},
             {"carry_in", if_used(form.uses_carry_in(), std::to_string(arith.carry_in))},
-            {"specular_exp", real(phong.exponent)},
-            {"ambient", real(phong.ambient)},
-            {"diffuse", real(phong.diffuse)},
-            {"specular", real(phong.specular)},
+            {"specular_exp", real_text(phong.exponent)},
+            {"ambient", real_text(phong.ambient)},
+            {"diffuse", real_text(phong.diffuse)},
+            {"specular", real_text(phong.specular)},
             {"light", vec(phong.light)},
             {"viewer", vec(phong.viewer)},
             {"truth", summary.has_truth ? "analytic normal" : "none (a mesh)"},
@@ -48,7 +42,7 @@ render::HeaderKeys header(const RenderJob& r, const render::SpanDevice& device, 
             {"short_spans", std::to_string(image.stats.short_spans)},
             {"antiparallel_triangles", std::to_string(image.stats.antiparallel_triangles)},
             {"antiparallel_spans", std::to_string(image.stats.antiparallel_spans)},
-            {"max_err_shade8_lsb", real(summary.device_vs_exact.max)},
+            {"max_err_shade8_lsb", real_text(summary.device_vs_exact.max)},
             {"shade8_lsb", "shades are 255*I of the Phong intensity I, as reals"}};
 }
 

@@ -1,8 +1,8 @@
 #include "widths_session.hpp"
 
 #include <cstdio>
-#include <sstream>
 
+#include "field_text.hpp"
 #include "form_registry.hpp"
 #include "input_error.hpp"
 #include "list_parse.hpp"
@@ -10,14 +10,6 @@
 #include "widths_csv.hpp"
 
 namespace normgen::tb {
-
-namespace {
-std::string text_of(double value) {
-    std::ostringstream s;
-    s << value;
-    return s.str();
-}
-}  // namespace
 
 WidthsJob widths_job(const WidthsRequest& r, const std::string& command_line) {
     if (r.psi_min_deg > r.psi_max_deg) throw InputError("--psi-min-deg must not exceed --psi-max-deg");
@@ -41,12 +33,12 @@ void widths_session(const WidthsJob& job, std::ostream& standard_output) {
     output::AtomicFile* csv = job.csv ? &outputs.add(job.csv->path, job.csv->name) : nullptr;
     const explore::WidthTarget& target = job.target;
     explore::HeaderKeys keys = {{"command", job.command_line},
-                                {"target_shade8_lsb", text_of(target.shade8)},
-                                {"psi_range_deg", text_of(job.psi_min_deg) + ".." + text_of(job.psi_max_deg)},
+                                {"target_shade8_lsb", real_text(target.shade8)},
+                                {"psi_range_deg", real_text(job.psi_min_deg) + ".." + real_text(job.psi_max_deg)},
                                 {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"},
                                 {"certified", "bound_shade8_lsb is proven for every line in psi_range_deg (docs/error-bound.md)"},
                                 {"unbroken", "no line the adversarial search tried exceeds the target: evidence, not proof"}};
-    if (target.degrees) keys.emplace_back("target_deg", text_of(*target.degrees));
+    if (target.degrees) keys.emplace_back("target_deg", real_text(*target.degrees));
     std::ostream& out = csv ? csv->stream() : standard_output;
     explore::write_widths_header(out, keys);
     for (const auto& form : job.forms)
