@@ -1,4 +1,5 @@
 add_subdirectory(report)
+add_subdirectory(trace)
 add_subdirectory(sim)
 add_subdirectory(output)
 add_subdirectory(tlm)

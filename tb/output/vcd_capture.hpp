@@ -1,9 +1,9 @@
 #pragma once
-// SystemC's VCD tracer opens its file by name with fopen and never checks a write: on a full
-// disk it leaves a VCD cut mid-record and says nothing, and a stale or unwritable name makes it
-// abort (E701). So the tracer is given a FIFO in a private directory normgen creates
-// (NAME.pipe-XXXXXX, mode 0700) and a thread copies what it writes into the VCD's AtomicFile,
-// every write checked there.
+// The testbench's tracer (trace::VcdWriter) writes to a file name, and a VCD must reach its
+// target whole or not at all, like every output (AtomicFile). So the tracer is given a FIFO in a
+// private directory normgen creates (NAME.pipe-XXXXXX, mode 0700) and a thread copies what it
+// writes into the VCD's AtomicFile, every write checked there. (SystemC's own tracer, used until
+// VcdWriter replaced it, never checked a write and aborted on a name it could not open.)
 #include <sys/types.h>
 
 #include <string>
@@ -20,7 +20,7 @@ public:
     VcdCapture(const VcdCapture&) = delete;
     VcdCapture& operator=(const VcdCapture&) = delete;
 
-    // The name to give the tracer; it ends in ".vcd", as sc_create_vcd_trace_file appends.
+    // The name to give the tracer; it ends in ".vcd", as the testbench expects.
     const std::string& tracer_path() const { return fifo_; }
     // Call once the tracer is closed: waits for the copy to end; write errors surface when the
     // AtomicFile is finished.

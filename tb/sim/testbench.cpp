@@ -43,17 +43,13 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
         timing_checker_ = std::make_unique<TimingChecker>("timing_checker", pin_device_.get(), pins, *o.timing_checks,
                                                           o.delays, o.clock_period, checker_);
     if (!o.vcd_path.empty()) {
-        std::string base = o.vcd_path;
-        if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
-        vcd_ = sc_core::sc_create_vcd_trace_file(base.c_str());
-        if (!vcd_) throw InputError("--vcd: cannot write '" + o.vcd_path + "'");
-        sc_core::sc_report_handler::set_actions("tracing timescale unit set", sc_core::SC_INFO,
-                                                sc_core::SC_DO_NOTHING);
+        const bool named_vcd = o.vcd_path.size() > 4 && o.vcd_path.compare(o.vcd_path.size() - 4, 4, ".vcd") == 0;
+        vcd_ = std::make_unique<trace::VcdWriter>(named_vcd ? o.vcd_path : o.vcd_path + ".vcd");
         vcd_->set_time_unit(1, sc_core::SC_PS);
         if (pin_device_)
-            pin::trace_device(vcd_, *pin_device_, pins);
+            pin::trace_device(vcd_.get(), *pin_device_, pins);
         else
-            pin::trace_pins(vcd_, o.config, pins);
+            pin::trace_pins(vcd_.get(), o.config, pins);
     }
 }
 
@@ -62,9 +58,7 @@ const pin::NormalsDevice& Testbench::device() const {
     return *pin_device_;
 }
 
-Testbench::~Testbench() {
-    if (vcd_) sc_core::sc_close_vcd_trace_file(vcd_);
-}
+Testbench::~Testbench() = default;
 
 void Testbench::add_line(const LineJob& job) {
     driver_.add_line(job);
@@ -85,6 +79,7 @@ RunResult Testbench::run() {
         static_cast<double>(budget_cycles_) * per_line_loads / 16.0;
     sc_core::sc_start(budget);
     restore_main_stack_bounds();
+    if (vcd_) vcd_->close();  // its last time stamp is where the run ended; a failed write is an InputError
     RunResult r;
     r.finished = driver_.finished();
     r.end_time = sc_core::sc_time_stamp();

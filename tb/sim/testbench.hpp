@@ -13,6 +13,7 @@
 #include "scoreboard.hpp"
 #include "strobe_monitor.hpp"
 #include "timing_checker.hpp"
+#include "vcd_writer.hpp"
 #include "verilated_device.hpp"
 
 namespace normgen::tb {
@@ -74,7 +75,7 @@ private:
     ProtocolChecker protocol_checker_;
     Scoreboard scoreboard_;
     std::unique_ptr<TimingChecker> timing_checker_;
-    sc_core::sc_trace_file* vcd_ = nullptr;
+    std::unique_ptr<trace::VcdWriter> vcd_;
     long long budget_cycles_ = 16;
 };
 

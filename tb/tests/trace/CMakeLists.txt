@@ -1,0 +1,4 @@
+# The VCD writer against SystemC's own tracer, in one simulation each.
+add_executable(trace_tests vcd_writer_test.cpp)
+target_link_libraries(trace_tests PRIVATE normgen_trace normgen_tb normgen_test_support normgen_sc_gtest_main)
+gtest_discover_tests(trace_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS "unit")

@@ -1,0 +1,137 @@
+// normgen's VCD writer against SystemC's own: both trace the same objects in one simulation, and
+// the two files must be equal byte for byte after the $date block. Its own errors are checked too.
+#include <gtest/gtest.h>
+
+#include <systemc>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "device_trace.hpp"
+#include "input_error.hpp"
+#include "pin_harness.hpp"
+#include "vcd_writer.hpp"
+
+using namespace normgen;
+using sc_core::SC_NS;
+using sc_core::sc_time;
+
+namespace {
+
+// The file without its first three lines ($date, the date, $end): the date differs.
+std::string without_date(const std::string& path) {
+    std::ifstream in(path);
+    std::string line, rest;
+    for (int i = 0; std::getline(in, line); ++i)
+        if (i >= 3) rest += line + '\n';
+    return rest;
+}
+
+std::string temp_path(const std::string& name) { return ::testing::TempDir() + "normgen_vcd_writer_" + name; }
+
+// Values a VCD must spell: zero, ones, negatives, the extremes of each width, values that do not
+// fit their width (SystemC writes x), and a value held over several steps (no line).
+struct Values : sc_core::sc_module {
+    sc_core::sc_signal<bool> bit{"bit"};
+    sc_core::sc_signal<long> bus_1{"bus_1"}, bus_5{"bus_5"}, bus_24{"bus_24"}, bus_64{"bus_64"};
+    sc_core::sc_signal<unsigned long> count_1{"count_1"}, count_16{"count_16"}, count_64{"count_64"};
+
+    explicit Values(sc_core::sc_module_name name) : sc_module(name) {
+        sc_core::sc_spawn_options options;
+        sc_core::sc_spawn([this] { drive(); }, "drive", &options);
+    }
+
+    void drive() {
+        const long signed_values[] = {0, 1, -1, 15, -16, 16, -17, 0x7fffff, -0x800000, 0x800000, 5, 5, 0,
+                                      std::numeric_limits<long>::max(), std::numeric_limits<long>::min()};
+        const unsigned long unsigned_values[] = {0, 1, 2, 0xffff, 0x10000, 7, 7, ~0ul, 0};
+        for (int step = 0; step < 40; ++step) {
+            const long s = signed_values[step % std::size(signed_values)];
+            const unsigned long u = unsigned_values[step % std::size(unsigned_values)];
+            bit.write(step % 3 == 0);
+            bus_1.write(s);
+            bus_5.write(s);
+            bus_24.write(s);
+            bus_64.write(s);
+            count_1.write(u);
+            count_16.write(u);
+            count_64.write(u);
+            sc_core::wait(sc_time(step % 4 == 0 ? 0.5 : 1, SC_NS));  // 0.5 ns: a sub-unit time step
+        }
+    }
+};
+
+void trace_values(sc_core::sc_trace_file* f, const Values& v) {
+    sc_core::sc_trace(f, v.bit.read(), "top.bit");
+    sc_core::sc_trace(f, v.bus_1.read(), "top.buses.bus_1", 1);
+    sc_core::sc_trace(f, v.bus_5.read(), "top.buses.bus_5", 5);
+    sc_core::sc_trace(f, v.bus_24.read(), "top.buses.bus[24]", 24);
+    sc_core::sc_trace(f, v.bus_64.read(), "bus_64", 64);
+    sc_core::sc_trace(f, v.count_1.read(), "top.counts.count_1", 1);
+    sc_core::sc_trace(f, v.count_16.read(), "top.a_counts.count_16", 16);
+    sc_core::sc_trace(f, v.count_64.read(), "top.counts.count_64", 64);
+}
+
+TEST(VcdWriter, WritesTheFileSystemCsTracerWrites) {
+    Values values("values");
+    const std::string ours = temp_path("values_ours.vcd"), theirs = temp_path("values_systemc");
+    trace::VcdWriter writer(ours);
+    writer.set_time_unit(1, sc_core::SC_NS);
+    sc_core::sc_trace_file* systemc = sc_core::sc_create_vcd_trace_file(theirs.c_str());
+    sc_core::sc_report_handler::set_actions(sc_core::SC_WARNING, sc_core::SC_DO_NOTHING);  // its sub-unit warning
+    sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+    systemc->set_time_unit(1, sc_core::SC_NS);
+    trace_values(&writer, values);
+    trace_values(systemc, values);
+    sc_core::sc_start(sc_time(100, SC_NS));
+    writer.close();
+    sc_core::sc_close_vcd_trace_file(systemc);
+    const std::string expected = without_date(theirs + ".vcd");
+    EXPECT_GT(expected.size(), 1000u);
+    EXPECT_NE(expected.find("bx "), std::string::npos);  // the set includes values that do not fit
+    EXPECT_EQ(without_date(ours), expected);
+}
+
+TEST(VcdWriter, WritesTheTestbenchVcdSystemCsTracerWrites) {
+    const DeviceConfig config = DeviceConfig::preset("corrected");
+    tb::TestbenchOptions options;
+    options.config = config;
+    options.vcd_path = temp_path("bench_ours.vcd");
+    const std::string theirs = temp_path("bench_systemc");
+    tb::Testbench bench("tb", options);
+    sc_core::sc_trace_file* systemc = sc_core::sc_create_vcd_trace_file(theirs.c_str());
+    sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+    systemc->set_time_unit(1, sc_core::SC_PS);
+    pin::trace_device(systemc, bench.device(), bench.pins().signals());
+    bench.add_line(test::line_job(config, {0, 0, 1}, {0.6, 0, -0.8}, 24));
+    bench.add_line(test::line_job(config, {0.3, 0.4, 0.866}, {1, 0, 0}, 9));
+    const tb::RunResult result = bench.run();
+    sc_core::sc_close_vcd_trace_file(systemc);
+    EXPECT_EQ(result.errors, 0);
+    const std::string expected = without_date(theirs + ".vcd");
+    EXPECT_GT(expected.size(), 10000u);
+    EXPECT_EQ(without_date(options.vcd_path), expected);
+}
+
+TEST(VcdWriter, AnUnwritablePathIsAnInputError) {
+    EXPECT_THROW(trace::VcdWriter(temp_path("no_such_dir/x.vcd")), InputError);
+}
+
+TEST(VcdWriter, AFailedWriteIsAnInputErrorAtClose) {
+    sc_core::sc_signal<long> bus("bus");
+    trace::VcdWriter writer("/dev/full");
+    sc_core::sc_trace(&writer, bus.read(), "bus", 24);
+    sc_core::sc_start(sc_time(1, SC_NS));
+    EXPECT_THROW(writer.close(), InputError);
+}
+
+TEST(VcdWriter, ATypeItDoesNotTraceIsAnError) {
+    const int value = 0;
+    trace::VcdWriter writer(temp_path("int.vcd"));
+    EXPECT_THROW(sc_core::sc_trace(&writer, value, "value", 8), sc_core::sc_report);
+    EXPECT_THROW(sc_core::sc_trace(&writer, 0L, "wide", 65), sc_core::sc_report);
+}
+
+}  // namespace
