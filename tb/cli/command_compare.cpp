@@ -1,10 +1,9 @@
 // `normgen compare`: the same seeded random lines through the TLM model and, behind the
 // transactor, the pin-level model, in one simulation; any difference in a normal, a strobe time,
 // 35's fall or STATUS is reported. Exit 0 identical, 1 a difference, 2 bad input.
-#include "commands.hpp"
-#include "device_options.hpp"
 #include "compare_session.hpp"
-#include "thin_cli.hpp"
+#include "device_options.hpp"
+#include "standard_output.hpp"
 
 namespace normgen::cli {
 
@@ -27,7 +26,7 @@ int command_compare(const Args& args) {
     o.flag("--quiet", "no report on standard output; errors and the exit code stay");
     if (const auto done = o.parse(args)) return *done;
     const tb::CompareJob job = tb::compare_job(o);
-    return tb::compare_session(job, report_out(o.flag("--quiet")));
+    return tb::compare_session(job, output::report_stream(o.flag("--quiet")));
 }
 
 }  // namespace normgen::cli

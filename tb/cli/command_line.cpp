@@ -7,6 +7,29 @@
 
 namespace normgen::cli {
 
+std::optional<int> parse(CLI::App& app, const Args& args) {
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
+    try {
+        app.parse(reversed);
+    } catch (const CLI::CallForHelp&) {
+        std::cout << app.help();
+        output::finish_standard_output();
+        return 0;
+    } catch (const CLI::ParseError& e) {
+        std::string message = e.what();  // a line break in a quoted value reads as a space, as it did
+        for (char& c : message)
+            if (c == '\n' || c == '\r') c = ' ';
+        throw InputError(message);
+    }
+    return std::nullopt;
+}
+
+std::string command_text(const std::string& program, const Args& args) {
+    std::string line = program;
+    for (const auto& a : args) line += " " + a;
+    return line;
+}
+
 CommandLine::CommandLine(const std::string& program, const std::string& description)
     : app_(description, program) {
     app_.set_help_flag("--help", "this help");
@@ -50,17 +73,7 @@ std::optional<int> CommandLine::parse(const Args& args) {
             pairs.push_back(arg);
         }
     }
-    std::vector<std::string> reversed(pairs.rbegin(), pairs.rend());  // CLI11 takes them last first
-    try {
-        app_.parse(reversed);
-    } catch (const CLI::CallForHelp&) {
-        std::cout << app_.help();
-        output::finish_standard_output();
-        return 0;
-    } catch (const CLI::ParseError& e) {
-        throw InputError(e.what());  // not reached by the pairs above; one line all the same
-    }
-    return std::nullopt;
+    return cli::parse(app_, pairs);
 }
 
 }  // namespace normgen::cli

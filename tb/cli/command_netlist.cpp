@@ -2,7 +2,6 @@
 // leaf module of the device, the full name of the signal it is bound to ("port signal").
 #include <iostream>
 
-#include "commands.hpp"
 #include "device_options.hpp"
 #include "device_request.hpp"
 #include "netlist_session.hpp"

@@ -1,8 +1,7 @@
 // `normgen ref`: the reference arithmetic on one line, no simulation kernel.
-#include "commands.hpp"
 #include "device_options.hpp"
 #include "ref_session.hpp"
-#include "thin_cli.hpp"
+#include "standard_output.hpp"
 
 namespace normgen::cli {
 
@@ -18,7 +17,7 @@ int command_ref(const Args& args) {
     o.flag("--quiet", "no report on standard output, no 'wrote FILE' lines; errors and the exit code stay");
     if (const auto done = o.parse(args)) return *done;
     const tb::RefJob job = tb::ref_job(o);
-    tb::ref_session(job, report_out(o.flag("--quiet")));
+    tb::ref_session(job, output::report_stream(o.flag("--quiet")));
     return 0;
 }
 

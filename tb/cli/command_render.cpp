@@ -1,10 +1,11 @@
 // `normgen render`: shaded surfaces through the device (issue 13, docs/render.md). A scanline
 // renderer draws a procedural surface with Phong shading; every span's normals come from the
 // chosen form and widths, and every pixel is compared with exact slerp and the analytic normal.
+#include "command_line.hpp"
 #include "form_registry.hpp"
 #include "render_request.hpp"
 #include "scene.hpp"
-#include "thin_cli.hpp"
+#include "standard_output.hpp"
 
 namespace normgen::cli {
 
@@ -38,9 +39,9 @@ int command_render(const Args& args) {
                  "render"};
     tb::RenderRequest r;
     add_options(app, r);
-    if (const auto done = parse_thin(app, args)) return *done;
-    tb::render_command(r, command_text("normgen render", args), report_out(r.quiet));
-    check_stdout("the summary");
+    if (const auto done = parse(app, args)) return *done;
+    tb::render_command(r, command_text("normgen render", args), output::report_stream(r.quiet));
+    output::finish_standard_output("the summary");
     return 0;
 }
 

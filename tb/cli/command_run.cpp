@@ -1,16 +1,40 @@
 // `normgen run`: one line (or several back to back) through the pin-level model (or the Verilated
 // device in its slot) with the Fig. 5 driver and every checker, or through the TLM model
 // (tb::run_session).
-#include "commands.hpp"
-#include "delay_options.hpp"
 #include "device_options.hpp"
-#include "misuse_options.hpp"
 #include "run_command.hpp"
-#include "thin_cli.hpp"
+#include "standard_output.hpp"
 
 namespace normgen::cli {
 
 namespace {
+// The driver commits one protocol misuse on the first line on purpose (tb::plan_misuse, docs/misuse.md).
+void add_misuse_options(CommandLine& c) {
+    const char* const group = "Protocol misuse";
+    c.value("--misuse", "KIND",
+            "the driver commits one protocol misuse on the first line, then runs the --lines clean lines "
+            "(docs/misuse.md): reset-mid-line, start-while-busy, load-while-busy, start-without-load (a second "
+            "Start with no load; 2^K strobes from the wrapped counter 14), clock-stopped, load-held-low, "
+            "overlapping-writes", group);
+    c.value("--misuse-after", "S", "commit it after S strobes of the line (default 5; below the strobes)", group);
+    c.value("--stop-cycles", "K", "clock-stopped: periods clock 32 stays stopped (default 4)", group);
+    c.value("--reset-after", "S", "the same as --misuse reset-mid-line --misuse-after S", group);
+}
+
+// Propagation delays and timing checks (tb::apply_delay_options, docs/timing.md).
+void add_delay_options(CommandLine& c) {
+    const char* const group = "Delays and timing checks";
+    c.value("--delays", "zero|typical",
+            "block propagation delays: zero (cycle view, default) or the typical 74LS figures of docs/timing.md "
+            "(gate 10, flip-flop 25, counter 16, register 21, mux 15, multiplier 100, adder 58 ns at W=16)", group);
+    c.value("--delay", "TYPE=TIME[,...]",
+            "override one block type: gate, flip-flop, counter, register, mux, multiplier, adder; TIME like 10ns, "
+            "2.5ns, 800ps (bare number: ns)", group);
+    c.value("--timing-limits", "K=TIME[,...]",
+            "timing checks: setup, hold (window around every write / count / strobe edge), pulse (narrower pulses "
+            "on 34-37 are glitches); default 0 with zero delays (same-instant races only), else 20/5/20 ns", group);
+}
+
 void add_options(CommandLine& c) {
     add_device_options(c);
     add_line_options(c);
@@ -49,7 +73,7 @@ int command_run(const Args& args) {
     add_options(o);
     if (const auto done = o.parse(args)) return *done;
     const tb::RunCommand run = tb::run_command(o);
-    return tb::run_session(run.request, run.files, run.layout, report_out(o.flag("--quiet")));
+    return tb::run_session(run.request, run.files, run.layout, output::report_stream(o.flag("--quiet")));
 }
 
 }  // namespace normgen::cli

@@ -3,9 +3,7 @@
 #include <iostream>
 
 #include "command_line.hpp"
-#include "output_set.hpp"
 #include "sweep_session.hpp"
-#include "thin_cli.hpp"
 
 namespace normgen::cli {
 
@@ -39,9 +37,7 @@ int command_sweep(const Args& args) {
                   "Lists are comma-separated; integer lists also take ranges A..B and A..B:STEP.");
     add_options(o);
     if (const auto done = o.parse(args)) return *done;
-    const tb::SweepJob job = tb::sweep_job(o, command_text("normgen sweep", args));
-    output::announce_written_files(job.progress);
-    tb::sweep_session(job, std::cout);
+    tb::sweep_session(tb::sweep_job(o, command_text("normgen sweep", args)), std::cout);
     return 0;
 }
 

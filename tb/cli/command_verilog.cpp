@@ -3,7 +3,7 @@
 #include "device_options.hpp"
 #include "device_request.hpp"
 #include "input_error.hpp"
-#include "thin_cli.hpp"
+#include "standard_output.hpp"
 #include "verilog_session.hpp"
 
 namespace normgen::cli {
@@ -20,8 +20,8 @@ int command_verilog(const Args& args) {
     if (!o.has("--out")) throw InputError("--out is required: the directory for the .v files");
     const std::string dir = *o.value("--out");
     const DeviceConfig config = tb::parse_device_config(o);
-    tb::verilog_session(config, dir, report_out(o.flag("--quiet")));
-    check_stdout("the summary");
+    tb::verilog_session(config, dir, output::report_stream(o.flag("--quiet")));
+    output::finish_standard_output("the summary");
     return 0;
 }
 

@@ -1,22 +1,16 @@
 // `normgen widths`: which W and C for n pixels at a target accuracy (docs/error-bound.md,
 // docs/exploration.md "Certified widths"). For each form and n: the cheapest configuration whose
 // proven bound meets the target (certified) and the cheapest the adversarial search cannot
-// break (unbroken). Written on the thin CLI (CLI11).
+// break (unbroken). Its options are typed: CLI11 binds them to a tb::WidthsRequest.
 #include <iostream>
-#include <thread>
 
-#include "commands.hpp"
-#include "output_set.hpp"
-#include "standard_output.hpp"
-#include "sweep_grid.hpp"
-#include "thin_cli.hpp"
+#include "command_line.hpp"
 #include "widths_session.hpp"
 
 namespace normgen::cli {
 
 int command_widths(const Args& args) {
     tb::WidthsRequest r;
-    r.threads = static_cast<int>(std::min(256u, std::max(1u, std::thread::hardware_concurrency())));
     CLI::App app{"For each form and pixel count: the cheapest configuration whose proven error bound meets the\n"
                  "target (kind certified) and the cheapest one the adversarial search cannot break (kind\n"
                  "unbroken). One CSV row per (form, pixels, kind); columns: docs/exploration.md.",
@@ -36,12 +30,8 @@ int command_widths(const Args& args) {
     app.add_option("--threads", r.threads, "search threads (default: all cores)")->check(CLI::Range(1, 256));
     app.add_option("--seed", r.seed, "seed of the random small-psi lines")->check(CLI::Range(0LL, 1LL << 62))->capture_default_str();
     app.add_flag("--no-progress", r.no_progress, "no progress lines on standard error");
-    if (const auto done = parse_thin(app, args)) return *done;
-
-    const tb::WidthsJob job = tb::widths_job(r, command_text("normgen widths", args));
-    output::announce_written_files(job.progress);
-    tb::widths_session(job, std::cout);
-    if (!job.csv) output::finish_standard_output();
+    if (const auto done = parse(app, args)) return *done;
+    tb::widths_session(tb::widths_job(r, command_text("normgen widths", args)), std::cout);
     return 0;
 }
 

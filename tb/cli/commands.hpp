@@ -17,10 +17,4 @@ int command_widths(const Args& args);
 int command_render(const Args& args);
 int command_verilog(const Args& args);
 
-struct Command {
-    const char* name;
-    int (*run)(const Args&);
-    const char* summary;
-};
-
 }  // namespace normgen::cli

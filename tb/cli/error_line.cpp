@@ -1,7 +1,7 @@
 #include "error_line.hpp"
 
-#include <cctype>
 #include <map>
+#include <regex>
 
 namespace normgen::cli {
 
@@ -16,21 +16,12 @@ std::string option_of(const std::string& field) {
 
 std::string option_message(const InputError& error) {
     std::string text = error.what();
-    const auto* fields = dynamic_cast<const FieldError*>(&error);
-    if (!fields) return text;
-    const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; };
-    for (const std::string& field : fields->fields()) {
-        const std::string option = option_of(field);
-        for (std::size_t at = text.find(field); at != std::string::npos; at = text.find(field, at)) {
-            const bool whole = (at == 0 || !word(text[at - 1])) && (at + field.size() == text.size() || !word(text[at + field.size()]));
-            if (!whole) {
-                at += field.size();
-                continue;
-            }
-            text.replace(at, field.size(), option);  // the first only: a value quoted later stays as given
-            break;
+    if (const auto* fields = dynamic_cast<const FieldError*>(&error))
+        for (const std::string& field : fields->fields()) {
+            // Its first appearance as a whole word only: a value quoted later stays as given.
+            const std::regex whole("(^|[^A-Za-z0-9_-])" + field + "(?![A-Za-z0-9_-])");
+            text = std::regex_replace(text, whole, "$1" + option_of(field), std::regex_constants::format_first_only);
         }
-    }
     return text;
 }
 

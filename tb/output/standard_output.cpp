@@ -7,6 +7,7 @@
 #include <string>
 
 #include "input_error.hpp"
+#include "output_set.hpp"
 
 namespace normgen::output {
 
@@ -18,6 +19,20 @@ void finish_standard_output() {
     if (flushed && std::cout && !std::ferror(stdout)) return;
     std::clearerr(stdout);
     throw InputError(std::string("cannot write standard output") + (error ? std::string(": ") + std::strerror(error) : ""));
+}
+
+void finish_standard_output(const char* what) {
+    try {
+        finish_standard_output();
+    } catch (const InputError& e) {
+        throw InputError(std::string("writing ") + what + ": " + e.what());
+    }
+}
+
+std::ostream& report_stream(bool quiet) {
+    static std::ostream nowhere(nullptr);  // no buffer: every write is dropped
+    announce_written_files(!quiet);
+    return quiet ? nowhere : std::cout;
 }
 
 }  // namespace normgen::output

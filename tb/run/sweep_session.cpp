@@ -14,6 +14,8 @@
 
 namespace normgen::tb {
 
+int all_cores() { return static_cast<int>(std::min(256u, std::max(1u, std::thread::hardware_concurrency()))); }
+
 namespace {
 template <typename T>
 std::vector<T> int_list(const OptionValues& o, const std::string& name, const std::string& fallback, long long min, long long max) {
@@ -47,8 +49,7 @@ SweepJob sweep_job(const OptionValues& o, const std::string& command_line) {
     g.random_pairs = o.integer("--random-pairs", 0, 1, explore::max_random_pairs);
     g.seed = static_cast<std::uint64_t>(o.integer("--seed", 1, 0, 1LL << 62));
     g.threshold_shade8 = o.real("--threshold-shade8", 0.5, 0, 1e9);
-    const long long cores = std::max(1u, std::thread::hardware_concurrency());
-    r.threads = static_cast<int>(o.integer("--threads", std::min(cores, 256LL), 1, 256));
+    r.threads = static_cast<int>(o.integer("--threads", all_cores(), 1, 256));
     r.progress = !o.flag("--no-progress");
     if (auto shard = o.value("--shard")) r.shard = explore::parse_shard(*shard);
     r.command_line = command_line;
@@ -68,6 +69,7 @@ void print_progress(const explore::SweepProgress& p) {
 }  // namespace
 
 void sweep_session(const SweepJob& job, std::ostream& out) {
+    output::announce_written_files(job.progress);  // --no-progress: no "wrote FILE" lines either
     // Every limit from the grid's counts, before a line is built.
     const auto points = explore::make_form_points(job.grid);
     const explore::ShardPlan plan = explore::plan_shard(job.grid, points, job.shard);

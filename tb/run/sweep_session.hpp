@@ -13,6 +13,9 @@
 
 namespace normgen::tb {
 
+// Worker threads by default: every core, at most 256 (sweep and widths).
+int all_cores();
+
 struct SweepJob {
     explore::SweepGrid grid;
     int threads = 1;

@@ -29,6 +29,7 @@ WidthsJob widths_job(const WidthsRequest& r, const std::string& command_line) {
 }
 
 void widths_session(const WidthsJob& job, std::ostream& standard_output) {
+    output::announce_written_files(job.progress);  // --no-progress: no "wrote FILE" lines either
     output::OutputSet outputs;
     output::AtomicFile* csv = job.csv ? &outputs.add(job.csv->path, job.csv->name) : nullptr;
     const explore::WidthTarget& target = job.target;

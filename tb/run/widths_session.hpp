@@ -10,6 +10,7 @@
 #include "form.hpp"
 #include "sweep_grid.hpp"
 #include "run_session.hpp"
+#include "sweep_session.hpp"
 #include "width_chooser.hpp"
 
 namespace normgen::tb {
@@ -37,7 +38,7 @@ struct WidthsRequest {
     std::string pixels, forms = default_forms, csv;
     double target_shade8 = 0.5, psi_min_deg = 0, psi_max_deg = explore::max_psi_deg;
     std::optional<double> target_deg;
-    int threads = 1;
+    int threads = all_cores();
     long long seed = 1;
     bool no_progress = false;
 };
