@@ -158,6 +158,7 @@ struct EquivalenceRun {
 class Equivalence : public ::testing::TestWithParam<EquivalenceRun> {};
 
 std::string name_of(const ::testing::TestParamInfo<EquivalenceRun>& info) { return info.param.name; }
+void PrintTo(const EquivalenceRun& r, std::ostream* os) { *os << r.name; }  // not the bytes, in ctest -N
 }  // namespace
 
 TEST_P(Equivalence, SameNormalsTimesAndStatus) {
@@ -195,29 +196,50 @@ INSTANTIATE_TEST_SUITE_P(
                        10001, 13, 20000, 500000}),
     name_of);
 
-TEST(EquivalenceBlock, WholeLinesInOneOrMoreBursts) {
-    // The default FIFO holds every line; lines above 128 normals take several bursts.
-    expect_block_path_equivalent(config_of("corrected", 24, 20, ref::Rounding::nearest), sc_time(37501, SC_PS), 7, 150, 0);
+namespace {
+// One block-path run: as EquivalenceRun, with the FIFO depth (0: the default, every line fits).
+struct BlockRun {
+    const char* name;
+    DeviceConfig config;
+    long long period_ps;
+    unsigned long long seed;
+    long long count;
+    std::uint64_t fifo_depth;
+    long long quantum_ps = 0;
+};
+
+class EquivalenceBlock : public ::testing::TestWithParam<BlockRun> {};
+
+std::string block_name_of(const ::testing::TestParamInfo<BlockRun>& info) { return info.param.name; }
+void PrintTo(const BlockRun& r, std::ostream* os) { *os << r.name; }
+}  // namespace
+
+TEST_P(EquivalenceBlock, BothTargetsOnBothReadPaths) {
+    const BlockRun& r = GetParam();
+    std::optional<sc_time> quantum;
+    if (r.quantum_ps > 0) quantum = sc_time(static_cast<double>(r.quantum_ps), SC_PS);
+    expect_block_path_equivalent(r.config, sc_time(static_cast<double>(r.period_ps), SC_PS), r.seed, r.count, r.fifo_depth,
+                                 quantum);
 }
 
-TEST(EquivalenceBlock, LinesLongerThanTheFifoFallBackToWords) {
-    DeviceConfig c = config_of("corrected", 48, 48, ref::Rounding::truncate);
-    c.variant.start_edge = StartEdge::leading_falling;
-    expect_block_path_equivalent(c, sc_time(50, SC_NS), 8, 150, 100);
-}
-
-TEST(EquivalenceBlock, TemporalDecouplingAndAFastClock) {
-    expect_block_path_equivalent(config_of("corrected", 6, 6, ref::Rounding::truncate), sc_time(3, SC_NS), 9, 100, 0,
-                                 sc_time(1, sc_core::SC_US));
-}
+// WholeLines: the default FIFO holds every line; lines above 128 normals take several bursts.
+// LongerThanTheFifo: lines the 100-deep FIFO cannot hold are read by words.
+INSTANTIATE_TEST_SUITE_P(
+    Corrected, EquivalenceBlock,
+    ::testing::Values(
+        BlockRun{"WholeLinesInOneOrMoreBursts", config_of("corrected", 24, 20, ref::Rounding::nearest), 37501, 7, 150, 0},
+        BlockRun{"LinesLongerThanTheFifoFallBackToWords", falling_start(config_of("corrected", 48, 48, ref::Rounding::truncate)),
+                 50000, 8, 150, 100},
+        BlockRun{"TemporalDecouplingAndAFastClock", config_of("corrected", 6, 6, ref::Rounding::truncate), 3000, 9, 100, 0,
+                 1000000}),
+    block_name_of);
 
 // >= 100,000 lines, label "regression".
-TEST(RegressionEquivalenceBlock, ManyLinesBothPathsBothTargets) {
-    DeviceConfig c = config_of("corrected", 20, 16, ref::Rounding::truncate);
-    c.arith.carry_in = 0;
-    c.variant.counter_load = CounterLoad::n_minus_2;
-    expect_block_path_equivalent(c, sc_time(33333, SC_PS), 14, 10000, 300, sc_time(500, SC_NS));
-}
+INSTANTIATE_TEST_SUITE_P(
+    Regression, EquivalenceBlock,
+    ::testing::Values(BlockRun{"ManyLinesBothPathsBothTargets", literal_n2(config_of("corrected", 20, 16, ref::Rounding::truncate)),
+                               33333, 14, 10000, 300, 500000}),
+    block_name_of);
 
 TEST(OutcomeComparison, FindsADifferentCodeTimeOrStatus) {
     tb::TlmLineOutcome line;

@@ -35,22 +35,6 @@ void expect_every_kind_exercised(const FuzzTally& t) {
 }
 }  // namespace
 
-TEST(TlmFuzz, TenThousandRandomTransactionsOnTheTlmModel) {
-    FuzzOptions o;
-    o.config = config(24, 24, 16);
-    o.seed = 1;
-    expect_every_kind_exercised(run_fuzzer(o));
-}
-
-TEST(TlmFuzz, SmallFifoAndWideCodesOnTheTlmModel) {
-    // 48-bit codes use both halves of every pair; a 4-deep FIFO overflows on most lines.
-    FuzzOptions o;
-    o.config = config(48, 48, 8);
-    o.fifo_depth = 4;
-    o.seed = 2;
-    expect_every_kind_exercised(run_fuzzer(o));
-}
-
 TEST(TlmFuzz, TheLiteralControlUnitDeclinesEveryStart) {
     FuzzOptions o;
     o.config = DeviceConfig::preset("patent");
@@ -61,28 +45,45 @@ TEST(TlmFuzz, TheLiteralControlUnitDeclinesEveryStart) {
     EXPECT_EQ(t.generic_starts, t.starts);
 }
 
-TEST(TlmFuzz, TenThousandRandomTransactionsOnThePinTransactor) {
+namespace {
+// One fuzzing run on the corrected device: W, C and the counter width; the target, FIFO depth
+// (0: the default), transactions and seed.
+struct FuzzRun {
+    const char* name;
+    int width, cos_width, counter_width;
+    bool pin_transactor;
+    std::uint64_t fifo_depth;
+    long long transactions;
+    std::uint64_t seed;
+};
+
+class RandomTraffic : public ::testing::TestWithParam<FuzzRun> {};
+
+std::string name_of(const ::testing::TestParamInfo<FuzzRun>& info) { return info.param.name; }
+void PrintTo(const FuzzRun& r, std::ostream* os) { *os << r.name; }  // not the bytes, in ctest -N
+}  // namespace
+
+TEST_P(RandomTraffic, EveryResponseKindIsDrawnAndDefined) {
+    const FuzzRun& r = GetParam();
     FuzzOptions o;
-    o.config = config(16, 16, 8);
-    o.pin_transactor = true;
-    o.seed = 4;
+    o.config = config(r.width, r.cos_width, r.counter_width);
+    o.pin_transactor = r.pin_transactor;
+    o.fifo_depth = r.fifo_depth;
+    o.transactions = r.transactions;
+    o.seed = r.seed;
     expect_every_kind_exercised(run_fuzzer(o));
 }
 
-TEST(RegressionTlmFuzz, MillionRandomTransactionsOnTheTlmModel) {
-    FuzzOptions o;
-    o.config = config(20, 22, 12);
-    o.fifo_depth = 64;
-    o.transactions = 1000000;
-    o.seed = 20240601;
-    expect_every_kind_exercised(run_fuzzer(o));
-}
+// SmallFifoAndWideCodes: 48-bit codes use both halves of every pair; a 4-deep FIFO overflows on
+// most lines.
+INSTANTIATE_TEST_SUITE_P(TlmFuzz, RandomTraffic,
+                         ::testing::Values(FuzzRun{"TenThousandRandomTransactionsOnTheTlmModel", 24, 24, 16, false, 0, 10000, 1},
+                                           FuzzRun{"SmallFifoAndWideCodesOnTheTlmModel", 48, 48, 8, false, 4, 10000, 2},
+                                           FuzzRun{"TenThousandRandomTransactionsOnThePinTransactor", 16, 16, 8, true, 0, 10000, 4}),
+                         name_of);
 
-TEST(RegressionTlmFuzz, MillionRandomTransactionsOnThePinTransactor) {
-    FuzzOptions o;
-    o.config = config(16, 16, 8);
-    o.transactions = 1000000;
-    o.pin_transactor = true;
-    o.seed = 5;
-    expect_every_kind_exercised(run_fuzzer(o));
-}
+// Label "regression".
+INSTANTIATE_TEST_SUITE_P(RegressionTlmFuzz, RandomTraffic,
+                         ::testing::Values(FuzzRun{"MillionRandomTransactionsOnTheTlmModel", 20, 22, 12, false, 64, 1000000, 20240601},
+                                           FuzzRun{"MillionRandomTransactionsOnThePinTransactor", 16, 16, 8, true, 0, 1000000, 5}),
+                         name_of);

@@ -37,6 +37,20 @@ void expect_timing_model_figures(sc_time period) {
 }
 }  // namespace
 
-TEST(PinTiming, FiguresAt100ns) { expect_timing_model_figures(sc_time(100, sc_core::SC_NS)); }
+namespace {
+// A clock period of 32 in ps and the name of the case.
+struct Period {
+    const char* name;
+    long long ps;
+};
 
-TEST(PinTiming, FiguresAtAnOddPicosecondPeriod) { expect_timing_model_figures(sc_time(37501, sc_core::SC_PS)); }
+class PinTiming : public ::testing::TestWithParam<Period> {};
+void PrintTo(const Period& p, std::ostream* os) { *os << p.ps << " ps"; }  // not the bytes, in ctest -N
+}  // namespace
+
+TEST_P(PinTiming, FiguresOfTheTimingModel) {
+    expect_timing_model_figures(sc_time(static_cast<double>(GetParam().ps), sc_core::SC_PS));
+}
+
+INSTANTIATE_TEST_SUITE_P(Clocks, PinTiming, ::testing::Values(Period{"At100ns", 100000}, Period{"AtAnOddPicosecondPeriod", 37501}),
+                         [](const ::testing::TestParamInfo<Period>& info) { return std::string(info.param.name); });
