@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "reference_line.hpp"
 
@@ -61,23 +62,38 @@ DeviceConfig corrected(int w, int c, Rounding r) {
 }
 }  // namespace
 
-TEST(RecurrenceBound, NearestCarryInOneStaysWithinDerivedBound) {
-    std::mt19937_64 rng(7);
-    for (int w : {16, 24, 32})
-        for (long long n : {3LL, 17LL, 256LL, 1024LL})
+namespace {
+// Random lines at every W (C = W) and pixel count of a case, from one seeded generator, against
+// the bound with d_max for its rounding.
+struct BoundRun {
+    const char* name;
+    Rounding rounding;
+    double d_max;
+    unsigned seed;
+    std::vector<int> widths;
+    std::vector<long long> pixels;
+};
+
+class RecurrenceWithinBound : public ::testing::TestWithParam<BoundRun> {};
+void PrintTo(const BoundRun& r, std::ostream* os) { *os << r.name; }
+}  // namespace
+
+TEST_P(RecurrenceWithinBound, EveryErrorWithinTheDerivedBound) {
+    const BoundRun& b = GetParam();
+    std::mt19937_64 rng(b.seed);
+    for (int w : b.widths)
+        for (long long n : b.pixels)
             for (int k = 0; k < 8; ++k) {
-                const LineErrorStats run = measure(random_unit(rng), random_unit(rng), n, corrected(w, w, Rounding::nearest), 0.5);
+                const LineErrorStats run = measure(random_unit(rng), random_unit(rng), n, corrected(w, w, b.rounding), b.d_max);
                 EXPECT_LE(run.worst_ratio, 1.0) << "W=" << w << " n=" << n;
             }
 }
 
-TEST(RecurrenceBound, TruncateStaysWithinItsBoundAndDriftsNegative) {
-    std::mt19937_64 rng(8);
-    for (int k = 0; k < 8; ++k) {
-        const LineErrorStats run = measure(random_unit(rng), random_unit(rng), 512, corrected(24, 24, Rounding::truncate), 1.0);
-        EXPECT_LE(run.worst_ratio, 1.0);
-    }
-}
+INSTANTIATE_TEST_SUITE_P(
+    RecurrenceBound, RecurrenceWithinBound,
+    ::testing::Values(BoundRun{"NearestCarryInOne", Rounding::nearest, 0.5, 7, {16, 24, 32}, {3, 17, 256, 1024}},
+                      BoundRun{"Truncate", Rounding::truncate, 1.0, 8, {24}, {512}}),
+    [](const ::testing::TestParamInfo<BoundRun>& info) { return std::string(info.param.name); });
 
 TEST(RecurrenceBound, CarryInZeroBreaksTheBound) {
     // The literal adder subtracts one extra LSB per step: a systematic drift that a nearest-
