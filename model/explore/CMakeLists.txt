@@ -29,9 +29,11 @@ add_library(normgen_explore STATIC
   width_chooser.cpp
   widths_csv.cpp)
 # The lane engine: the vectoriser may evaluate both arms of its selects (it assumes no FP trap is
-# observed; every result is the same IEEE value), and no multiply-add is fused in its AVX-512 and
-# AVX2 functions, so each lane rounds as LineMetrics does.
-set_source_files_properties(lane_engine.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
+# observed; every result is the same IEEE value), sqrt needs no errno (its argument is a sum of
+# squares), and no multiply-add is fused in its AVX-512 and AVX2 functions, so each lane rounds
+# as LineMetrics does.
+set_source_files_properties(lane_engine.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno;-ffp-contract=off")
+set_source_files_properties(line_metrics.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")  # its atan2, as the lanes'
 target_include_directories(normgen_explore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(normgen_explore PUBLIC normgen_ref Threads::Threads)

@@ -25,7 +25,7 @@ struct Lanes {
     double lsb[L];
     std::uint64_t prev[3][L], cur[3][L], wrapped[L];
     double g[3][L], overflow[L];  // the decoded normal of this pixel, whether a register wrapped it
-    double theta2[L], cross2[L], dot[L], g2[L], slow[L];
+    double theta2[L], cross2[L], dot[L], g2[L], slow[L];  // this pixel's angle and what atan2 needs
     double max_component[L], max_dist2[L], min_g2[L], max_g2[L], max_theta2[L], sum_theta2[L], first_over[L],
         overflow_count[L];
 };
@@ -76,8 +76,9 @@ inline double max_of(double a, double b) { return a < b ? b : a; }
 inline double min_of(double a, double b) { return b < a ? b : a; }
 
 // LineMetrics::add for every lane at pixel t, written expression for expression as there. The
-// angle takes the series branch-free; lanes whose angle needs atan2 are marked slow and fixed
-// afterwards, before the angle totals.
+// angle takes angle_squared.hpp's series in every lane; where a lane's angle is beyond it, its
+// atan2 is computed for all lanes at once (vectorised too) and selected in those lanes. The
+// branch skips that on accurate configurations, where no lane ever takes it.
 template <int L>
 [[gnu::always_inline]] inline void measure(Lanes<L>& s, const IdealNormal i, double t, double threshold_dist2) {
     for (int l = 0; l < L; ++l) {
@@ -89,9 +90,8 @@ template <int L>
         const double cx = gy * i.z - gz * i.y, cy = gz * i.x - gx * i.z, cz = gx * i.y - gy * i.x;
         const double cross2 = cx * cx + cy * cy + cz * cz, dot = gx * i.x + gy * i.y + gz * i.z;
         const double x = cross2 / (g2 * i.norm2);
-        const double short_series = asin2::short_series(x), long_series = asin2::long_series(x);
-        s.theta2[l] = x < asin2::short_below ? short_series : long_series;
-        s.slow[l] = g2 > 0 ? (dot > 0 ? (x < asin2::long_below ? 0.0 : 1.0) : 1.0) : 1.0;  // selects, no branch
+        s.theta2[l] = asin2::series(x);
+        s.slow[l] = asin2::applies(x, dot, g2) ? 0.0 : 1.0;
         s.cross2[l] = cross2;
         s.dot[l] = dot;
         s.g2[l] = g2;
@@ -106,8 +106,10 @@ template <int L>
     double any_slow = 0;
     for (int l = 0; l < L; ++l) any_slow += s.slow[l];
     if (any_slow > 0)
-        for (int l = 0; l < L; ++l)
-            if (s.slow[l] != 0) s.theta2[l] = angle_squared_general(s.cross2[l], s.dot[l], s.g2[l]);
+        for (int l = 0; l < L; ++l) {
+            const double general = angle_squared_atan(s.cross2[l], s.dot[l], s.g2[l]);
+            s.theta2[l] = s.slow[l] != 0 ? general : s.theta2[l];
+        }
     for (int l = 0; l < L; ++l) {
         s.max_theta2[l] = max_of(s.max_theta2[l], s.theta2[l]);
         s.sum_theta2[l] += s.theta2[l];

@@ -3,7 +3,7 @@
 // configurations of one line at once, the lanes side by side in arrays (SoA) so that the
 // compiler vectorises the metrics across them. Bit-exact to PatentForm::run into LineMetrics
 // (test LaneEngine.*): the same 64-bit step as ref::CodeStep, the same floating-point
-// expressions in the same order per lane, atan2 only for the pixels LineMetrics takes it for.
+// expressions in the same order per lane, the angle from the same angle_squared.hpp.
 #include "sweep_grid.hpp"
 
 namespace normgen::explore {

@@ -10,11 +10,7 @@ double norm_error(double g2_min, double g2_max) {
 }
 }  // namespace
 
-double angle_squared_general(double cross2, double dot, double g2) {
-    if (!(g2 > 0)) return M_PI * M_PI;  // a zero normal: 180 degrees, as ref::measure_error
-    const double angle = std::atan2(std::sqrt(cross2), dot);
-    return angle * angle;
-}
+double angle_squared_general(double cross2, double dot, double g2) { return angle_squared_atan(cross2, dot, g2); }
 
 LineMetrics::LineMetrics(const IdealLine& ideal, int frac_bits, double threshold_shade8, std::vector<PixelTrace>* trace)
     : ideal_(ideal),

@@ -1,14 +1,15 @@
 #pragma once
 // Accuracy of one line of W-bit normals against the ideal slerp (docs/exploration.md,
 // "Metrics"). `add` is inline and allocation-free: it is the sweep's inner loop. The per-pixel
-// quantities are kept in forms that need no sqrt or trig (squared distances, squared angles),
-// and converted once in summary(); every value is the same number the textbook formula gives.
+// quantities are kept in forms that need no libm call (squared distances; squared angles from
+// angle_squared.hpp, the lane engine's too) and converted once in summary().
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
 
+#include "angle_squared.hpp"
 #include "fixed_point.hpp"
 #include "ideal_line.hpp"
 
@@ -35,31 +36,6 @@ struct PixelTrace {
     double angle_deg, err_lsb, err_shade8_lsb, norm_err;
     bool overflow;
 };
-
-// Squared angle (rad^2) between a decoded normal g and the ideal i from |g x i|^2, g.i, |g|^2
-// and |i|^2, by the series asin(s)^2 = sum a_k s^(2k) in s^2 = sin^2, a_1 = 1,
-// a_(k+1) = a_k 2k^2 / ((2k+1)(k+1)): 4 terms below s^2 = 1e-4 (0.57 degrees) and 9 terms below
-// 0.01 (5.7 degrees), where the first omitted term is under 1e-17 relative. Larger angles take
-// atan2. The short chain matters: it is the latency of the sweep's inner loop.
-double angle_squared_general(double cross2, double dot, double g2);
-namespace asin2 {
-constexpr double a2 = 1.0 / 3, a3 = a2 * 8 / 15, a4 = a3 * 18 / 28, a5 = a4 * 32 / 45, a6 = a5 * 50 / 66,
-                 a7 = a6 * 72 / 91, a8 = a7 * 98 / 120, a9 = a8 * 128 / 153;
-constexpr double short_below = 1e-4, long_below = 0.01;  // x = sin^2 where 4 and 9 terms suffice
-inline double short_series(double x) { return x * ((1 + a2 * x) + x * x * (a3 + a4 * x)); }
-inline double long_series(double x) {
-    const double x2 = x * x, x4 = x2 * x2;
-    return x * ((1 + a2 * x) + x2 * (a3 + a4 * x) + x4 * ((a5 + a6 * x) + x2 * (a7 + a8 * x)) + x4 * x4 * a9);
-}
-}  // namespace asin2
-inline double angle_squared(double cross2, double dot, double g2, double i2) {
-    if (g2 > 0 && dot > 0) {
-        const double x = cross2 / (g2 * i2);
-        if (x < asin2::short_below) return asin2::short_series(x);
-        if (x < asin2::long_below) return asin2::long_series(x);
-    }
-    return angle_squared_general(cross2, dot, g2);
-}
 
 // The per-pixel extremes and sums a line's summary is made of, accumulated in pixel order.
 struct MetricTotals {
