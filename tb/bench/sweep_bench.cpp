@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <thread>
+#include <time.h>
 
 #include "form_registry.hpp"
 #include "lane_engine.hpp"
@@ -20,7 +21,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // A grid like the exploration's: many of its configurations are far off (errors of degrees,
-// where the angle metric takes atan2), some accurate.
+// where the angle metric leaves its series for angle_squared.hpp's atan2), some accurate.
 SweepGrid patent_grid() {
     SweepGrid g;
     g.forms = parse_forms("patent");
@@ -33,17 +34,30 @@ SweepGrid patent_grid() {
     return g;
 }
 
+double cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// normals/s of wall-clock time, and of the process's CPU time (steadier on a shared machine:
+// it leaves out the time the process waited for a core).
+struct Rate {
+    double wall, cpu;
+};
 // Runs `pass` (which returns the normals it produced) until `seconds` have passed.
 template <typename Pass>
-double normals_per_second(double seconds, Pass pass) {
+Rate normals_per_second(double seconds, Pass pass) {
     long long normals = 0;
     const auto start = Clock::now();
+    const double cpu_start = cpu_seconds();
     double elapsed = 0;
     do {
         normals += pass();
         elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     } while (elapsed < seconds);
-    return static_cast<double>(normals) / elapsed;
+    const double n = static_cast<double>(normals);
+    return {n / elapsed, n / (cpu_seconds() - cpu_start)};
 }
 
 // The baseline: what a first version would write with the reference API.
@@ -119,48 +133,51 @@ int main(int argc, char** argv) {
                 isa == LaneIsa::avx512 ? "AVX-512" : isa == LaneIsa::avx2 ? "AVX2" : "SSE2",
                 disagreements == 0 ? "every summary equal" : "DIFFERENT");
 
-    const double engine = normals_per_second(seconds, [&] {
+    const Rate engine = normals_per_second(seconds, [&] {
         run_sweep(lines, points, one_thread);
         return per_pass;
     });
-    const double scalar = normals_per_second(seconds, [&] {
+    const Rate scalar = normals_per_second(seconds, [&] {
         run_sweep(lines, points, scalar_engine);
         return per_pass;
     });
-    const double baseline = normals_per_second(seconds, [&] {
+    const Rate baseline = normals_per_second(seconds, [&] {
         double sink = 0;
         for (const auto& point : points)
             for (const auto& line : lines) sink += baseline_point(line, point).sum_angle2;
         return sink >= 0 ? per_pass : 0;
     });
-    std::printf("patent, 1 thread: sweep engine %.3g normals/s (lanes), %.3g (one point at a time, %.2fx), baseline "
-                "(reference API) %.3g normals/s, ratio %.1f\n",
-                engine, scalar, engine / scalar, baseline, engine / baseline);
+    std::printf("patent, 1 thread: sweep engine %.3g normals/s (lanes; %.3g per CPU s), %.3g (one point at a time; %.3g "
+                "per CPU s; lanes %.2fx), baseline (reference API) %.3g normals/s, ratio %.1f\n",
+                engine.wall, engine.cpu, scalar.wall, scalar.cpu, engine.cpu / scalar.cpu, baseline.wall,
+                engine.wall / baseline.wall);
 
     SweepGrid accurate = patent_grid();
     accurate.widths = {26, 27, 28, 29};
     accurate.cos_widths = {26, 27, 28, 29};
     const auto accurate_points = make_form_points(accurate);
-    const double accurate_rate = normals_per_second(seconds, [&] {
+    const Rate accurate_rate = normals_per_second(seconds, [&] {
         run_sweep(lines, accurate_points, one_thread);
         return normals_of(lines, accurate_points.size());
     });
-    const double accurate_scalar = normals_per_second(seconds, [&] {
+    const Rate accurate_scalar = normals_per_second(seconds, [&] {
         run_sweep(lines, accurate_points, scalar_engine);
         return normals_of(lines, accurate_points.size());
     });
     std::printf("patent, 1 thread, accurate configurations only (W, C 26..29, errors < 0.6 degrees): %.3g normals/s "
-                "(lanes), %.3g (one point at a time, %.2fx)\n",
-                accurate_rate, accurate_scalar, accurate_rate / accurate_scalar);
+                "(lanes; %.3g per CPU s), %.3g (one point at a time; %.3g per CPU s; lanes %.2fx)\n",
+                accurate_rate.wall, accurate_rate.cpu, accurate_scalar.wall, accurate_scalar.cpu,
+                accurate_rate.cpu / accurate_scalar.cpu);
 
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     SweepOptions all_cores;
     all_cores.threads = cores;
-    const double parallel = normals_per_second(seconds, [&] {
+    const Rate parallel = normals_per_second(seconds, [&] {
         run_sweep(lines, points, all_cores);
         return per_pass;
     });
-    std::printf("patent, %d threads: %.3g normals/s (%.3g per core)\n", cores, parallel, parallel / cores);
+    std::printf("patent, %d threads: %.3g normals/s (%.3g per core; %.3g per CPU s)\n", cores, parallel.wall,
+                parallel.wall / cores, parallel.cpu);
 
     // Every line new (random pairs, one configuration each): the ideal slerp is not amortised.
     SweepGrid cold = patent_grid();
@@ -171,21 +188,22 @@ int main(int argc, char** argv) {
     cold.random_pairs = 512;
     const auto cold_lines = make_lines(cold);
     const auto cold_points = make_form_points(cold);
-    const double cold_rate = normals_per_second(seconds, [&] {
+    const Rate cold_rate = normals_per_second(seconds, [&] {
         run_sweep(cold_lines, cold_points, one_thread);
         return normals_of(cold_lines, cold_points.size());
     });
-    std::printf("patent, 1 thread, one configuration per line (slerp table not shared): %.3g normals/s\n", cold_rate);
+    std::printf("patent, 1 thread, one configuration per line (slerp table not shared): %.3g normals/s (%.3g per CPU s)\n",
+                cold_rate.wall, cold_rate.cpu);
 
     for (const char* name : {"reinsch", "restart:16", "lyon", "deering:256", "linear-renorm", "slerp"}) {
         SweepGrid g = patent_grid();
         g.forms = parse_forms(name);
         const auto form_points = make_form_points(g);
-        const double rate = normals_per_second(seconds / 2, [&] {
+        const Rate rate = normals_per_second(seconds / 2, [&] {
             run_sweep(lines, form_points, one_thread);
             return normals_of(lines, form_points.size());
         });
-        std::printf("%s, 1 thread: %.3g normals/s\n", name, rate);
+        std::printf("%s, 1 thread: %.3g normals/s (%.3g per CPU s)\n", name, rate.wall, rate.cpu);
     }
     return disagreements == 0 ? 0 : 1;
 }
