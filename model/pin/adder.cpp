@@ -1,15 +1,14 @@
 #include "adder.hpp"
 
 #include "datapath.hpp"
+#include "process.hpp"
 
 namespace normgen::pin {
 
 Adder::Adder(sc_core::sc_module_name name, int width, sc_core::sc_time delay)
     : sc_module(name), in_a("in_a"), in_b("in_b"), carry_in("carry_in"), out("out"), width_(width),
       out_driver_(out, delay) {
-    SC_HAS_PROCESS(Adder);
-    SC_METHOD(evaluate);
-    sensitive << in_a << in_b << carry_in;
+    spawn_method(*this, &Adder::evaluate, "evaluate", {in_a, in_b, carry_in});
 }
 
 void Adder::evaluate() {

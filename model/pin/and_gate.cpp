@@ -1,12 +1,12 @@
 #include "and_gate.hpp"
 
+#include "process.hpp"
+
 namespace normgen::pin {
 
 AndGate::AndGate(sc_core::sc_module_name name, sc_core::sc_time delay)
     : sc_module(name), in_1("in_1"), in_2("in_2"), out("out"), out_driver_(out, delay) {
-    SC_HAS_PROCESS(AndGate);
-    SC_METHOD(evaluate);
-    sensitive << in_1 << in_2;
+    spawn_method(*this, &AndGate::evaluate, "evaluate", {in_1, in_2});
 }
 
 void AndGate::evaluate() { out_driver_.write(in_1.read() && in_2.read()); }

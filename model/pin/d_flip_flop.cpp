@@ -1,18 +1,14 @@
 #include "d_flip_flop.hpp"
 
+#include "process.hpp"
+
 namespace normgen::pin {
 
 DFlipFlop::DFlipFlop(sc_core::sc_module_name name, ClockEdge edge, sc_core::sc_time delay)
     : sc_module(name),
       d("d"), c("c"), s_n("s_n"), r_n("r_n"), q("q"), q_n("q_n"),
       edge_(edge), q_driver_(q, delay), q_n_driver_(q_n, delay) {
-    SC_HAS_PROCESS(DFlipFlop);
-    SC_METHOD(evaluate);
-    sensitive << s_n << r_n;
-    if (edge == ClockEdge::rising)
-        sensitive << c.pos();
-    else
-        sensitive << c.neg();
+    spawn_method(*this, &DFlipFlop::evaluate, "evaluate", {s_n, r_n, edge == ClockEdge::rising ? c.pos() : c.neg()});
 }
 
 void DFlipFlop::evaluate() {

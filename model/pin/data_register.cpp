@@ -1,6 +1,7 @@
 #include "data_register.hpp"
 
 #include "datapath.hpp"
+#include "process.hpp"
 
 namespace normgen::pin {
 
@@ -9,9 +10,8 @@ DataRegister::DataRegister(sc_core::sc_module_name name, int width, Coding codin
     : sc_module(name),
       data("data"), write("write"), out(output == RegisterOutput::inverted ? "out_n" : "out"),
       width_(width), coding_(coding), output_(output), out_driver_(out, delay) {
-    SC_HAS_PROCESS(DataRegister);
-    SC_METHOD(store);
-    sensitive << write.pos();  // initialised too: the output shows the power-up contents (0)
+    // Initialised too: the output shows the power-up contents (0).
+    spawn_method(*this, &DataRegister::store, "store", {write.pos()});
 }
 
 void DataRegister::store() {

@@ -1,15 +1,14 @@
 #include "down_counter.hpp"
 
 #include "fixed_point.hpp"
+#include "process.hpp"
 
 namespace normgen::pin {
 
 DownCounter::DownCounter(sc_core::sc_module_name name, int width, sc_core::sc_time delay)
     : sc_module(name), data("data"), load_n("load_n"), count_down("count_down"), borrow_n("borrow_n"),
       width_(width), borrow_driver_(borrow_n, delay) {
-    SC_HAS_PROCESS(DownCounter);
-    SC_METHOD(evaluate);
-    sensitive << data << load_n << count_down;
+    spawn_method(*this, &DownCounter::evaluate, "evaluate", {data, load_n, count_down});
 }
 
 void DownCounter::evaluate() {

@@ -1,14 +1,14 @@
 #include "multiplexer.hpp"
 
+#include "process.hpp"
+
 namespace normgen::pin {
 
 Multiplexer::Multiplexer(sc_core::sc_module_name name, MuxSelect polarity, sc_core::sc_time delay)
     : sc_module(name),
       in_1("in_1"), in_2("in_2"), select("select"), out("out"),
       zero_selects_in_1_(polarity == MuxSelect::working), out_driver_(out, delay) {
-    SC_HAS_PROCESS(Multiplexer);
-    SC_METHOD(evaluate);
-    sensitive << in_1 << in_2 << select;
+    spawn_method(*this, &Multiplexer::evaluate, "evaluate", {in_1, in_2, select});
 }
 
 void Multiplexer::evaluate() {

@@ -1,14 +1,13 @@
 #include "multiplier.hpp"
 
 #include "datapath.hpp"
+#include "process.hpp"
 
 namespace normgen::pin {
 
 Multiplier::Multiplier(sc_core::sc_module_name name, const ref::ArithConfig& arith, sc_core::sc_time delay)
     : sc_module(name), in_1("in_1"), in_2("in_2"), out("out"), arith_(arith), out_driver_(out, delay) {
-    SC_HAS_PROCESS(Multiplier);
-    SC_METHOD(evaluate);
-    sensitive << in_1 << in_2;
+    spawn_method(*this, &Multiplier::evaluate, "evaluate", {in_1, in_2});
 }
 
 void Multiplier::evaluate() {

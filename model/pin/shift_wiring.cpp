@@ -1,11 +1,11 @@
 #include "shift_wiring.hpp"
 
+#include "process.hpp"
+
 namespace normgen::pin {
 
 ShiftWiring::ShiftWiring(sc_core::sc_module_name name) : sc_module(name), in("in"), bit_0("bit_0"), out("out") {
-    SC_HAS_PROCESS(ShiftWiring);
-    SC_METHOD(connect);
-    sensitive << in << bit_0;
+    spawn_method(*this, &ShiftWiring::connect, "connect", {in, bit_0});
 }
 
 void ShiftWiring::connect() {

@@ -1,12 +1,13 @@
 #include "clock_source.hpp"
 
+#include "process.hpp"
+
 namespace normgen::tb {
 
 ClockSource::ClockSource(sc_core::sc_module_name name, sc_core::sc_time period)
     : sc_module(name), clock("clock"), period_(period), half_(period / 2) {
-    SC_HAS_PROCESS(ClockSource);
-    SC_METHOD(toggle);  // runs at time 0: drives the clock low, then toggles every half period
-    sensitive << tick_;
+    // Runs at time 0: drives the clock low, then toggles every half period.
+    pin::spawn_method(*this, &ClockSource::toggle, "toggle", {tick_});
 }
 
 void ClockSource::start() {

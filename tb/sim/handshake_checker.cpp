@@ -1,5 +1,7 @@
 #include "handshake_checker.hpp"
 
+#include "process.hpp"
+
 namespace normgen::tb {
 
 using sc_core::sc_time;
@@ -19,19 +21,12 @@ std::string TimeRange::to_string() const {
 HandshakeChecker::HandshakeChecker(sc_core::sc_module_name name)
     : sc_module(name), pin_31_start_n("pin_31_start_n"), pin_33_reset_n("pin_33_reset_n"),
       pin_34_valid("pin_34_valid"), pin_35_busy("pin_35_busy") {
-    SC_HAS_PROCESS(HandshakeChecker);
-    SC_METHOD(on_start);
-    sensitive << pin_31_start_n.neg();
-    dont_initialize();
-    SC_METHOD(on_reset_release);
-    sensitive << pin_33_reset_n.pos();
-    dont_initialize();
-    SC_METHOD(on_valid);
-    sensitive << pin_34_valid;
-    dont_initialize();
-    SC_METHOD(on_busy);
-    sensitive << pin_35_busy;
-    dont_initialize();
+    using pin::FirstRun;
+    pin::spawn_method(*this, &HandshakeChecker::on_start, "on_start", {pin_31_start_n.neg()}, FirstRun::on_trigger);
+    pin::spawn_method(*this, &HandshakeChecker::on_reset_release, "on_reset_release", {pin_33_reset_n.pos()},
+                      FirstRun::on_trigger);
+    pin::spawn_method(*this, &HandshakeChecker::on_valid, "on_valid", {pin_34_valid}, FirstRun::on_trigger);
+    pin::spawn_method(*this, &HandshakeChecker::on_busy, "on_busy", {pin_35_busy}, FirstRun::on_trigger);
 }
 
 void HandshakeChecker::begin_line(const LineJob& job) {

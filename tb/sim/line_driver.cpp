@@ -1,5 +1,7 @@
 #include "line_driver.hpp"
 
+#include "process.hpp"
+
 namespace normgen::tb {
 
 using sc_core::sc_time;
@@ -8,16 +10,13 @@ LineDriver::LineDriver(sc_core::sc_module_name name, sc_time clock_period, const
     : sc_module(name),
       pin_34_valid("pin_34_valid"), pin_35_busy("pin_35_busy"),
       period_(clock_period), timing_(timing) {
-    SC_HAS_PROCESS(LineDriver);
-    SC_THREAD(run);
+    pin::spawn_thread(*this, &LineDriver::run, "run");
     // Counted by methods, not sampled by the thread: on a fast clock a whole line can rise and
     // fall on 35 while the thread is still inside the Start pulse.
-    SC_METHOD(count_busy_rise);
-    sensitive << pin_35_busy.pos();
-    dont_initialize();
-    SC_METHOD(count_strobe);
-    sensitive << pin_34_valid.pos();
-    dont_initialize();
+    pin::spawn_method(*this, &LineDriver::count_busy_rise, "count_busy_rise", {pin_35_busy.pos()},
+                      pin::FirstRun::on_trigger);
+    pin::spawn_method(*this, &LineDriver::count_strobe, "count_strobe", {pin_34_valid.pos()},
+                      pin::FirstRun::on_trigger);
 }
 
 void LineDriver::idle_levels() {

@@ -1,5 +1,7 @@
 #include "protocol_checker.hpp"
 
+#include "process.hpp"
+
 namespace normgen::tb {
 
 using sc_core::sc_time;
@@ -10,28 +12,15 @@ ProtocolChecker::ProtocolChecker(sc_core::sc_module_name name, sc_time clock_per
       pin_30_load_n("pin_30_load_n"), pin_31_start_n("pin_31_start_n"), pin_32_clock("pin_32_clock"),
       pin_33_reset_n("pin_33_reset_n"), pin_35_busy("pin_35_busy"),
       clock_limit_(1.5 * clock_period) {
-    SC_HAS_PROCESS(ProtocolChecker);
-    SC_METHOD(on_write_strobe);
-    sensitive << pin_27_write_n0.neg() << pin_28_write_n1.neg() << pin_29_write_cos.neg();
-    dont_initialize();
-    SC_METHOD(on_load);
-    sensitive << pin_30_load_n.neg();
-    dont_initialize();
-    SC_METHOD(on_start);
-    sensitive << pin_31_start_n.neg();
-    dont_initialize();
-    SC_METHOD(on_clock);
-    sensitive << pin_32_clock.pos();
-    dont_initialize();
-    SC_METHOD(on_reset);
-    sensitive << pin_33_reset_n.neg();
-    dont_initialize();
-    SC_METHOD(on_busy);
-    sensitive << pin_35_busy.pos();
-    dont_initialize();
-    SC_METHOD(watch_clock);
-    sensitive << pin_35_busy.pos();
-    dont_initialize();
+    using pin::FirstRun;
+    pin::spawn_method(*this, &ProtocolChecker::on_write_strobe, "on_write_strobe",
+                      {pin_27_write_n0.neg(), pin_28_write_n1.neg(), pin_29_write_cos.neg()}, FirstRun::on_trigger);
+    pin::spawn_method(*this, &ProtocolChecker::on_load, "on_load", {pin_30_load_n.neg()}, FirstRun::on_trigger);
+    pin::spawn_method(*this, &ProtocolChecker::on_start, "on_start", {pin_31_start_n.neg()}, FirstRun::on_trigger);
+    pin::spawn_method(*this, &ProtocolChecker::on_clock, "on_clock", {pin_32_clock.pos()}, FirstRun::on_trigger);
+    pin::spawn_method(*this, &ProtocolChecker::on_reset, "on_reset", {pin_33_reset_n.neg()}, FirstRun::on_trigger);
+    pin::spawn_method(*this, &ProtocolChecker::on_busy, "on_busy", {pin_35_busy.pos()}, FirstRun::on_trigger);
+    pin::spawn_method(*this, &ProtocolChecker::watch_clock, "watch_clock", {pin_35_busy.pos()}, FirstRun::on_trigger);
 }
 
 std::string ProtocolChecker::now() const { return sc_core::sc_time_stamp().to_string(); }

@@ -1,13 +1,12 @@
 #include "strobe_monitor.hpp"
 
+#include "process.hpp"
+
 namespace normgen::tb {
 
 StrobeMonitor::StrobeMonitor(sc_core::sc_module_name name)
     : sc_module(name), pin_24_x("pin_24_x"), pin_25_y("pin_25_y"), pin_26_z("pin_26_z"), pin_34_valid("pin_34_valid") {
-    SC_HAS_PROCESS(StrobeMonitor);
-    SC_METHOD(sample);
-    sensitive << pin_34_valid.pos();
-    dont_initialize();
+    pin::spawn_method(*this, &StrobeMonitor::sample, "sample", {pin_34_valid.pos()}, pin::FirstRun::on_trigger);
 }
 
 void StrobeMonitor::sample() {

@@ -24,8 +24,7 @@ struct ExampleInitiator : sc_core::sc_module {
     bool passed = false;
 
     ExampleInitiator(sc_core::sc_module_name name, const normgen::ref::LineSetup& l) : sc_module(name), line(l) {
-        SC_HAS_PROCESS(ExampleInitiator);
-        SC_THREAD(run);
+        sc_core::sc_spawn([this] { run(); }, "run");  // a thread (IEEE 1666 sc_spawn, no SC_HAS_PROCESS)
     }
 
     // One 4-byte access; the target's timing annotation is waited out at once (no decoupling).

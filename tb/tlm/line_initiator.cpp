@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "line_timing.hpp"
+#include "process.hpp"
 #include "register_map.hpp"
 
 namespace normgen::tb {
@@ -19,8 +20,7 @@ LineInitiator::LineInitiator(sc_core::sc_module_name name, std::optional<sc_time
         tlm::tlm_global_quantum::instance().set(*quantum);
         keeper_.reset();
     }
-    SC_HAS_PROCESS(LineInitiator);
-    SC_THREAD(run);
+    pin::spawn_thread(*this, &LineInitiator::run, "run");
 }
 
 sc_time LineInitiator::now() const { return decoupled_ ? keeper_.get_current_time() : sc_core::sc_time_stamp(); }

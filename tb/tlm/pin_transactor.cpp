@@ -1,5 +1,7 @@
 #include "pin_transactor.hpp"
 
+#include "process.hpp"
+
 namespace normgen::tb {
 
 using sc_core::sc_time;
@@ -25,10 +27,8 @@ PinTransactor::PinTransactor(sc_core::sc_module_name name, const DeviceConfig& c
     clock_.clock(pins_.pin_32_clock);
     monitor_.add_listener(*this);
 
-    SC_HAS_PROCESS(PinTransactor);
-    SC_METHOD(on_busy_fall);
-    sensitive << pins_.pin_35_busy.negedge_event();
-    dont_initialize();
+    pin::spawn_method(*this, &PinTransactor::on_busy_fall, "on_busy_fall", {pins_.pin_35_busy.negedge_event()},
+                      pin::FirstRun::on_trigger);
 }
 
 void PinTransactor::synchronise(sc_time& delay) {

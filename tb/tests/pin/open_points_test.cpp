@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "pin_harness.hpp"
+#include "process.hpp"
 
 using namespace normgen;
 using sc_core::sc_time;
@@ -17,10 +18,7 @@ public:
     std::vector<sc_time> rises, falls;
     EdgeProbe(sc_core::sc_module_name name, const pin::Wire& wire) : sc_module(name), in("in") {
         in(wire);
-        SC_HAS_PROCESS(EdgeProbe);
-        SC_METHOD(record);
-        sensitive << in;
-        dont_initialize();
+        pin::spawn_method(*this, &EdgeProbe::record, "record", {in}, pin::FirstRun::on_trigger);
     }
     void record() { (in.read() ? rises : falls).push_back(sc_core::sc_time_stamp()); }
 };

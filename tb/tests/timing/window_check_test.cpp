@@ -4,6 +4,7 @@
 
 #include <functional>
 
+#include "process.hpp"
 #include "timing_checker.hpp"
 
 namespace normgen::tb {
@@ -25,8 +26,7 @@ struct Harness : sc_core::sc_module {
     std::function<void(Harness&)> script;
 
     Harness(sc_core::sc_module_name name, std::function<void(Harness&)> s) : sc_module(name), script(std::move(s)) {
-        SC_HAS_PROCESS(Harness);
-        SC_THREAD(run);
+        pin::spawn_thread(*this, &Harness::run, "run");
     }
     void run() {
         wait(sc_time(100, SC_NS));

@@ -16,6 +16,7 @@
 #include "fuzz_shadow.hpp"
 #include "normals_tlm_model.hpp"
 #include "pin_transactor.hpp"
+#include "process.hpp"
 #include "reference_line.hpp"
 #include "supported_config.hpp"
 
@@ -29,8 +30,7 @@ public:
     Fuzzer(sc_core::sc_module_name name, const FuzzOptions& o)
         : sc_module(name), socket("socket"), options_(o), shadow_(o.config), generator_(o.seed, o.pin_transactor),
           unsupported_(!tlm_model::unsupported_reason(o.config).empty()), buffer_(buffer_size) {
-        SC_HAS_PROCESS(Fuzzer);
-        SC_THREAD(run);
+        pin::spawn_thread(*this, &Fuzzer::run, "run");
     }
     const FuzzTally& tally() const { return tally_; }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "process.hpp"
+
 namespace normgen::test {
 
 tlm::tlm_response_status Probe::transact(Access& a) {
@@ -88,8 +90,7 @@ namespace {
 struct Runner : sc_core::sc_module {
     std::function<void()> body;
     Runner(sc_core::sc_module_name name, std::function<void()> b) : sc_module(name), body(std::move(b)) {
-        SC_HAS_PROCESS(Runner);
-        SC_THREAD(run);
+        pin::spawn_thread(*this, &Runner::run, "run");
     }
     void run() {
         body();
