@@ -6,6 +6,6 @@ gtest_discover_tests(pin_tests TEST_FILTER "-Regression*" PROPERTIES LABELS "int
 gtest_discover_tests(pin_tests TEST_FILTER "Regression*" PROPERTIES LABELS "regression")
 
 # The leaf blocks alone, each test its own elaboration (and process).
-add_executable(pin_block_tests blocks_test.cpp pin_bundle_test.cpp)
+add_executable(pin_block_tests blocks_test.cpp pin_bundle_test.cpp process_test.cpp)
 target_link_libraries(pin_block_tests PRIVATE normgen_pin normgen_sc_gtest_main)
 gtest_discover_tests(pin_block_tests PROPERTIES LABELS "unit")
