@@ -9,6 +9,13 @@ void trace_bus(sc_core::sc_trace_file* f, const Bus& bus, const std::string& nam
     sc_core::sc_trace(f, bus.read(), name, width);  // the reference stays valid: it is the signal's value
 }
 
+void trace_pin(sc_core::sc_trace_file* f, const Bus& bus, const std::string& name, int width) {
+    trace_bus(f, bus, name, width);
+}
+void trace_pin(sc_core::sc_trace_file* f, const Wire& wire, const std::string& name, int) {
+    sc_core::sc_trace(f, wire, name);
+}
+
 void trace_register(sc_core::sc_trace_file* f, const TwoInputRegister& r, const std::string& scope, int width,
                     bool fig3) {
     trace_bus(f, r.mux_output(), scope + (fig3 ? ".mux_44.out" : ".mux_47.out"), width);
@@ -17,30 +24,19 @@ void trace_register(sc_core::sc_trace_file* f, const TwoInputRegister& r, const 
 }
 }  // namespace
 
-void trace_pins(sc_core::sc_trace_file* f, const DeviceConfig& config, const DevicePins& pins) {
-    const auto& arith = config.arith;
-    const int w = arith.width;
-    const char* axes[3] = {"x", "y", "z"};
-    const int n0_pin[3] = {16, 18, 20}, n1_pin[3] = {17, 19, 21}, out_pin[3] = {24, 25, 26};
-    for (int i = 0; i < 3; ++i) {
-        trace_bus(f, *pins.n0[i], "device.pin_" + std::to_string(n0_pin[i]) + "_" + axes[i] + "_n0", w);
-        trace_bus(f, *pins.n1[i], "device.pin_" + std::to_string(n1_pin[i]) + "_" + axes[i] + "_n1", w);
-    }
-    trace_bus(f, *pins.cos, "device.pin_22_cos", arith.cos_width);
-    trace_bus(f, *pins.count, "device.pin_23_count", config.counter_width);
-    for (int i = 0; i < 3; ++i) trace_bus(f, *pins.out[i], "device.pin_" + std::to_string(out_pin[i]) + "_" + axes[i], w);
-    sc_core::sc_trace(f, *pins.write_n0, "device.pin_27_write_n0");
-    sc_core::sc_trace(f, *pins.write_n1, "device.pin_28_write_n1");
-    sc_core::sc_trace(f, *pins.write_cos, "device.pin_29_write_cos");
-    sc_core::sc_trace(f, *pins.load_n, "device.pin_30_load_n");
-    sc_core::sc_trace(f, *pins.start_n, "device.pin_31_start_n");
-    sc_core::sc_trace(f, *pins.clock, "device.pin_32_clock");
-    sc_core::sc_trace(f, *pins.reset_n, "device.pin_33_reset_n");
-    sc_core::sc_trace(f, *pins.valid, "device.pin_34_valid");
-    sc_core::sc_trace(f, *pins.busy, "device.pin_35_busy");
+void trace_pins(sc_core::sc_trace_file* f, const DeviceConfig& config, const PinBundle& pins) {
+    const auto bits = [&config](Carries carries) {  // of a bus (a wire is traced as one bit)
+        return carries == Carries::cos ? config.arith.cos_width
+               : carries == Carries::count ? config.counter_width
+                                          : config.arith.width;
+    };
+#define NORMGEN_TRACE_PIN(name, carries, driven_by, idle) \
+    trace_pin(f, pins.name, "device." #name, bits(Carries::carries));
+    NORMGEN_PINS(NORMGEN_TRACE_PIN)
+#undef NORMGEN_TRACE_PIN
 }
 
-void trace_device(sc_core::sc_trace_file* f, const NormalsDevice& device, const DevicePins& pins) {
+void trace_device(sc_core::sc_trace_file* f, const NormalsDevice& device, const PinBundle& pins) {
     trace_pins(f, device.config(), pins);
     const auto& arith = device.config().arith;
     const int w = arith.width;

@@ -7,9 +7,9 @@ namespace normgen::pin {
 
 // The 20 pins, device.pin_16_x_n0 ... device.pin_35_busy, from the signals the device is bound to
 // (the testbench's PinBundle): all a VCD shows of a device without inner nets (--model rtl).
-void trace_pins(sc_core::sc_trace_file* file, const DeviceConfig& config, const DevicePins& pins);
+void trace_pins(sc_core::sc_trace_file* file, const DeviceConfig& config, const PinBundle& pins);
 
 // The pins, then nets 36/37 and every block output.
-void trace_device(sc_core::sc_trace_file* file, const NormalsDevice& device, const DevicePins& pins);
+void trace_device(sc_core::sc_trace_file* file, const NormalsDevice& device, const PinBundle& pins);
 
 }  // namespace normgen::pin

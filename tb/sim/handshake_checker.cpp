@@ -19,8 +19,7 @@ std::string TimeRange::to_string() const {
 }
 
 HandshakeChecker::HandshakeChecker(sc_core::sc_module_name name)
-    : sc_module(name), pin_31_start_n("pin_31_start_n"), pin_33_reset_n("pin_33_reset_n"),
-      pin_34_valid("pin_34_valid"), pin_35_busy("pin_35_busy") {
+    : sc_module(name) {
     using pin::FirstRun;
     pin::spawn_method(*this, &HandshakeChecker::on_start, "on_start", {pin_31_start_n.neg()}, FirstRun::on_trigger);
     pin::spawn_method(*this, &HandshakeChecker::on_reset_release, "on_reset_release", {pin_33_reset_n.pos()},

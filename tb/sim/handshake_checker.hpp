@@ -5,6 +5,7 @@
 
 #include "error_log.hpp"
 #include "line_job.hpp"
+#include "pin_bundle.hpp"
 
 namespace normgen::tb {
 
@@ -24,10 +25,9 @@ struct HandshakeFigures {
     std::vector<long long> strobes_per_line;
 };
 
-class HandshakeChecker : public sc_core::sc_module, public LineListener {
+// Reads 31 and 33-35 of its pin::ObserverPorts.
+class HandshakeChecker : public sc_core::sc_module, public pin::ObserverPorts, public LineListener {
 public:
-    pin::WireIn pin_31_start_n, pin_33_reset_n, pin_34_valid, pin_35_busy;
-
     explicit HandshakeChecker(sc_core::sc_module_name name);
 
     void begin_line(const LineJob& job) override;

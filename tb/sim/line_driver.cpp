@@ -7,9 +7,7 @@ namespace normgen::tb {
 using sc_core::sc_time;
 
 LineDriver::LineDriver(sc_core::sc_module_name name, sc_time clock_period, const DriverTiming& timing)
-    : sc_module(name),
-      pin_34_valid("pin_34_valid"), pin_35_busy("pin_35_busy"),
-      period_(clock_period), timing_(timing) {
+    : sc_module(name), period_(clock_period), timing_(timing) {
     pin::spawn_thread(*this, &LineDriver::run, "run");
     // Counted by methods, not sampled by the thread: on a fast clock a whole line can rise and
     // fall on 35 while the thread is still inside the Start pulse.

@@ -13,11 +13,9 @@
 
 namespace normgen::tb {
 
-// Drives pins 16-23, 27-31 and 33 (pin::DriverPorts) and watches 34 and 35.
+// Drives pins 16-23, 27-31 and 33 and watches 34 and 35 (its pin::DriverPorts).
 class LineDriver : public sc_core::sc_module, public pin::DriverPorts {
 public:
-    pin::WireIn pin_34_valid, pin_35_busy;
-
     LineDriver(sc_core::sc_module_name name, sc_core::sc_time clock_period, const DriverTiming& timing);
 
     void add_line(const LineJob& job) { jobs_.push_back(job); }

@@ -7,11 +7,7 @@ namespace normgen::tb {
 using sc_core::sc_time;
 
 ProtocolChecker::ProtocolChecker(sc_core::sc_module_name name, sc_time clock_period)
-    : sc_module(name),
-      pin_27_write_n0("pin_27_write_n0"), pin_28_write_n1("pin_28_write_n1"), pin_29_write_cos("pin_29_write_cos"),
-      pin_30_load_n("pin_30_load_n"), pin_31_start_n("pin_31_start_n"), pin_32_clock("pin_32_clock"),
-      pin_33_reset_n("pin_33_reset_n"), pin_35_busy("pin_35_busy"),
-      clock_limit_(1.5 * clock_period) {
+    : sc_module(name), clock_limit_(1.5 * clock_period) {
     using pin::FirstRun;
     pin::spawn_method(*this, &ProtocolChecker::on_write_strobe, "on_write_strobe",
                       {pin_27_write_n0.neg(), pin_28_write_n1.neg(), pin_29_write_cos.neg()}, FirstRun::on_trigger);

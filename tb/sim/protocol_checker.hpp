@@ -3,15 +3,13 @@
 // busy, 30 held low during a run, Start (31) with no load since the last line, the clock on 32
 // stopping mid-line, overlapping write strobes and reset (33) mid-line (docs/misuse.md).
 #include "error_log.hpp"
-#include "types.hpp"
+#include "pin_bundle.hpp"
 
 namespace normgen::tb {
 
-class ProtocolChecker : public sc_core::sc_module {
+// Reads 27-33 and 35 of its pin::ObserverPorts.
+class ProtocolChecker : public sc_core::sc_module, public pin::ObserverPorts {
 public:
-    pin::WireIn pin_27_write_n0, pin_28_write_n1, pin_29_write_cos, pin_30_load_n;
-    pin::WireIn pin_31_start_n, pin_32_clock, pin_33_reset_n, pin_35_busy;
-
     ProtocolChecker(sc_core::sc_module_name name, sc_core::sc_time clock_period);
 
     const ErrorLog& errors() const { return errors_; }

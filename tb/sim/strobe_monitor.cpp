@@ -5,7 +5,7 @@
 namespace normgen::tb {
 
 StrobeMonitor::StrobeMonitor(sc_core::sc_module_name name)
-    : sc_module(name), pin_24_x("pin_24_x"), pin_25_y("pin_25_y"), pin_26_z("pin_26_z"), pin_34_valid("pin_34_valid") {
+    : sc_module(name) {
     pin::spawn_method(*this, &StrobeMonitor::sample, "sample", {pin_34_valid.pos()}, pin::FirstRun::on_trigger);
 }
 

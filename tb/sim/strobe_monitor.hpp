@@ -3,14 +3,13 @@
 #include <vector>
 
 #include "line_job.hpp"
+#include "pin_bundle.hpp"
 
 namespace normgen::tb {
 
-class StrobeMonitor : public sc_core::sc_module {
+// Reads 24-26 and 34 of its pin::ObserverPorts.
+class StrobeMonitor : public sc_core::sc_module, public pin::ObserverPorts {
 public:
-    pin::BusIn pin_24_x, pin_25_y, pin_26_z;
-    pin::WireIn pin_34_valid;
-
     explicit StrobeMonitor(sc_core::sc_module_name name);
     void add_listener(StrobeListener& listener) { listeners_.push_back(&listener); }
     long long strobes() const { return strobes_; }

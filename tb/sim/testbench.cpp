@@ -38,9 +38,8 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
     driver_.add_listener(checker_);
     monitor_.add_listener(scoreboard_);
 
-    const pin::DevicePins pins = pins_.signals();
     if (o.timing_checks)
-        timing_checker_ = std::make_unique<TimingChecker>("timing_checker", pin_device_.get(), pins, *o.timing_checks,
+        timing_checker_ = std::make_unique<TimingChecker>("timing_checker", pin_device_.get(), pins_, *o.timing_checks,
                                                           o.delays, o.clock_period, checker_);
     if (!o.vcd_path.empty()) {
         std::string base = o.vcd_path;
@@ -51,9 +50,9 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
                                                 sc_core::SC_DO_NOTHING);
         vcd_->set_time_unit(1, sc_core::SC_PS);
         if (pin_device_)
-            pin::trace_device(vcd_, *pin_device_, pins);
+            pin::trace_device(vcd_, *pin_device_, pins_);
         else
-            pin::trace_pins(vcd_, o.config, pins);
+            pin::trace_pins(vcd_, o.config, pins_);
     }
 }
 

@@ -39,10 +39,10 @@ struct TimingChecker::RegisterWatch {
 };
 
 TimingChecker::TimingChecker(sc_core::sc_module_name name, const pin::NormalsDevice* device,
-                             const pin::DevicePins& pins, const TimingLimits& limits, const pin::DelayProfile& delays,
+                             const pin::PinBundle& pins, const TimingLimits& limits, const pin::DelayProfile& delays,
                              sc_time clock_period, const HandshakeChecker& handshake)
-    : sc_module(name), limits_(limits), period_(clock_period), handshake_(handshake), busy_(*pins.busy),
-      reset_n_(*pins.reset_n), paths_(clocked_paths(delays, clock_period, limits.setup)) {
+    : sc_module(name), limits_(limits), period_(clock_period), handshake_(handshake), busy_(pins.pin_35_busy),
+      reset_n_(pins.pin_33_reset_n), paths_(clocked_paths(delays, clock_period, limits.setup)) {
     const char* axes[3] = {"x", "y", "z"};
     for (int i = 0; device && i < 3; ++i) {
         const pin::Slice& s = device->slice(i);
@@ -51,32 +51,32 @@ TimingChecker::TimingChecker(sc_core::sc_module_name name, const pin::NormalsDev
         add_register(scope + std::to_string(s.numbers.register_prev) + ".register_46", s.register_prev(), 46, width);
         add_register(scope + std::to_string(s.numbers.register_cur) + ".register_49", s.register_cur(), 49, width);
     }
-    add_window("register_13", *pins.write_cos, {{"pin_22_cos", pins.cos}});
-    if (device) add_window("counter_14 count (net_36)", device->net_36(), {{"pin_30_load_n", pins.load_n}});
-    add_window("counter_14 load (pin_30 release)", *pins.load_n, {{"pin_23_count", pins.count}});
+    add_window("register_13", pins.pin_29_write_cos, {{"pin_22_cos", &pins.pin_22_cos}});
+    if (device) add_window("counter_14 count (net_36)", device->net_36(), {{"pin_30_load_n", &pins.pin_30_load_n}});
+    add_window("counter_14 load (pin_30 release)", pins.pin_30_load_n, {{"pin_23_count", &pins.pin_23_count}});
     if (device) {
         const pin::ControlUnit& cu = device->control_unit_15();
         add_window("control_unit_15.dff_41", cu.inverter_40_output(), {{"dff_39.q", &cu.flip_flop_39_q()}});
     }
-    add_window("pin_34 strobe", *pins.valid,
-               {{"pin_24_x", pins.out[0]}, {"pin_25_y", pins.out[1]}, {"pin_26_z", pins.out[2]}});
+    add_window("pin_34 strobe", pins.pin_34_valid,
+               {{"pin_24_x", &pins.pin_24_x}, {"pin_25_y", &pins.pin_25_y}, {"pin_26_z", &pins.pin_26_z}});
 
     const auto glitch = [this](const TimingViolation& v) {
         findings_.push_back(v);
         errors_.error("glitch", v.message());
     };
-    pulses_.push_back(std::make_unique<PulseCheck>("pin_34_valid", *pins.valid, limits_.min_pulse, glitch));
-    pulses_.push_back(std::make_unique<PulseCheck>("pin_35_busy", *pins.busy, limits_.min_pulse, glitch));
+    pulses_.push_back(std::make_unique<PulseCheck>("pin_34_valid", pins.pin_34_valid, limits_.min_pulse, glitch));
+    pulses_.push_back(std::make_unique<PulseCheck>("pin_35_busy", pins.pin_35_busy, limits_.min_pulse, glitch));
     if (device) {
         pulses_.push_back(std::make_unique<PulseCheck>("net_36", device->net_36(), limits_.min_pulse, glitch));
         pulses_.push_back(std::make_unique<PulseCheck>("net_37", device->net_37(), limits_.min_pulse, glitch));
     }
 
-    spawn_method([this] { on_clock_fall(); }, pins.clock->negedge_event(), "clock_fall");
-    spawn_method([this] { on_busy(); }, pins.busy->value_changed_event(), "busy");
-    spawn_method([this] { on_strobe(); }, pins.valid->posedge_event(), "strobe");
-    spawn_method([this] { on_strobe_end(); }, pins.valid->negedge_event(), "strobe_end");
-    spawn_method([this] { on_load_write(); }, pins.write_n0->posedge_event(), "load_write");
+    spawn_method([this] { on_clock_fall(); }, pins.pin_32_clock.negedge_event(), "clock_fall");
+    spawn_method([this] { on_busy(); }, pins.pin_35_busy.value_changed_event(), "busy");
+    spawn_method([this] { on_strobe(); }, pins.pin_34_valid.posedge_event(), "strobe");
+    spawn_method([this] { on_strobe_end(); }, pins.pin_34_valid.negedge_event(), "strobe_end");
+    spawn_method([this] { on_load_write(); }, pins.pin_27_write_n0.posedge_event(), "load_write");
 }
 
 void TimingChecker::add_window(const std::string& where, const sc_core::sc_signal_in_if<bool>& edge,

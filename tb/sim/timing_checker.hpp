@@ -28,7 +28,7 @@ struct TimingRecord {
 class TimingChecker : public sc_core::sc_module {
 public:
     // `device` null (a device without inner nets, --model rtl): the pins' checks only.
-    TimingChecker(sc_core::sc_module_name name, const pin::NormalsDevice* device, const pin::DevicePins& pins,
+    TimingChecker(sc_core::sc_module_name name, const pin::NormalsDevice* device, const pin::PinBundle& pins,
                   const TimingLimits& limits, const pin::DelayProfile& delays, sc_core::sc_time clock_period,
                   const HandshakeChecker& handshake);
     ~TimingChecker() override;

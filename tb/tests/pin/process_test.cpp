@@ -86,7 +86,8 @@ TEST(Process, SpawnedProcessesAreWhatTheMacrosMake) {
     std::vector<std::string> names;
     for (sc_core::sc_object* child : counter.get_child_objects())
         if (sc_core::sc_process_handle(child).valid()) names.emplace_back(child->name());
-    EXPECT_EQ(names, (std::vector<std::string>{"counter.changed", "counter.rose", "counter.kicked", "counter.started"}));
+    EXPECT_EQ(names,
+              (std::vector<std::string>{"counter.changed", "counter.rose", "counter.kicked", "counter.started"}));
     EXPECT_EQ(driver.thread.proc_kind(), sc_core::SC_THREAD_PROC_);
     EXPECT_TRUE(driver.thread.terminated());  // it ran to its end
 
