@@ -38,18 +38,17 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
     driver_.add_listener(checker_);
     monitor_.add_listener(scoreboard_);
 
-    const pin::DevicePins pins = pins_.signals();
     if (o.timing_checks)
-        timing_checker_ = std::make_unique<TimingChecker>("timing_checker", pin_device_.get(), pins, *o.timing_checks,
+        timing_checker_ = std::make_unique<TimingChecker>("timing_checker", pin_device_.get(), pins_, *o.timing_checks,
                                                           o.delays, o.clock_period, checker_);
     if (!o.vcd_path.empty()) {
         const bool named_vcd = o.vcd_path.size() > 4 && o.vcd_path.compare(o.vcd_path.size() - 4, 4, ".vcd") == 0;
         vcd_ = std::make_unique<trace::VcdWriter>(named_vcd ? o.vcd_path : o.vcd_path + ".vcd");
         vcd_->set_time_unit(1, sc_core::SC_PS);
         if (pin_device_)
-            pin::trace_device(vcd_.get(), *pin_device_, pins);
+            pin::trace_device(vcd_.get(), *pin_device_, pins_);
         else
-            pin::trace_pins(vcd_.get(), o.config, pins);
+            pin::trace_pins(vcd_.get(), o.config, pins_);
     }
 }
 

@@ -104,7 +104,7 @@ TEST(VcdWriter, WritesTheTestbenchVcdSystemCsTracerWrites) {
     sc_core::sc_trace_file* systemc = sc_core::sc_create_vcd_trace_file(theirs.c_str());
     sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
     systemc->set_time_unit(1, sc_core::SC_PS);
-    pin::trace_device(systemc, bench.device(), bench.pins().signals());
+    pin::trace_device(systemc, bench.device(), bench.pins());
     bench.add_line(test::line_job(config, {0, 0, 1}, {0.6, 0, -0.8}, 24));
     bench.add_line(test::line_job(config, {0.3, 0.4, 0.866}, {1, 0, 0}, 9));
     const tb::RunResult result = bench.run();
