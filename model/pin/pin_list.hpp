@@ -36,6 +36,17 @@
     X(pin_35_busy,      wire,   device, 0)
 // clang-format on
 
+// NORMGEN_IF_INPUT(driven_by, ...) keeps its text for a pin the device reads (driven by the
+// driver or the clock) and drops it for one the device drives; NORMGEN_IF_OUTPUT the reverse.
+#define NORMGEN_IF_INPUT(driven_by, ...) NORMGEN_IF_INPUT_##driven_by(__VA_ARGS__)
+#define NORMGEN_IF_INPUT_driver(...) __VA_ARGS__
+#define NORMGEN_IF_INPUT_clock(...) __VA_ARGS__
+#define NORMGEN_IF_INPUT_device(...)
+#define NORMGEN_IF_OUTPUT(driven_by, ...) NORMGEN_IF_OUTPUT_##driven_by(__VA_ARGS__)
+#define NORMGEN_IF_OUTPUT_driver(...)
+#define NORMGEN_IF_OUTPUT_clock(...)
+#define NORMGEN_IF_OUTPUT_device(...) __VA_ARGS__
+
 namespace normgen::pin {
 
 enum class Carries { normal, cos, count, wire };
@@ -51,5 +62,23 @@ template <Carries C, DrivenBy D>
 using DriverPort = std::conditional_t<D == DrivenBy::driver, sc_core::sc_out<PinValue<C>>, sc_core::sc_in<PinValue<C>>>;
 template <Carries C, DrivenBy>
 using ObserverPort = sc_core::sc_in<PinValue<C>>;
+
+// The list as data, for code that writes about the pins rather than binding them (the rtl glue).
+struct PinInfo {
+    const char* name;
+    Carries carries;
+    DrivenBy driven_by;
+};
+inline constexpr PinInfo pin_table[] = {
+#define NORMGEN_PIN_INFO(name, carries, driven_by, idle) {#name, Carries::carries, DrivenBy::driven_by},
+    NORMGEN_PINS(NORMGEN_PIN_INFO)
+#undef NORMGEN_PIN_INFO
+};
+// How many pins the device drives (24-26, 34, 35): the rest it reads.
+constexpr int device_driven_pins() {
+    int n = 0;
+    for (const PinInfo& p : pin_table) n += p.driven_by == DrivenBy::device ? 1 : 0;
+    return n;
+}
 
 }  // namespace normgen::pin

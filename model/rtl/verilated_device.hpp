@@ -21,7 +21,6 @@ public:
     const std::filesystem::path& library() const { return library_; }  // set once elaborated
 
 private:
-    using SC_CURRENT_USER_MODULE = VerilatedDevice;
     void end_of_elaboration() override;
     // Every input pin into the model, one settle, every output pin out (written on change only,
     // so 34/35 move in the delta after the input edge that moves them).

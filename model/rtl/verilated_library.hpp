@@ -4,18 +4,20 @@
 // 64-bit values), cached by a hash of everything it is built from (docs/rtl.md).
 #include <cstdint>
 #include <filesystem>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "device_config.hpp"
+#include "pin_list.hpp"
 #include "verilog_netlist.hpp"
 
 namespace normgen::rtl {
 
-// The glue's pin order. Inputs: pins 16-23, then 27-33; outputs: pins 24-26, 34, 35.
-inline constexpr int glue_inputs = 15;
-inline constexpr int glue_outputs = 5;
+// The glue's pin order: pin_list.hpp's, inputs (16-23, 27-33) then outputs (24-26, 34, 35).
+inline constexpr int glue_outputs = pin::device_driven_pins();
+inline constexpr int glue_inputs = static_cast<int>(std::size(pin::pin_table)) - glue_outputs;
 
 // NORMGEN_RTL_CACHE if set, else $XDG_CACHE_HOME/normgen/rtl, else ~/.cache/normgen/rtl.
 std::filesystem::path rtl_cache_directory();

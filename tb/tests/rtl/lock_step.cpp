@@ -1,15 +1,13 @@
 #include "lock_step.hpp"
 
+#include "process.hpp"
+
 namespace normgen::test {
 
 PinTrace::PinTrace(sc_core::sc_module_name name)
     : sc_module(name), valid("valid"), busy("busy"), x("x"), y("y"), z("z") {
-    SC_METHOD(on_valid);
-    sensitive << valid;
-    dont_initialize();
-    SC_METHOD(on_busy);
-    sensitive << busy;
-    dont_initialize();
+    pin::spawn_method(*this, &PinTrace::on_valid, "on_valid", {valid}, pin::FirstRun::on_trigger);
+    pin::spawn_method(*this, &PinTrace::on_busy, "on_busy", {busy}, pin::FirstRun::on_trigger);
 }
 
 void PinTrace::on_valid() {
@@ -35,40 +33,21 @@ std::unique_ptr<tb::Testbench> pin_bench(const DeviceConfig& config, const std::
 }  // namespace
 
 LockStep::LockStep(const DeviceConfig& pin_config, const DeviceConfig& rtl_config, const std::vector<tb::LineJob>& jobs)
-    : bench(pin_bench(pin_config, jobs)), rtl("rtl_device", rtl_config), rtl_x("rtl_pin_24_x"), rtl_y("rtl_pin_25_y"),
-      rtl_z("rtl_pin_26_z"), rtl_valid("rtl_pin_34_valid"), rtl_busy("rtl_pin_35_busy"), pin_trace("pin_trace"),
+    : bench(pin_bench(pin_config, jobs)), rtl("rtl_device", rtl_config), rtl_pins("rtl_"), pin_trace("pin_trace"),
       rtl_trace("rtl_trace") {
+    // The Verilated device reads the testbench's nets and drives its own outputs.
     const pin::PinBundle& p = bench->pins();
-    rtl.pin_16_x_n0(p.pin_16_x_n0);
-    rtl.pin_17_x_n1(p.pin_17_x_n1);
-    rtl.pin_18_y_n0(p.pin_18_y_n0);
-    rtl.pin_19_y_n1(p.pin_19_y_n1);
-    rtl.pin_20_z_n0(p.pin_20_z_n0);
-    rtl.pin_21_z_n1(p.pin_21_z_n1);
-    rtl.pin_22_cos(p.pin_22_cos);
-    rtl.pin_23_count(p.pin_23_count);
-    rtl.pin_27_write_n0(p.pin_27_write_n0);
-    rtl.pin_28_write_n1(p.pin_28_write_n1);
-    rtl.pin_29_write_cos(p.pin_29_write_cos);
-    rtl.pin_30_load_n(p.pin_30_load_n);
-    rtl.pin_31_start_n(p.pin_31_start_n);
-    rtl.pin_32_clock(p.pin_32_clock);
-    rtl.pin_33_reset_n(p.pin_33_reset_n);
-    rtl.pin_24_x(rtl_x);
-    rtl.pin_25_y(rtl_y);
-    rtl.pin_26_z(rtl_z);
-    rtl.pin_34_valid(rtl_valid);
-    rtl.pin_35_busy(rtl_busy);
-    pin_trace.valid(p.pin_34_valid);
-    pin_trace.busy(p.pin_35_busy);
-    pin_trace.x(p.pin_24_x);
-    pin_trace.y(p.pin_25_y);
-    pin_trace.z(p.pin_26_z);
-    rtl_trace.valid(rtl_valid);
-    rtl_trace.busy(rtl_busy);
-    rtl_trace.x(rtl_x);
-    rtl_trace.y(rtl_y);
-    rtl_trace.z(rtl_z);
+#define NORMGEN_BIND_RTL(name, carries, driven_by, idle) \
+    NORMGEN_IF_INPUT(driven_by, rtl.name(p.name);) NORMGEN_IF_OUTPUT(driven_by, rtl.name(rtl_pins.name);)
+    NORMGEN_PINS(NORMGEN_BIND_RTL)
+#undef NORMGEN_BIND_RTL
+    for (auto [trace, pins] : {std::pair{&pin_trace, &p}, std::pair{&rtl_trace, static_cast<const pin::PinBundle*>(&rtl_pins)}}) {
+        trace->valid(pins->pin_34_valid);
+        trace->busy(pins->pin_35_busy);
+        trace->x(pins->pin_24_x);
+        trace->y(pins->pin_25_y);
+        trace->z(pins->pin_26_z);
+    }
     result = bench->run();
 }
 

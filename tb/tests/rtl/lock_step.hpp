@@ -21,7 +21,6 @@ public:
     explicit PinTrace(sc_core::sc_module_name name);
 
 private:
-    using SC_CURRENT_USER_MODULE = PinTrace;
     void on_valid();
     void on_busy();
 };
@@ -31,8 +30,7 @@ struct LockStep {
 
     std::unique_ptr<tb::Testbench> bench;  // the pin-level device in the slot
     rtl::VerilatedDevice rtl;
-    pin::Bus rtl_x, rtl_y, rtl_z;
-    pin::Wire rtl_valid, rtl_busy;
+    pin::PinBundle rtl_pins;  // the rtl device's outputs (its inputs are the testbench's nets)
     PinTrace pin_trace, rtl_trace;
     tb::RunResult result;
 };
