@@ -5,7 +5,7 @@ namespace normgen::tb {
 using sc_core::sc_time;
 using sc_core::sc_time_stamp;
 
-void spawn_method(std::function<void()> body, const sc_core::sc_event& event, const char* name) {
+void spawn_watcher(std::function<void()> body, const sc_core::sc_event& event, const char* name) {
     sc_core::sc_spawn_options options;
     options.spawn_method();
     options.set_sensitivity(&event);
@@ -27,9 +27,9 @@ std::string TimingViolation::message() const {
 WindowCheck::WindowCheck(std::string where, const sc_core::sc_signal_in_if<bool>& edge,
                          std::vector<WatchedSignal> data, const TimingLimits& limits, ViolationSink sink)
     : where_(std::move(where)), data_(std::move(data)), limits_(limits), sink_(std::move(sink)) {
-    spawn_method([this] { on_edge(); }, edge.posedge_event(), "window_edge");
+    spawn_watcher([this] { on_edge(); }, edge.posedge_event(), "window_edge");
     for (std::size_t i = 0; i < data_.size(); ++i)
-        spawn_method([this, i] { on_data(i); }, data_[i].signal->default_event(), "window_data");
+        spawn_watcher([this, i] { on_data(i); }, data_[i].signal->default_event(), "window_data");
 }
 
 void WindowCheck::report(const char* kind, std::size_t index, const sc_time& change_time) {
@@ -65,7 +65,7 @@ void WindowCheck::on_data(std::size_t index) {
 PulseCheck::PulseCheck(std::string name, const sc_core::sc_signal_in_if<bool>& wire, sc_time min_pulse,
                        ViolationSink sink)
     : name_(std::move(name)), wire_(wire), min_pulse_(min_pulse), sink_(std::move(sink)) {
-    spawn_method([this] { on_change(); }, wire_.value_changed_event(), "pulse_check");
+    spawn_watcher([this] { on_change(); }, wire_.value_changed_event(), "pulse_check");
 }
 
 void PulseCheck::on_change() {

@@ -70,7 +70,8 @@ private:
     std::optional<sc_core::sc_time> last_change_;
 };
 
-// A method process on `event`, spawned during elaboration like a module's SC_METHOD.
-void spawn_method(std::function<void()> body, const sc_core::sc_event& event, const char* name);
+// A checker's method process on `event` (a lambda, through sc_spawn), made during elaboration;
+// not the blocks' pin::spawn_method, which takes a member function and costs no functor call.
+void spawn_watcher(std::function<void()> body, const sc_core::sc_event& event, const char* name);
 
 }  // namespace normgen::tb

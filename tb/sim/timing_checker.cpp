@@ -72,11 +72,11 @@ TimingChecker::TimingChecker(sc_core::sc_module_name name, const pin::NormalsDev
         pulses_.push_back(std::make_unique<PulseCheck>("net_37", device->net_37(), limits_.min_pulse, glitch));
     }
 
-    spawn_method([this] { on_clock_fall(); }, pins.pin_32_clock.negedge_event(), "clock_fall");
-    spawn_method([this] { on_busy(); }, pins.pin_35_busy.value_changed_event(), "busy");
-    spawn_method([this] { on_strobe(); }, pins.pin_34_valid.posedge_event(), "strobe");
-    spawn_method([this] { on_strobe_end(); }, pins.pin_34_valid.negedge_event(), "strobe_end");
-    spawn_method([this] { on_load_write(); }, pins.pin_27_write_n0.posedge_event(), "load_write");
+    spawn_watcher([this] { on_clock_fall(); }, pins.pin_32_clock.negedge_event(), "clock_fall");
+    spawn_watcher([this] { on_busy(); }, pins.pin_35_busy.value_changed_event(), "busy");
+    spawn_watcher([this] { on_strobe(); }, pins.pin_34_valid.posedge_event(), "strobe");
+    spawn_watcher([this] { on_strobe_end(); }, pins.pin_34_valid.negedge_event(), "strobe_end");
+    spawn_watcher([this] { on_load_write(); }, pins.pin_27_write_n0.posedge_event(), "load_write");
 }
 
 void TimingChecker::add_window(const std::string& where, const sc_core::sc_signal_in_if<bool>& edge,
@@ -101,13 +101,13 @@ void TimingChecker::add_register(const std::string& where, const pin::TwoInputRe
         std::unique_ptr<RegisterWatch>(new RegisterWatch{where, figure_register, width, r, {}, {}, {}, {}}));
     RegisterWatch& w = *registers_.back();
     add_window(where, r.write_strobe(), {{figure_register == 46 ? "mux_44.out" : "mux_47.out", &r.mux_output()}}, &w);
-    spawn_method(
+    spawn_watcher(
         [&w] {
             w.storing = RegisterWatch::Edge{sc_time_stamp(), w.reg.data_1.read(), w.reg.data_2.read(), 0};
             w.stored_ready.notify(sc_core::SC_ZERO_TIME);  // the register stores in this delta cycle
         },
         r.write_strobe().posedge_event(), "register_edge");
-    spawn_method(
+    spawn_watcher(
         [&w] {
             if (!w.storing) return;
             w.storing->stored = w.reg.storage().stored();
@@ -115,7 +115,7 @@ void TimingChecker::add_register(const std::string& where, const pin::TwoInputRe
             w.storing.reset();
         },
         w.stored_ready, "register_stored");
-    spawn_method(
+    spawn_watcher(
         [this, &w] {
             if (busy_fell_index_ == clock_index_ && !w.mux_change) w.mux_change = sc_time_stamp();
         },
