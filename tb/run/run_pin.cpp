@@ -33,7 +33,7 @@ report::RunOutcome run_pin(const RunRequest& r) {
 
     report::RunOutcome o;
     o.errors = result.errors;
-    o.records = bench.scoreboard().records();
+    o.records = bench.take_records();
     const auto shown = static_cast<std::size_t>(first) + (after && o.records.size() > static_cast<std::size_t>(first) + 1);
     if (shown < o.records.size()) o.shown = shown;
     o.end_time = result.end_time;

@@ -40,6 +40,8 @@ public:
 
     const ScoreboardSummary& summary() const { return summary_; }
     const std::vector<report::LineRecord>& records() const { return records_; }
+    // The records moved out, once the run is over (a run at the normal cap keeps one copy, not two).
+    std::vector<report::LineRecord> take_records() { return std::move(records_); }
     const ErrorLog& errors() const { return errors_; }
 
 private:
