@@ -46,7 +46,7 @@ AtomicFile::AtomicFile(OutputTarget target) : target_(std::move(target)) {
         fstat(fd_, &s);
         dev_ = s.st_dev;
         ino_ = s.st_ino;
-        slot_ = track_temporary(temporary_, false, dev_, ino_);
+        slot_ = track_temporary(temporary_, dev_, ino_);
     }
     buffer_ = std::make_unique<FdStreamBuf>(fd_);
     stream_.rdbuf(buffer_.get());
@@ -58,7 +58,7 @@ AtomicFile::AtomicFile(OutputTarget target) : target_(std::move(target)) {
 AtomicFile::~AtomicFile() {
     if (fd_ >= 0) close(fd_);
     if (slot_ >= 0) {
-        remove_own(temporary_, false, dev_, ino_);
+        remove_own(temporary_, dev_, ino_);
         untrack_temporary(slot_);
     }
 }

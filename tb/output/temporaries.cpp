@@ -17,7 +17,6 @@ namespace {
 struct Slot {
     std::atomic<int> state{0};  // 0 free, 1 being filled, 2 tracked
     char path[PATH_MAX];
-    bool directory;
     dev_t dev;
     ino_t ino;
 };
@@ -31,10 +30,8 @@ bool is_own(const char* path, dev_t dev, ino_t ino) {
 }
 
 void on_signal(int signal) {
-    for (const bool directories : {false, true})
-        for (Slot& s : slots)
-            if (s.state.load() == 2 && s.directory == directories && is_own(s.path, s.dev, s.ino))
-                directories ? rmdir(s.path) : unlink(s.path);
+    for (Slot& s : slots)
+        if (s.state.load() == 2 && is_own(s.path, s.dev, s.ino)) unlink(s.path);
     // The default action, as if normgen had no handler: the exit status still names the signal.
     struct sigaction action {};
     action.sa_handler = SIG_DFL;
@@ -56,7 +53,7 @@ void install_handlers() {
 }
 }  // namespace
 
-int track_temporary(const std::string& path, bool directory, dev_t dev, ino_t ino) {
+int track_temporary(const std::string& path, dev_t dev, ino_t ino) {
     static std::once_flag installed;
     std::call_once(installed, install_handlers);
     if (path.size() >= PATH_MAX) throw std::length_error("temporary path too long: " + path);
@@ -64,7 +61,6 @@ int track_temporary(const std::string& path, bool directory, dev_t dev, ino_t in
         int expected = 0;
         if (!slots[i].state.compare_exchange_strong(expected, 1)) continue;
         std::memcpy(slots[i].path, path.c_str(), path.size() + 1);
-        slots[i].directory = directory;
         slots[i].dev = dev;
         slots[i].ino = ino;
         slots[i].state.store(2);
@@ -75,9 +71,8 @@ int track_temporary(const std::string& path, bool directory, dev_t dev, ino_t in
 
 void untrack_temporary(int slot) { slots[slot].state.store(0); }
 
-bool remove_own(const std::string& path, bool directory, dev_t dev, ino_t ino) {
-    if (!is_own(path.c_str(), dev, ino)) return false;
-    return (directory ? rmdir(path.c_str()) : unlink(path.c_str())) == 0;
+bool remove_own(const std::string& path, dev_t dev, ino_t ino) {
+    return is_own(path.c_str(), dev, ino) && unlink(path.c_str()) == 0;
 }
 
 }  // namespace normgen::output

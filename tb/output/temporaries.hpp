@@ -8,12 +8,12 @@
 
 namespace normgen::output {
 
-// Tracks `path` (a file, or a directory removed after the files) created as inode `ino` on
-// `dev`; returns the slot to pass to untrack_temporary. Installs the signal handlers once.
-int track_temporary(const std::string& path, bool directory, dev_t dev, ino_t ino);
+// Tracks the file `path` created as inode `ino` on `dev`; returns the slot to pass to
+// untrack_temporary. Installs the signal handlers once.
+int track_temporary(const std::string& path, dev_t dev, ino_t ino);
 void untrack_temporary(int slot);
 
 // Removes `path` if it is still the inode normgen created; false if it was not (left alone).
-bool remove_own(const std::string& path, bool directory, dev_t dev, ino_t ino);
+bool remove_own(const std::string& path, dev_t dev, ino_t ino);
 
 }  // namespace normgen::output

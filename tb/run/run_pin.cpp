@@ -21,7 +21,7 @@ report::RunOutcome run_pin(const RunRequest& r) {
     options.delays = r.delays;
     options.timing_checks = r.timing_limits;
     if (!r.delays.is_zero()) options.timing = driver_timing_for_74ls();
-    options.vcd_path = r.vcd_path;
+    options.vcd_stream = r.vcd;
     // A line cut short by reset shows the clean line after it; any other misuse shows itself.
     const long long first = std::max(0, r.misused_line);
     const bool after = r.show_line_after_misuse;

@@ -4,6 +4,7 @@
 #include <systemc>
 
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,7 @@ struct RunRequest {
     // --model pin (and rtl, at zero delays)
     pin::DelayProfile delays;
     std::optional<TimingLimits> timing_limits;
-    std::string vcd_path;  // empty: no VCD
+    std::ostream* vcd = nullptr;  // the VCD into this stream (its owner checks the writes); null: none
     // --model tlm
     std::optional<sc_core::sc_time> quantum;  // the initiator decoupled with this global quantum
 

@@ -10,7 +10,6 @@
 #include "input_error.hpp"
 #include "output_set.hpp"
 #include "run_model.hpp"
-#include "vcd_capture.hpp"
 
 namespace normgen::tb {
 
@@ -35,7 +34,6 @@ int run_session(RunRequest request, const RunFiles& files, const report::RunRepo
     // Every output is checked and its temporary created before the simulation starts.
     output::OutputSet outputs;
     output::AtomicFile* csv = files.csv ? &outputs.add(files.csv->path, files.csv->name) : nullptr;
-    std::optional<output::VcdCapture> vcd;  // its tracer writes into it until the run returns
     output::AtomicFile* gtkw = nullptr;     // written after the run: the session zooms to its length
     output::AtomicFile* wave = nullptr;           // FILE.vcd, or FILE.fst
     std::unique_ptr<output::AtomicFile> vcd_text;  // FILE.fst: the VCD before conversion, never published
@@ -47,8 +45,7 @@ int run_session(RunRequest request, const RunFiles& files, const report::RunRepo
         gtkw = &add_vcd_file(outputs, *files.vcd, report::gtkw_path_for(wave_path));
         if (!vcd2fst.empty())
             vcd_text = std::make_unique<output::AtomicFile>(output::check_target(wave_path + ".vcd", files.vcd->name));
-        vcd.emplace(vcd_text ? *vcd_text : *wave);
-        request.vcd_path = vcd->tracer_path();
+        request.vcd = &(vcd_text ? *vcd_text : *wave).stream();  // the tracer writes into it until the run returns
     }
     report::print_run_preamble(out, request.config, request.model != RunModel::tlm ? &request.delays : nullptr);
     const report::RunOutcome outcome = run_model(request);  // the bench, and with it the tracer, is closed
@@ -60,7 +57,6 @@ int run_session(RunRequest request, const RunFiles& files, const report::RunRepo
         out << "no line was recorded: no CSV written\n";
         outputs.discard(*csv);
     }
-    if (vcd) vcd->finish();
     if (vcd_text) output::convert_to_fst(vcd2fst, *vcd_text, *wave);
     if (gtkw)
         gtkw->stream() << report::gtkw_session(

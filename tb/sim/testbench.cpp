@@ -1,5 +1,7 @@
 #include "testbench.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 #include "device_trace.hpp"
@@ -12,6 +14,7 @@ namespace {
 const TestbenchOptions& checked(const TestbenchOptions& o) {
     if (o.model == DeviceModel::rtl && !o.delays.is_zero())
         throw std::invalid_argument("the rtl device has zero delays only (delays apply to the pin-level model)");
+    if (!o.vcd_path.empty() && o.vcd_stream) throw std::invalid_argument("a VCD file or a VCD stream, not both");
     return o;
 }
 }  // namespace
@@ -42,8 +45,11 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
         timing_checker_ = std::make_unique<TimingChecker>("timing_checker", pin_device_.get(), pins_, *o.timing_checks,
                                                           o.delays, o.clock_period, checker_);
     if (!o.vcd_path.empty()) {
-        const bool named_vcd = o.vcd_path.size() > 4 && o.vcd_path.compare(o.vcd_path.size() - 4, 4, ".vcd") == 0;
-        vcd_ = std::make_unique<trace::VcdWriter>(named_vcd ? o.vcd_path : o.vcd_path + ".vcd");
+        vcd_file_ = std::make_unique<std::ofstream>(vcd_file_path());
+        if (!*vcd_file_) throw InputError("--vcd: cannot write '" + vcd_file_path() + "': " + std::strerror(errno));
+    }
+    if (std::ostream* vcd = vcd_file_ ? vcd_file_.get() : o.vcd_stream) {
+        vcd_ = std::make_unique<trace::VcdWriter>(*vcd);
         vcd_->set_time_unit(1, sc_core::SC_PS);
         if (pin_device_)
             pin::trace_device(vcd_.get(), *pin_device_, pins_);
@@ -58,6 +64,11 @@ const pin::NormalsDevice& Testbench::device() const {
 }
 
 Testbench::~Testbench() = default;
+
+std::string Testbench::vcd_file_path() const {
+    const std::string& p = options_.vcd_path;
+    return p.size() > 4 && p.compare(p.size() - 4, 4, ".vcd") == 0 ? p : p + ".vcd";
+}
 
 void Testbench::add_line(const LineJob& job) {
     driver_.add_line(job);
@@ -78,7 +89,8 @@ RunResult Testbench::run() {
         static_cast<double>(budget_cycles_) * per_line_loads / 16.0;
     sc_core::sc_start(budget);
     restore_main_stack_bounds();
-    if (vcd_) vcd_->close();  // its last time stamp is where the run ended; a failed write is an InputError
+    if (vcd_) vcd_->close();  // its last time stamp is where the run ended
+    if (vcd_file_ && !vcd_file_->flush()) throw InputError("--vcd: writing '" + vcd_file_path() + "' failed");
     RunResult r;
     r.finished = driver_.finished();
     r.end_time = sc_core::sc_time_stamp();

@@ -2,6 +2,7 @@
 // The pin-level testbench: a device in its slot (the pin-level model or the Verilated RTL), its
 // pins as one PinBundle, the clock on 32, the Fig. 5 driver, the 34-strobe monitor, the scoreboard,
 // the handshake, protocol and timing checkers, and optionally a VCD.
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -28,7 +29,8 @@ struct TestbenchOptions {
     sc_core::sc_time clock_period = sc_core::sc_time(100, sc_core::SC_NS);
     DriverTiming timing;
     pin::DelayProfile delays;
-    std::string vcd_path;        // empty: no VCD
+    std::string vcd_path;        // the VCD into this file (".vcd" appended if missing); or
+    std::ostream* vcd_stream = nullptr;  // into this stream, whose owner checks the writes; neither: no VCD
     bool keep_records = true;    // per-pixel records for CSV / print (off for long benchmarks)
     Scoreboard::RowFilter keep_rows;  // with keep_records: the lines that keep their rows (empty: all);
                                       // the others are summarised (LineRecord::summarised)
@@ -64,6 +66,7 @@ public:
 
 private:
     void start_of_simulation() override;
+    std::string vcd_file_path() const;
 
     TestbenchOptions options_;
     pin::PinBundle pins_;
@@ -76,6 +79,7 @@ private:
     ProtocolChecker protocol_checker_;
     Scoreboard scoreboard_;
     std::unique_ptr<TimingChecker> timing_checker_;
+    std::unique_ptr<std::ofstream> vcd_file_;  // with vcd_path
     std::unique_ptr<trace::VcdWriter> vcd_;
     long long budget_cycles_ = 16;
 };

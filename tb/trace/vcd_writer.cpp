@@ -1,7 +1,6 @@
 #include "vcd_writer.hpp"
 
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <ctime>
@@ -10,7 +9,6 @@
 #include <sstream>
 #include <utility>
 
-#include "input_error.hpp"
 
 namespace normgen::trace {
 
@@ -55,28 +53,22 @@ struct Scope {
 };
 }  // namespace
 
-VcdWriter::VcdWriter(const std::string& path) : path_(path), file_(std::fopen(path.c_str(), "w")) {
-    if (!file_) throw InputError("--vcd: cannot write '" + path + "': " + std::strerror(errno));
+VcdWriter::VcdWriter(std::ostream& out) : out_(&out) {
     buffer_.resize(buffer_size);
     sc_core::sc_get_curr_simcontext()->add_trace_file(this);
 }
 
 VcdWriter::~VcdWriter() {
-    try {
-        close();
-    } catch (const InputError&) {
-        // A destructor cannot report; callers that care call close() first.
-    }
+    close();
     sc_core::sc_get_curr_simcontext()->remove_trace_file(this);
 }
 
 void VcdWriter::close() {
-    if (!file_) return;
+    if (!out_) return;
     if (initialized_ && now_in_units() > units_at_start_) write_time_stamp();  // as SystemC: where the run ended
     flush();
-    const bool close_failed = std::fclose(file_) != 0;
-    file_ = nullptr;
-    if (write_failed_ || close_failed) throw InputError("--vcd: writing '" + path_ + "' failed");
+    out_->flush();
+    out_ = nullptr;
 }
 
 void VcdWriter::trace(const bool& object, const std::string& name) { add(&object, Kind::bit, 1, name); }
@@ -133,7 +125,7 @@ std::uint64_t VcdWriter::now_in_units() const {
 }
 
 void VcdWriter::cycle(bool delta_cycle) {
-    if (delta_cycle) return;
+    if (delta_cycle || !out_) return;
     if (!initialized_) {
         write_header();
         return;
@@ -245,19 +237,15 @@ void VcdWriter::write_time_stamp() {
 void VcdWriter::put(const char* text, std::size_t size) {
     if (used_ + size > buffer_.size()) flush();
     if (size > buffer_.size()) {
-        write(text, size);
+        if (out_) out_->write(text, static_cast<std::streamsize>(size));
         return;
     }
     std::memcpy(buffer_.data() + used_, text, size);
     used_ += size;
 }
 
-void VcdWriter::write(const char* text, std::size_t size) {
-    if (size != 0 && file_ && std::fwrite(text, 1, size, file_) != size) write_failed_ = true;
-}
-
 void VcdWriter::flush() {
-    write(buffer_.data(), used_);
+    if (out_) out_->write(buffer_.data(), static_cast<std::streamsize>(used_));
     used_ = 0;
 }
 

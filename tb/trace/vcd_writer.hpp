@@ -4,14 +4,14 @@
 // "#time" block per time step with a change), apart from the $date line. SystemC's writer
 // formats every changed value through sprintf and a stringstream a time step, which made a VCD
 // cost 5-7x the run (docs/performance.md); this one formats bits into one buffer and writes it
-// in large blocks, and checks every write.
+// to a stream in large blocks. The stream's owner checks the writes (an AtomicFile's does).
 //
 // It traces what the model carries: bool, the 64-bit buses (long) and counts (unsigned long) at
 // a given width; any other type is a reported error. Delta-cycle tracing is not offered.
 #include <systemc>
 
 #include <cstdint>
-#include <cstdio>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -19,15 +19,14 @@ namespace normgen::trace {
 
 class VcdWriter : public sc_core::sc_trace_file {
 public:
-    // Opens `path` (the name as given: no ".vcd" appended). InputError if it cannot.
-    explicit VcdWriter(const std::string& path);
-    // Writes the last time stamp and closes the file (errors are kept for close()).
-    ~VcdWriter() override;
+    // Writes into `out`, which must outlive it.
+    explicit VcdWriter(std::ostream& out);
+    ~VcdWriter() override;  // close() if not before
     VcdWriter(const VcdWriter&) = delete;
     VcdWriter& operator=(const VcdWriter&) = delete;
 
-    // The last time stamp, flush and close; InputError naming the file if any write failed.
-    // Called by the destructor if not before (which then cannot report).
+    // The last time stamp (where the run ended, as SystemC writes it) and every line into the
+    // stream, flushed; nothing is written after.
     void close();
 
     void trace(const bool& object, const std::string& name) override;
@@ -95,11 +94,8 @@ private:
     void put(const char* text, std::size_t size);
     void put(const std::string& text) { put(text.data(), text.size()); }
     void flush();
-    void write(const char* text, std::size_t size);  // to the file, the failure kept
 
-    std::string path_;
-    std::FILE* file_ = nullptr;
-    bool write_failed_ = false;
+    std::ostream* out_;  // null once closed
     bool initialized_ = false;
     std::uint64_t unit_fs_ = 0;       // 0: not set, the time resolution
     std::uint64_t units_at_start_ = 0;

@@ -4,6 +4,8 @@
 
 #include <systemc>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -77,7 +79,8 @@ void trace_values(sc_core::sc_trace_file* f, const Values& v) {
 TEST(VcdWriter, WritesTheFileSystemCsTracerWrites) {
     Values values("values");
     const std::string ours = temp_path("values_ours.vcd"), theirs = temp_path("values_systemc");
-    trace::VcdWriter writer(ours);
+    std::ofstream file(ours);
+    trace::VcdWriter writer(file);
     writer.set_time_unit(1, sc_core::SC_NS);
     sc_core::sc_trace_file* systemc = sc_core::sc_create_vcd_trace_file(theirs.c_str());
     sc_core::sc_report_handler::set_actions(sc_core::SC_WARNING, sc_core::SC_DO_NOTHING);  // its sub-unit warning
@@ -87,6 +90,7 @@ TEST(VcdWriter, WritesTheFileSystemCsTracerWrites) {
     trace_values(systemc, values);
     sc_core::sc_start(sc_time(100, SC_NS));
     writer.close();
+    file.close();
     sc_core::sc_close_vcd_trace_file(systemc);
     const std::string expected = without_date(theirs + ".vcd");
     EXPECT_GT(expected.size(), 1000u);
@@ -115,21 +119,43 @@ TEST(VcdWriter, WritesTheTestbenchVcdSystemCsTracerWrites) {
     EXPECT_EQ(without_date(options.vcd_path), expected);
 }
 
-TEST(VcdWriter, AnUnwritablePathIsAnInputError) {
-    EXPECT_THROW(trace::VcdWriter(temp_path("no_such_dir/x.vcd")), InputError);
+TEST(VcdWriter, TheTestbenchSaysWhenItsVcdCannotBeOpened) {
+    tb::TestbenchOptions options;
+    options.config = DeviceConfig::preset("corrected");
+    options.vcd_path = temp_path("no_such_dir/x.vcd");
+    EXPECT_THROW(tb::Testbench("tb", options), InputError);
 }
 
-TEST(VcdWriter, AFailedWriteIsAnInputErrorAtClose) {
+TEST(VcdWriter, TheTestbenchSaysWhenItsVcdCannotBeWritten) {
+    const DeviceConfig config = DeviceConfig::preset("corrected");
+    tb::TestbenchOptions options;
+    options.config = config;
+    options.vcd_path = temp_path("full.vcd");  // a name for /dev/full: every write fails with ENOSPC
+    std::remove(options.vcd_path.c_str());
+    ASSERT_EQ(symlink("/dev/full", options.vcd_path.c_str()), 0);
+    tb::Testbench bench("tb", options);
+    bench.add_line(test::line_job(config, {0, 0, 1}, {1, 0, 0}, 8));
+    EXPECT_THROW(bench.run(), InputError);
+}
+
+TEST(VcdWriter, WritesNothingAfterClose) {
     sc_core::sc_signal<long> bus("bus");
-    trace::VcdWriter writer("/dev/full");
+    std::ostringstream out;
+    trace::VcdWriter writer(out);
     sc_core::sc_trace(&writer, bus.read(), "bus", 24);
     sc_core::sc_start(sc_time(1, SC_NS));
-    EXPECT_THROW(writer.close(), InputError);
+    writer.close();
+    const std::string closed = out.str();
+    EXPECT_NE(closed.find("$dumpvars"), std::string::npos);
+    bus.write(5);
+    sc_core::sc_start(sc_time(1, SC_NS));
+    EXPECT_EQ(out.str(), closed);
 }
 
 TEST(VcdWriter, ATypeItDoesNotTraceIsAnError) {
     const int value = 0;
-    trace::VcdWriter writer(temp_path("int.vcd"));
+    std::ostringstream out;
+    trace::VcdWriter writer(out);
     EXPECT_THROW(sc_core::sc_trace(&writer, value, "value", 8), sc_core::sc_report);
     EXPECT_THROW(sc_core::sc_trace(&writer, 0L, "wide", 65), sc_core::sc_report);
 }
