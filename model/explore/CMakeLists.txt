@@ -27,7 +27,8 @@ add_library(normgen_explore STATIC
   sweep_grid.cpp
   sweep_shard.cpp
   width_chooser.cpp
-  widths_csv.cpp)
+  widths_csv.cpp
+  widths_table.cpp)
 # The lane engine: the vectoriser may evaluate both arms of its selects (it assumes no FP trap is
 # observed; every result is the same IEEE value), sqrt needs no errno (its argument is a sum of
 # squares), and no multiply-add is fused in its AVX-512 and AVX2 functions, so each lane rounds

@@ -92,10 +92,86 @@ bool in_range(const TestLine& l, PsiRange psi) {
     return a >= psi.lo_deg && a <= psi.hi_deg;
 }
 
+ref::Vec3 random_unit(std::mt19937_64& rng) {
+    std::normal_distribution<double> gauss;
+    for (;;) {
+        const ref::Vec3 g{gauss(rng), gauss(rng), gauss(rng)};
+        if (ref::norm(g) >= 1e-6) return unit(g);
+    }
+}
+
+// A random unit direction orthogonal to `a`.
+ref::Vec3 random_tangent(ref::Vec3 a, std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> uniform(0, 1);
+    const ref::Vec3 u = orthogonal(a), v = unit(ref::cross(a, u));
+    const double spin = 2 * 3.14159265358979323846 * uniform(rng);
+    return std::cos(spin) * u + std::sin(spin) * v;
+}
+
+// Lines of m pixels at psi = (m - 1) phi for phi at the ends and the middle of the intervals
+// where the configuration's bound peaks, m the longest span there and one less, in the search's
+// planes and a few random ones.
+std::vector<TestLine> probe_lines(const SearchOptions& o, long long pixels) {
+    std::vector<TestLine> lines;
+    std::mt19937_64 rng(o.seed ^ 0x9e3779b97f4a7c15ULL);
+    std::vector<Plane> planes = search_planes();
+    for (int k = 0; k < 10; ++k) {
+        const ref::Vec3 start = random_unit(rng);
+        planes.push_back({start, random_tangent(start, rng)});
+    }
+    const long long shortest = o.min_pixels > 0 ? o.min_pixels : pixels;
+    for (const ErrorBound& b : o.probes) {
+        if (b.span < 3) continue;
+        for (const double phi : {b.phi_lo, (b.phi_lo + b.phi_hi) / 2, b.phi_hi})
+            for (const long long m : {b.span, b.span - 1}) {
+                if (m < shortest || m > pixels) continue;
+                const double psi = std::min(o.psi.hi_deg, static_cast<double>(m - 1) * phi / radians_per_degree);
+                if (psi < o.psi.lo_deg) continue;
+                for (const Plane& p : planes) lines.push_back({p.start, turn(p.start, p.axis, psi * radians_per_degree), m});
+            }
+    }
+    return lines;
+}
+
+// Lines whose span puts cos phi next to a boundary between register 13's codes near 1 (where a
+// coarse coefficient stops rounding to 1, or jumps one code): for a set of angles, the lengths
+// m at which cos(psi / (m - 1)) crosses the boundary, and their neighbours.
+std::vector<TestLine> code_transition_lines(const SearchOptions& o, const ref::ArithConfig& arith, long long pixels) {
+    std::vector<TestLine> lines;
+    if (o.min_pixels <= 0 || o.min_pixels >= pixels) return lines;
+    const double lsb = std::ldexp(1.0, -arith.cos_frac_bits());
+    const std::vector<Plane> planes = search_planes();
+    for (const double psi : dense_angles(o.psi, 1.0 / 32)) {
+        if (psi <= 0) continue;
+        for (int j = 0; j < 6; ++j) {
+            const double boundary = 1 - (j + 0.5) * lsb;
+            if (boundary <= 0) break;
+            const double m_star = 1 + psi * radians_per_degree / std::acos(boundary);
+            for (const double m_real : {std::floor(m_star), std::floor(m_star) + 1}) {
+                if (!(m_real >= static_cast<double>(o.min_pixels) && m_real <= static_cast<double>(pixels))) continue;
+                for (int p = 0; p < 2; ++p)
+                    lines.push_back({planes[p].start, turn(planes[p].start, planes[p].axis, psi * radians_per_degree),
+                                     static_cast<long long>(m_real)});
+            }
+        }
+    }
+    return lines;
+}
+
+// Every other line at a log-uniform random length of the domain, the rest at n.
+void random_lengths(std::vector<TestLine>& lines, long long min_pixels, long long pixels, std::uint64_t seed) {
+    if (min_pixels <= 0 || min_pixels >= pixels) return;
+    std::mt19937_64 rng(seed * 31 + 17);
+    std::uniform_real_distribution<double> uniform(std::log(static_cast<double>(min_pixels)), std::log(static_cast<double>(pixels) + 1));
+    for (std::size_t i = 1; i < lines.size(); i += 2)
+        lines[i].pixels = std::clamp(static_cast<long long>(std::exp(uniform(rng))), min_pixels, pixels);
+}
+
 // Coordinate search over the four tangent directions of N_A and N_B, with a few random moves per
 // round (the error landscape is rough: rounding patterns change with every LSB).
 LineError local_search(const Form& form, const ref::ArithConfig& arith, long long pixels, LineError best,
                        const SearchOptions& options, std::uint64_t seed, long long& evaluations) {
+    const long long shortest = options.min_pixels > 0 ? options.min_pixels : pixels;
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> gauss;
     double step = std::max(1e-4, 0.05 * best.psi_deg * radians_per_degree);
@@ -104,7 +180,7 @@ LineError local_search(const Form& form, const ref::ArithConfig& arith, long lon
         if (left <= 0 || !in_range(candidate, options.psi)) return false;
         --left;
         ++evaluations;
-        const LineError e = measure_line(form, arith, pixels, candidate);
+        const LineError e = measure_line(form, arith, candidate);
         if (options.target.badness(e) <= options.target.badness(best)) return false;
         best = e;
         return true;
@@ -115,16 +191,19 @@ LineError local_search(const Form& form, const ref::ArithConfig& arith, long lon
         const ref::Vec3 b_u = orthogonal(best.line.nb), b_v = unit(ref::cross(best.line.nb, b_u));
         for (const double sign : {1.0, -1.0}) {
             const TestLine base = best.line;
-            improved |= try_line({turn(base.na, a_u, sign * step), base.nb});
-            improved |= try_line({turn(base.na, a_v, sign * step), base.nb});
-            improved |= try_line({base.na, turn(base.nb, b_u, sign * step)});
-            improved |= try_line({base.na, turn(base.nb, b_v, sign * step)});
+            improved |= try_line({turn(base.na, a_u, sign * step), base.nb, base.pixels});
+            improved |= try_line({turn(base.na, a_v, sign * step), base.nb, base.pixels});
+            improved |= try_line({base.na, turn(base.nb, b_u, sign * step), base.pixels});
+            improved |= try_line({base.na, turn(base.nb, b_v, sign * step), base.pixels});
+            // The span's length, where the domain has more than one.
+            const long long length = base.pixels + static_cast<long long>(sign) * std::max(1LL, base.pixels / 64);
+            if (shortest < pixels && length >= shortest && length <= pixels) improved |= try_line({base.na, base.nb, length});
         }
         for (int k = 0; k < 4; ++k) {
             const TestLine base = best.line;
             const double s = step * std::fabs(gauss(rng));
             improved |= try_line({turn(base.na, unit(gauss(rng) * a_u + gauss(rng) * a_v), s),
-                                  turn(base.nb, unit(gauss(rng) * b_u + gauss(rng) * b_v), s)});
+                                  turn(base.nb, unit(gauss(rng) * b_u + gauss(rng) * b_v), s), base.pixels});
         }
         if (!improved) step /= 2;
     }
@@ -138,8 +217,8 @@ double SearchTarget::badness(const LineError& e) const {
     return std::max(by_shade ? e.shade8 / shade8 : 0.0, by_angle ? e.degrees / degrees : 0.0);
 }
 
-LineError measure_line(const Form& form, const ref::ArithConfig& arith, long long pixels, const TestLine& line) {
-    const ref::LineSetup setup = patent_setup(line.na, line.nb, pixels, ref::ArithConfig{});
+LineError measure_line(const Form& form, const ref::ArithConfig& arith, const TestLine& line) {
+    const ref::LineSetup setup = patent_setup(line.na, line.nb, line.pixels, ref::ArithConfig{});
     const IdealLine ideal(setup);
     LineMetrics metrics(ideal, arith.frac_bits(), 0.5);
     form.run({setup, ideal}, arith, metrics);
@@ -147,39 +226,42 @@ LineError measure_line(const Form& form, const ref::ArithConfig& arith, long lon
     return {line, setup.psi / radians_per_degree, s.max_err_shade8_lsb, s.max_angle_deg};
 }
 
-std::vector<TestLine> dense_lines(PsiRange psi, double density) {
+LineError measure_line(const Form& form, const ref::ArithConfig& arith, long long pixels, const TestLine& line) {
+    return measure_line(form, arith, TestLine{line.na, line.nb, pixels});
+}
+
+std::vector<TestLine> dense_lines(PsiRange psi, long long pixels, double density) {
     std::vector<TestLine> lines;
     const std::vector<double> angles = dense_angles(psi, density);
     for (const Plane& p : search_planes())
         for (const double a : angles) {
             const double r = a * radians_per_degree;
-            lines.push_back({p.start, std::cos(r) * p.start + std::sin(r) * p.axis});
+            lines.push_back({p.start, std::cos(r) * p.start + std::sin(r) * p.axis, pixels});
         }
     return lines;
 }
 
-std::vector<TestLine> random_small_psi_lines(long long count, std::uint64_t seed, PsiRange psi) {
+std::vector<TestLine> random_small_psi_lines(long long count, std::uint64_t seed, PsiRange psi, long long pixels) {
     std::mt19937_64 rng(seed);
-    std::normal_distribution<double> gauss;
     std::uniform_real_distribution<double> uniform(0, 1);
     const double hi = std::min(psi.hi_deg, std::max(psi.lo_deg, 10.0));
     std::vector<TestLine> lines;
     while (static_cast<long long>(lines.size()) < count) {
-        const ref::Vec3 g{gauss(rng), gauss(rng), gauss(rng)};
-        if (ref::norm(g) < 1e-6) continue;
-        const ref::Vec3 na = unit(g);
-        const ref::Vec3 u = orthogonal(na), v = unit(ref::cross(na, u));
-        const double spin = 2 * 3.14159265358979323846 * uniform(rng);
-        const ref::Vec3 axis = std::cos(spin) * u + std::sin(spin) * v;
+        const ref::Vec3 na = random_unit(rng);
         const double x = uniform(rng);
         const double angle = psi.lo_deg + (hi - psi.lo_deg) * x * x;  // denser towards the small end
-        const double r = angle * radians_per_degree;
-        lines.push_back({na, std::cos(r) * na + std::sin(r) * axis});
+        lines.push_back({na, turn(na, random_tangent(na, rng), angle * radians_per_degree), pixels});
     }
     return lines;
 }
 
-SearchResult worst_of(const Form& form, const ref::ArithConfig& arith, long long pixels, const std::vector<TestLine>& lines,
+std::vector<long long> short_spans(long long min_pixels, long long pixels) {
+    std::vector<long long> spans;
+    for (long long m = std::max(3LL, min_pixels); m < pixels; m = m < 8 ? m + 1 : m + (m + 1) / 2) spans.push_back(m);
+    return spans;
+}
+
+SearchResult worst_of(const Form& form, const ref::ArithConfig& arith, const std::vector<TestLine>& lines,
                       const SearchOptions& options) {
     std::atomic<std::size_t> next{0};
     std::atomic<bool> stop{false};
@@ -188,7 +270,7 @@ SearchResult worst_of(const Form& form, const ref::ArithConfig& arith, long long
     auto work = [&] {
         SearchResult local;
         for (std::size_t i; !stop && (i = next++) < lines.size();) {
-            const LineError e = measure_line(form, arith, pixels, lines[i]);
+            const LineError e = measure_line(form, arith, lines[i]);
             ++local.lines_tried;
             if (local.lines_tried == 1 || options.target.badness(e) > options.target.badness(local.worst)) local.worst = e;
             if (options.target.broken_by(e)) {
@@ -207,6 +289,25 @@ SearchResult worst_of(const Form& form, const ref::ArithConfig& arith, long long
     return result;
 }
 
+std::vector<TestLine> search_lines(const ref::ArithConfig& arith, long long pixels, const SearchOptions& options) {
+    // Targeted lines first: few, and where a break is likeliest.
+    std::vector<TestLine> lines = probe_lines(options, pixels);
+    const std::vector<TestLine> transitions = code_transition_lines(options, arith, pixels);
+    lines.insert(lines.end(), transitions.begin(), transitions.end());
+    std::vector<TestLine> dense = dense_lines(options.psi, pixels, options.density);
+    if (options.min_pixels > 0)
+        for (const long long m : short_spans(options.min_pixels, pixels)) {
+            const std::vector<TestLine> shorter = dense_lines(options.psi, m, options.density / 4);
+            dense.insert(dense.end(), shorter.begin(), shorter.end());
+        }
+    if (options.stop_at_break) dense = coarse_to_fine(dense);
+    lines.insert(lines.end(), dense.begin(), dense.end());
+    std::vector<TestLine> random = random_small_psi_lines(options.random_pairs, options.seed, options.psi, pixels);
+    random_lengths(random, options.min_pixels, pixels, options.seed);
+    lines.insert(lines.end(), random.begin(), random.end());
+    return lines;
+}
+
 SearchResult adversarial_search(const Form& form, const ref::ArithConfig& arith, long long pixels,
                                 const SearchOptions& options) {
     SearchResult total;
@@ -214,23 +315,20 @@ SearchResult adversarial_search(const Form& form, const ref::ArithConfig& arith,
         merge_into(total, r, options.target);
         return options.stop_at_break && total.broken;
     };
-    const std::vector<TestLine> dense = dense_lines(options.psi, options.density);
-    if (merge(worst_of(form, arith, pixels, options.stop_at_break ? coarse_to_fine(dense) : dense, options))) return total;
-    if (merge(worst_of(form, arith, pixels, random_small_psi_lines(options.random_pairs, options.seed, options.psi), options)))
-        return total;
+    if (merge(worst_of(form, arith, search_lines(arith, pixels, options), options))) return total;
 
     if (options.local_starts <= 0 || total.lines_tried == 0) return total;
-    // Local search from the worst dense line and from the worst lines of a few angle bands.
+    // Local search from the worst line so far and from the worst lines of a few angle bands.
     std::vector<LineError> starts{total.worst};
-    const std::vector<TestLine> probes = dense_lines(options.psi, std::min(0.25, options.density));
-    for (int k = 1; k < options.local_starts && !probes.empty(); ++k) {
-        const std::size_t begin = probes.size() * static_cast<std::size_t>(k - 1) / static_cast<std::size_t>(options.local_starts);
-        const std::size_t end = probes.size() * static_cast<std::size_t>(k) / static_cast<std::size_t>(options.local_starts);
-        const std::vector<TestLine> band(probes.begin() + static_cast<long>(begin), probes.begin() + static_cast<long>(end));
+    const std::vector<TestLine> bands = dense_lines(options.psi, pixels, std::min(0.25, options.density));
+    for (int k = 1; k < options.local_starts && !bands.empty(); ++k) {
+        const std::size_t begin = bands.size() * static_cast<std::size_t>(k - 1) / static_cast<std::size_t>(options.local_starts);
+        const std::size_t end = bands.size() * static_cast<std::size_t>(k) / static_cast<std::size_t>(options.local_starts);
+        const std::vector<TestLine> band(bands.begin() + static_cast<long>(begin), bands.begin() + static_cast<long>(end));
         SearchOptions quiet = options;
         quiet.stop_at_break = false;
         quiet.threads = 1;
-        const SearchResult r = worst_of(form, arith, pixels, band, quiet);
+        const SearchResult r = worst_of(form, arith, band, quiet);
         merge_into(total, r, options.target);
         starts.push_back(r.worst);
     }

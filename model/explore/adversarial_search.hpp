@@ -1,9 +1,11 @@
 #pragma once
-// A search that tries to break an accuracy claim (issue 11): the line of n pixels on which a
-// configuration's error is largest. A search can show that an answer is wrong, never that it is
-// right; the bound (error_bound.hpp) is what proves. Lines tried, in order: dense psi in six
-// planes (the sweep's, the three axis planes, two diagonal ones), seeded random small-psi pairs,
-// then a coordinate search over N_A, N_B from the worst lines found.
+// A search that tries to break an accuracy claim: the line, of any span length the device draws
+// (min_pixels .. n), on which a configuration's error is largest. A search can show that an answer
+// is wrong, never that it is right; the bound (error_bound.hpp) is what proves. Lines tried, in
+// order: dense psi in six planes (the sweep's, the three axis planes, two diagonal ones) at n
+// pixels and, coarser, at short spans; lines where the bound peaks and where register 13's code
+// changes with the span; seeded random small-psi pairs of random lengths; then a coordinate search
+// over N_A, N_B and the length from the worst lines found.
 #include <atomic>
 #include <cstdint>
 #include <limits>
@@ -15,6 +17,7 @@ namespace normgen::explore {
 
 struct TestLine {
     ref::Vec3 na, nb;
+    long long pixels = 0;  // the span's length m
 };
 
 struct LineError {
@@ -24,7 +27,9 @@ struct LineError {
     double degrees = 0;  // max over pixels of the angle to the ideal
 };
 
-// The error of one line through one configuration (what `normgen sweep` measures).
+// The error of one line through one configuration (what `normgen sweep` measures), at the line's
+// own length, or at `pixels`.
+LineError measure_line(const Form& form, const ref::ArithConfig& arith, const TestLine& line);
 LineError measure_line(const Form& form, const ref::ArithConfig& arith, long long pixels, const TestLine& line);
 
 struct SearchTarget {
@@ -37,6 +42,9 @@ struct SearchTarget {
 
 struct SearchOptions {
     PsiRange psi;
+    long long min_pixels = 0;  // the shortest span searched; 0: only lines of n pixels
+    // Where the configuration's bound peaks (ErrorBound::phi_lo/phi_hi/span): lines are tried there.
+    std::vector<ErrorBound> probes;
     int threads = 1;
     std::uint64_t seed = 1;
     bool stop_at_break = false;  // return the first line that breaks `target`
@@ -53,15 +61,21 @@ struct SearchResult {
     long long lines_tried = 0;
 };
 
-std::vector<TestLine> dense_lines(PsiRange psi, double density = 1);
-std::vector<TestLine> random_small_psi_lines(long long count, std::uint64_t seed, PsiRange psi);
+// Lines of `pixels` pixels.
+std::vector<TestLine> dense_lines(PsiRange psi, long long pixels, double density = 1);
+std::vector<TestLine> random_small_psi_lines(long long count, std::uint64_t seed, PsiRange psi, long long pixels);
+// The span lengths the search tries below n: every length to 8, then about 1.5 apart.
+std::vector<long long> short_spans(long long min_pixels, long long pixels);
+
+// The lines the search tries before its local search, in order (coarse to fine with stop_at_break).
+std::vector<TestLine> search_lines(const ref::ArithConfig& arith, long long pixels, const SearchOptions& options);
 
 SearchResult adversarial_search(const Form& form, const ref::ArithConfig& arith, long long pixels,
                                 const SearchOptions& options);
 
 // The worst of `lines` on `threads` threads; stops early at the first line that breaks
 // `target` when stop_at_break.
-SearchResult worst_of(const Form& form, const ref::ArithConfig& arith, long long pixels, const std::vector<TestLine>& lines,
+SearchResult worst_of(const Form& form, const ref::ArithConfig& arith, const std::vector<TestLine>& lines,
                       const SearchOptions& options);
 
 }  // namespace normgen::explore

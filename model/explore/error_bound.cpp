@@ -77,10 +77,8 @@ ChebyshevSums cached_sums(long long pixels, double theta_lo, double theta_hi) {
     cache.emplace(key, sums);
     return sums;
 }
-}  // namespace
 
-ErrorBound recurrence_bound(long long pixels, const RecurrenceErrorModel& m) {
-    const ChebyshevSums u = cached_sums(pixels, m.theta_lo, m.theta_hi);
+ErrorBound combine(const ChebyshevSums& u, const RecurrenceErrorModel& m) {
     ErrorBound b;
     b.setup = round_up(m.setup_error * u.max_pair);
     b.rounding = round_up(m.step_error * u.sum + m.differenced_error * u.difference_sum);
@@ -88,26 +86,78 @@ ErrorBound recurrence_bound(long long pixels, const RecurrenceErrorModel& m) {
     b.normal = round_up(b.setup + b.rounding + b.coefficient) + ideal_slack;
     return b;
 }
+}  // namespace
 
-std::vector<std::pair<double, double>> phi_intervals(long long pixels, PsiRange psi) {
-    const double to_phi = pi / 180 / static_cast<double>(pixels - 1);
-    std::vector<std::pair<double, double>> intervals;
+std::shared_ptr<const std::vector<IntervalTerms>> interval_terms(const std::string& key, const BoundDomain& d,
+                                                                 long long segment, const CoefficientModel& model) {
+    using Key = std::tuple<std::string, long long, long long, double, double, double, long long>;
+    static std::mutex mutex;
+    static std::map<Key, std::shared_ptr<const std::vector<IntervalTerms>>> cache;
+    const Key k{key, d.min_pixels, d.pixels, d.psi.lo_deg, d.psi.hi_deg, d.setup_error_lsb, segment};
+    {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (const auto it = cache.find(k); it != cache.end()) return it->second;
+    }
+    auto terms = std::make_shared<std::vector<IntervalTerms>>();
+    for (const PhiInterval& interval : phi_intervals(d)) {
+        IntervalTerms t{interval, model(interval), {}};
+        t.sums = cached_sums(std::min(interval.span, segment), t.coefficient.theta_lo, t.coefficient.theta_hi);
+        terms->push_back(t);
+    }
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (cache.size() > 4096) cache.clear();
+    return cache.emplace(k, std::move(terms)).first->second;
+}
+
+ErrorBound bound_over_terms(const std::vector<IntervalTerms>& terms, double setup_error, double step_error,
+                            double differenced_error) {
+    ErrorBound worst;
+    for (const IntervalTerms& t : terms) {
+        RecurrenceErrorModel m = t.coefficient;
+        m.setup_error = setup_error;
+        m.step_error = step_error;
+        m.differenced_error = differenced_error;
+        ErrorBound b = combine(t.sums, m);
+        if (b.normal > worst.normal || worst.span == 0) {
+            b.phi_lo = t.interval.lo;
+            b.phi_hi = t.interval.hi;
+            b.span = t.interval.span;
+            worst = b;
+        }
+    }
+    return worst;
+}
+
+std::vector<PhiInterval> phi_intervals(const BoundDomain& d) {
+    constexpr double to_rad = pi / 180;
+    const PsiRange psi = d.psi;
+    const double longest = static_cast<double>(d.pixels - 1), shortest = static_cast<double>(d.min_pixels - 1);
+    std::vector<PhiInterval> intervals;
+    // phi in degrees; every line of the domain has phi in [psi_lo / longest, psi_hi / shortest].
     auto add = [&](double lo_deg, double hi_deg) {
-        intervals.emplace_back(std::max(0.0, round_down(lo_deg * to_phi)), round_up(hi_deg * to_phi));
+        PhiInterval i;
+        i.lo = std::max(0.0, round_down(round_down(lo_deg * to_rad)));
+        i.hi = round_up(round_up(hi_deg * to_rad));
+        i.span = d.pixels;
+        if (i.lo > 0) {
+            const double steps = std::floor(round_up(round_up(psi.hi_deg * to_rad) / i.lo));
+            if (steps < longest) i.span = std::max<long long>(d.min_pixels, static_cast<long long>(steps) + 1);
+        }
+        intervals.push_back(i);
     };
-    constexpr double geometric_start_deg = 1e-3, ratio = 1.02;
-    double lo = psi.lo_deg;
-    if (lo < geometric_start_deg) {
-        const double hi = std::min(psi.hi_deg, geometric_start_deg);
+    // The grid of boundaries is fixed (geometric from 1e-8 degrees), so the intervals of a domain
+    // are those of any larger domain, clipped: a bound over 3..n covers the one over 3..m < n.
+    const double first = psi.lo_deg / longest, last = psi.hi_deg / shortest;
+    constexpr double grid_start = 1e-8, ratio = 1.02;
+    auto boundary = [&](double k) { return grid_start * std::pow(ratio, k); };  // one value per k, whatever the domain
+    double k = first > grid_start ? std::floor(std::log(first / grid_start) / std::log(ratio)) : 0;
+    while (boundary(k) <= first) ++k;
+    for (double lo = first; lo < last; ++k) {
+        const double hi = std::min(last, boundary(k));
         add(lo, hi);
         lo = hi;
     }
-    while (lo < psi.hi_deg) {
-        const double hi = std::min(psi.hi_deg, lo * ratio);
-        add(lo, hi);
-        lo = hi;
-    }
-    if (intervals.empty()) add(psi.lo_deg, psi.hi_deg);  // a single angle
+    if (intervals.empty()) add(first, last);  // a single angle and length
     return intervals;
 }
 

@@ -7,7 +7,10 @@
 // U_j the Chebyshev polynomials of the second kind. The bound takes |U_j(cos theta)| <=
 // min(j + 1, max|sin((j+1) theta)| / min sin theta) over an interval of theta that encloses
 // acos(c_q) for every line in a sub-interval of psi: rigorous, not sampled.
+#include <functional>
+#include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -21,6 +24,20 @@ struct PsiRange {
     double hi_deg = 179.9;
 };
 
+// The lines a bound covers: a device sized for `pixels` draws every span of min_pixels ..
+// pixels pixels whose angle lies in `psi`, and its external unit delivers every loaded code
+// (N(0), N(1), the coefficient, reloads) within setup_error_lsb LSB of its register of the exact
+// value (0.5: correctly rounded).
+struct BoundDomain {
+    long long min_pixels = 3;
+    long long pixels = 0;
+    PsiRange psi;
+    double setup_error_lsb = 0.5;
+};
+
+// The domain of lines of exactly `pixels` pixels with correctly rounded set-up.
+inline BoundDomain exact_length(long long pixels, PsiRange psi) { return {pixels, pixels, psi, 0.5}; }
+
 // sup over t < n and over the lines of a range of |N(t) - ideal(t)|, in normal units, and its
 // terms. `normal` is infinite where the analysis does not hold (a register could wrap).
 struct ErrorBound {
@@ -28,6 +45,9 @@ struct ErrorBound {
     double setup = 0;        // the set-up rounding of N(0), N(1), carried along
     double rounding = 0;     // the product cuts (and the carry-in's bias)
     double coefficient = 0;  // the quantisation of cos phi (or k)
+    // Where the bound is reached: the phi interval (radians) and the longest span there.
+    double phi_lo = 0, phi_hi = 0;
+    long long span = 0;
     double shade8() const { return shade8_levels * normal; }
     double degrees() const;  // the angle to the ideal: asin(normal), or 180 when normal >= 1
 };
@@ -53,24 +73,35 @@ struct ChebyshevSums {
 };
 ChebyshevSums chebyshev_u_sums(long long pixels, double theta_lo, double theta_hi);
 
-// sup over t < pixels of |e(t)| for one interval's model (a pure function of its arguments;
-// the sums are memoised, as the width chooser asks for the same intervals many times).
-ErrorBound recurrence_bound(long long pixels, const RecurrenceErrorModel& model);
+// A sub-interval of phi (radians) and the most pixels a line of the domain has there: a line of
+// m pixels has phi = psi / (m - 1) and pixels t < m, so t phi <= psi_max bounds t.
+struct PhiInterval {
+    double lo = 0, hi = 0;
+    long long span = 0;  // the longest line with phi in [lo, hi]: min(n, 1 + psi_max / lo)
+};
 
-// The intervals of phi = psi / (n - 1), radians, that cover `psi` for n pixels, widened by the
-// double rounding of the set-up. Geometric sub-intervals (ratio 1.02) above 0.001 degrees.
-std::vector<std::pair<double, double>> phi_intervals(long long pixels, PsiRange psi);
+// Intervals that cover phi = psi / (m - 1) for every m and psi of the domain, widened by the
+// double rounding of the set-up: [psi_min / (n - 1), psi_max / (min_pixels - 1)], cut at a fixed
+// geometric grid (ratio 1.02 from 1e-8 degrees).
+std::vector<PhiInterval> phi_intervals(const BoundDomain& domain);
 
-// The largest of `bound_of(phi_lo, phi_hi)` over phi_intervals(pixels, psi).
-template <typename BoundOf>
-ErrorBound max_over_range(long long pixels, PsiRange psi, BoundOf bound_of) {
-    ErrorBound worst;
-    for (const auto& [lo, hi] : phi_intervals(pixels, psi)) {
-        const ErrorBound b = bound_of(lo, hi);
-        if (b.normal > worst.normal) worst = b;
-    }
-    return worst;
-}
+// The coefficient model and Chebyshev sums of every interval of a domain, for lines run at most
+// `segment` pixels from their loads: they depend on the coefficient's register (C, the set-up
+// error), not on W, rounding or carry-in, so the width chooser's candidates share them.
+struct IntervalTerms {
+    PhiInterval interval;
+    RecurrenceErrorModel coefficient;  // coefficient_error and the theta interval
+    ChebyshevSums sums;
+};
+using CoefficientModel = std::function<RecurrenceErrorModel(const PhiInterval&)>;
+// Memoised under `key`, which must name everything `model` depends on besides the domain.
+std::shared_ptr<const std::vector<IntervalTerms>> interval_terms(const std::string& key, const BoundDomain& domain,
+                                                                 long long segment, const CoefficientModel& model);
+
+// The largest bound over the intervals for the per-step errors of one configuration (the terms'
+// coefficient parts filled in), with where it is reached.
+ErrorBound bound_over_terms(const std::vector<IntervalTerms>& terms, double setup_error, double step_error,
+                            double differenced_error = 0);
 
 // Margins for the double-precision evaluation of the bound (libm within a few ulp).
 double round_up(double x);

@@ -39,19 +39,14 @@ void FeedbackForm::run(const LineInput& line, const ref::ArithConfig& arith, Lin
     }
 }
 
-std::optional<ErrorBound> FeedbackForm::error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const {
+std::optional<ErrorBound> FeedbackForm::error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const {
     // The patent's bound with the cut's error moved into the differenced term (|r| <= 1/2 LSB
     // nearest, < 1 truncate; r before the first step is 0); the carry-in's bias (cin - 1 per
     // step) is not fed back and still adds up through U_j.
     const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
     const double residual = arith.rounding == ref::Rounding::nearest ? 0.5 : 1.0;
-    ErrorBound bound = max_over_range(pixels, psi, [&](double phi_lo, double phi_hi) {
-        RecurrenceErrorModel m = patent_coefficient_model(arith, phi_lo, phi_hi);
-        m.setup_error = root3 * lsb / 2;
-        m.step_error = root3 * lsb * (1 - arith.carry_in);
-        m.differenced_error = root3 * lsb * residual;
-        return recurrence_bound(pixels, m);
-    });
+    ErrorBound bound = bound_over_terms(*patent_terms(arith, domain, domain.pixels), root3 * lsb * domain.setup_error_lsb,
+                                        root3 * lsb * (1 - arith.carry_in), root3 * lsb * residual);
     if (!(bound.normal < 1 - lsb)) bound.normal = std::numeric_limits<double>::infinity();
     return bound;
 }

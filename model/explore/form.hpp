@@ -42,10 +42,10 @@ public:
     virtual bool uses_carry_in() const { return false; }  // the patent's adders' carry-in axis
     virtual bool uses_rounding() const { return true; }
     virtual Cost cost(const ref::ArithConfig& arith, long long pixels) const = 0;
-    // A proven upper bound on the error of every line of `pixels` pixels whose angle lies in
-    // `psi` (docs/error-bound.md); nullopt where the form has none.
-    virtual std::optional<ErrorBound> error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const {
-        (void)arith, (void)pixels, (void)psi;
+    // A proven upper bound on the error of every line of the domain (docs/error-bound.md);
+    // nullopt where the form has none.
+    virtual std::optional<ErrorBound> error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const {
+        (void)arith, (void)domain;
         return std::nullopt;
     }
     // Every pixel t = 0 .. n-1 of the line into `metrics`, in order.

@@ -66,24 +66,25 @@ double step_error_lsb(const ref::ArithConfig& arith) {
     return 0.5 + bias;                                                          // in (-1/2, 1/2]
 }
 
-// |cos phi - c_q| over [phi_lo, phi_hi]. Register 13 holds the nearest of 2^-(C-1) to a cos
-// within 1 ulp; where both ends of the interval (widened by that ulp) take the same code, every
-// line in it does (cos is monotone), and the error is the larger distance of the ends to it.
-double cos_code_error(const ref::ArithConfig& arith, double phi_lo, double phi_hi) {
+// |cos phi - c_q| over [phi_lo, phi_hi] when register 13 is loaded with a code within
+// `setup_error_lsb` of its LSB of a cos within 1 ulp. Where one code alone is that close to every
+// cos phi of the interval (cos is monotone), the error is its larger distance to the ends, which
+// near phi = 0, where cos phi rounds to 1, is 1 - cos phi_hi rather than the whole reach.
+double cos_code_error(const ref::ArithConfig& arith, double phi_lo, double phi_hi, double setup_error_lsb) {
     constexpr double libm = 0x1p-52;
-    const double half_lsb = std::ldexp(1.0, -arith.cos_width);
-    const int frac = arith.cos_frac_bits();
+    const double lsb = std::ldexp(1.0, -arith.cos_frac_bits()), reach = setup_error_lsb * lsb;
     const double cos_hi = std::cos(phi_lo) + libm, cos_lo = std::cos(phi_hi) - libm;
-    const ref::code_t code = ref::quantize(cos_hi, frac, 0, arith.cos_max_code());
-    if (code != ref::quantize(cos_lo, frac, 0, arith.cos_max_code())) return half_lsb + libm;
-    const double c_q = ref::decode(code, frac);
-    return std::min(half_lsb, round_up(std::max(std::fabs(cos_hi - c_q), std::fabs(cos_lo - c_q)))) + libm;
+    const double first = std::ceil((cos_lo - reach - libm) / lsb), last = std::floor((cos_hi + reach + libm) / lsb);
+    if (first != last) return reach + libm;
+    const double c_q = first * lsb;
+    return std::min(reach, round_up(std::max(std::fabs(cos_hi - c_q), std::fabs(cos_lo - c_q)))) + libm;
 }
 }  // namespace
 
-RecurrenceErrorModel patent_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi) {
+RecurrenceErrorModel patent_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi,
+                                              double setup_error_lsb) {
     RecurrenceErrorModel m;
-    m.coefficient_error = cos_code_error(arith, phi_lo, phi_hi);
+    m.coefficient_error = cos_code_error(arith, phi_lo, phi_hi, setup_error_lsb);
     const double cos_hi = std::min(1.0, round_up(std::cos(phi_lo) + m.coefficient_error));
     const double cos_lo = std::max(0.0, round_down(std::cos(phi_hi) - m.coefficient_error));
     m.theta_lo = cos_hi >= 1 ? 0 : round_down(std::acos(cos_hi));
@@ -91,21 +92,25 @@ RecurrenceErrorModel patent_coefficient_model(const ref::ArithConfig& arith, dou
     return m;
 }
 
-ErrorBound patent_recurrence_bound(const ref::ArithConfig& arith, long long pixels, long long segment, PsiRange psi) {
-    const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
-    ErrorBound bound = max_over_range(pixels, psi, [&](double phi_lo, double phi_hi) {
-        RecurrenceErrorModel m = patent_coefficient_model(arith, phi_lo, phi_hi);
-        m.setup_error = root3 * lsb / 2;  // nearest codes, no saturation: |component| <= 1 < 2 - LSB
-        m.step_error = root3 * lsb * step_error_lsb(arith);
-        return recurrence_bound(segment, m);
+std::shared_ptr<const std::vector<IntervalTerms>> patent_terms(const ref::ArithConfig& arith, const BoundDomain& domain,
+                                                                long long segment) {
+    return interval_terms("cos C=" + std::to_string(arith.cos_width), domain, segment, [&](const PhiInterval& phi) {
+        return patent_coefficient_model(arith, phi.lo, phi.hi, domain.setup_error_lsb);
     });
+}
+
+ErrorBound patent_recurrence_bound(const ref::ArithConfig& arith, const BoundDomain& domain, long long segment) {
+    const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
+    // No saturation of the loads: |component| <= 1 < 2 - LSB.
+    ErrorBound bound = bound_over_terms(*patent_terms(arith, domain, segment), root3 * lsb * domain.setup_error_lsb,
+                                        root3 * lsb * step_error_lsb(arith));
     // The analysis assumes no register wraps: every component within 1 + bound of the origin.
     if (!(bound.normal < 1 - lsb)) bound.normal = std::numeric_limits<double>::infinity();
     return bound;
 }
 
-std::optional<ErrorBound> PatentForm::error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const {
-    return patent_recurrence_bound(arith, pixels, pixels, psi);
+std::optional<ErrorBound> PatentForm::error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const {
+    return patent_recurrence_bound(arith, domain, domain.pixels);
 }
 
 }  // namespace normgen::explore

@@ -13,15 +13,19 @@ public:
     bool uses_carry_in() const override { return true; }
     Cost cost(const ref::ArithConfig& arith, long long pixels) const override;
     void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const override;
-    std::optional<ErrorBound> error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const override;
+    std::optional<ErrorBound> error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const override;
 };
 
-// The bound of the patent's recurrence run for `segment` pixels (N(0), N(1) loaded, then
-// segment - 2 steps) on lines of `pixels` pixels, so phi = psi / (pixels - 1). Shared with restart.
-// The coefficient part on one phi interval: |cos phi - c_q| of register 13's code and the
-// interval of acos(c_q). Shared with the feedback form.
-RecurrenceErrorModel patent_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi);
-ErrorBound patent_recurrence_bound(const ref::ArithConfig& arith, long long pixels, long long segment, PsiRange psi);
+// The coefficient part on one phi interval: |cos phi - c_q| of register 13's code, delivered
+// within setup_error_lsb of its LSB, and the interval of acos(c_q). Shared with the feedback form.
+RecurrenceErrorModel patent_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi,
+                                              double setup_error_lsb);
+// The bound of the patent's recurrence over the domain's lines, each run for at most `segment`
+// pixels from loaded normals (N(0), N(1), then segment - 2 steps). Shared with restart.
+ErrorBound patent_recurrence_bound(const ref::ArithConfig& arith, const BoundDomain& domain, long long segment);
+// Its per-interval terms (register 13's code for C and the set-up error), shared with feedback.
+std::shared_ptr<const std::vector<IntervalTerms>> patent_terms(const ref::ArithConfig& arith, const BoundDomain& domain,
+                                                                long long segment);
 
 // The recurrence from the loaded N(t0-1) = prev, N(t0) = cur, for pixels t0+1 .. end-1. Shared
 // with the restart form.

@@ -66,8 +66,10 @@ void ReinschForm::run(const LineInput& line, const ref::ArithConfig& arith, Line
     }
 }
 
-RecurrenceErrorModel reinsch_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi) {
-    const double relative = std::ldexp(1.0, -arith.cos_width) + std::ldexp(1.0, -48);  // + the double k
+RecurrenceErrorModel reinsch_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi,
+                                               double setup_error_lsb) {
+    // k_q within setup_error_lsb of its C-bit significand's LSB, <= 2 k 2^-C; + the double k.
+    const double relative = 2 * setup_error_lsb * std::ldexp(1.0, -arith.cos_width) + std::ldexp(1.0, -48);
     // Below this k the exponent register overflows and the form holds k = 0 (scale_coefficient).
     const double k_floor = std::ldexp(1.0, arith.cos_width - ((1 << reinsch_exponent_bits) - 8));
     const double s_lo = std::sin(phi_lo / 2), s_hi = std::sin(phi_hi / 2);
@@ -86,16 +88,19 @@ RecurrenceErrorModel reinsch_coefficient_model(const ref::ArithConfig& arith, do
     return m;
 }
 
-// The same recurrence with 2 c_q = 2 - k_q (docs/error-bound.md): the cut of k N to N's LSB is
-// the only rounding, and k keeps C significant bits, so |k - k_q| <= k 2^-C.
-std::optional<ErrorBound> ReinschForm::error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const {
-    const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
-    ErrorBound bound = max_over_range(pixels, psi, [&](double phi_lo, double phi_hi) {
-        RecurrenceErrorModel m = reinsch_coefficient_model(arith, phi_lo, phi_hi);
-        m.setup_error = root3 * lsb / 2;
-        m.step_error = root3 * lsb * (arith.rounding == ref::Rounding::nearest ? 0.5 : 1.0);
-        return recurrence_bound(pixels, m);
+std::shared_ptr<const std::vector<IntervalTerms>> reinsch_terms(const ref::ArithConfig& arith, const BoundDomain& domain) {
+    return interval_terms("k C=" + std::to_string(arith.cos_width), domain, domain.pixels, [&](const PhiInterval& phi) {
+        return reinsch_coefficient_model(arith, phi.lo, phi.hi, domain.setup_error_lsb);
     });
+}
+
+// The same recurrence with 2 c_q = 2 - k_q (docs/error-bound.md): the cut of k N to N's LSB is
+// the only rounding, and k keeps C significant bits, so |k - k_q| <= 2 E k 2^-C for a set-up
+// error of E LSB (k 2^-C when correctly rounded).
+std::optional<ErrorBound> ReinschForm::error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const {
+    const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
+    ErrorBound bound = bound_over_terms(*reinsch_terms(arith, domain), root3 * lsb * domain.setup_error_lsb,
+                                        root3 * lsb * (arith.rounding == ref::Rounding::nearest ? 0.5 : 1.0));
     // No register wraps: |N| <= 1 + bound, and |D| = |N(t) - N(t-1)| <= 2 sin(phi/2) + 2 bound <= sqrt 2 + 2 bound.
     if (!(bound.normal < std::min(1 - lsb, (2 - lsb - std::sqrt(2.0)) / 2))) bound.normal = std::numeric_limits<double>::infinity();
     return bound;

@@ -44,16 +44,12 @@ void ReinschScaledForm::run(const LineInput& line, const ref::ArithConfig& arith
     }
 }
 
-std::optional<ErrorBound> ReinschScaledForm::error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const {
+std::optional<ErrorBound> ReinschScaledForm::error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const {
     const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
     const double cut = arith.rounding == ref::Rounding::nearest ? 0.5 : 1.0;
-    ErrorBound bound = max_over_range(pixels, psi, [&](double phi_lo, double phi_hi) {
-        RecurrenceErrorModel m = reinsch_coefficient_model(arith, phi_lo, phi_hi);
-        m.setup_error = root3 * lsb / 2;
-        m.step_error = root3 * std::ldexp(lsb, -guard_bits_) * cut;  // k N cut to D's LSB
-        m.differenced_error = root3 * lsb * cut;                     // D rounded into N
-        return recurrence_bound(pixels, m);
-    });
+    ErrorBound bound = bound_over_terms(*reinsch_terms(arith, domain), root3 * lsb * domain.setup_error_lsb,
+                                        root3 * std::ldexp(lsb, -guard_bits_) * cut,  // k N cut to D's LSB
+                                        root3 * lsb * cut);                           // D rounded into N
     // No wrap: |N| <= 1 + bound; |D| = |N(t) - N(t-1) - rho| <= sqrt 2 + 2 bound + LSB.
     if (!(bound.normal < std::min(1 - lsb, (2 - 2 * lsb - std::sqrt(2.0)) / 2)))
         bound.normal = std::numeric_limits<double>::infinity();

@@ -28,10 +28,10 @@ void RestartForm::run(const LineInput& line, const ref::ArithConfig& arith, Line
     }
 }
 
-// Each segment restarts from exactly quantised normals: the patent's bound over K pixels, with
-// phi still psi / (n - 1).
-std::optional<ErrorBound> RestartForm::error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const {
-    return patent_recurrence_bound(arith, pixels, std::min(pixels, period_), psi);
+// Each segment restarts from loaded normals: the patent's bound over at most K pixels of each
+// line, with phi still psi / (m - 1).
+std::optional<ErrorBound> RestartForm::error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const {
+    return patent_recurrence_bound(arith, domain, period_);
 }
 
 }  // namespace normgen::explore

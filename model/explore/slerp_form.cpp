@@ -19,10 +19,11 @@ void SlerpForm::run(const LineInput& line, const ref::ArithConfig& arith, LineMe
     for (long long t = 0; t < line.setup.pixels; ++t) metrics.add(t, quantize_normal(line.ideal.vec(t), arith), false);
 }
 
-// Each normal is the nearest code of the ideal itself: half an LSB per component.
-std::optional<ErrorBound> SlerpForm::error_bound(const ref::ArithConfig& arith, long long, PsiRange) const {
+// Each normal is the unit's code of the ideal itself: setup_error_lsb per component.
+std::optional<ErrorBound> SlerpForm::error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const {
     ErrorBound b;
-    b.setup = round_up(std::sqrt(3.0) * arith.lsb() / 2);
+    b.setup = round_up(std::sqrt(3.0) * arith.lsb() * domain.setup_error_lsb);
+    b.span = domain.pixels;
     b.normal = b.setup + 1e-12;
     return b;
 }

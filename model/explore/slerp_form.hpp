@@ -13,7 +13,7 @@ public:
     bool uses_rounding() const override { return false; }  // always to nearest
     Cost cost(const ref::ArithConfig& arith, long long pixels) const override;
     void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const override;
-    std::optional<ErrorBound> error_bound(const ref::ArithConfig& arith, long long pixels, PsiRange psi) const override;
+    std::optional<ErrorBound> error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const override;
 };
 
 }  // namespace normgen::explore

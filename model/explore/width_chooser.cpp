@@ -22,7 +22,7 @@ bool WidthTarget::met_by(const ErrorBound& b) const {
     return b.shade8() <= shade8 && (!degrees || b.degrees() <= *degrees);
 }
 
-std::vector<Candidate> candidates(const Form& form, long long pixels, PsiRange psi, bool with_bounds) {
+std::vector<Candidate> candidates(const Form& form, const BoundDomain& domain, bool with_bounds) {
     std::vector<Candidate> all;
     const std::vector<int> widths = [] {
         std::vector<int> w;
@@ -44,13 +44,14 @@ std::vector<Candidate> candidates(const Form& form, long long pixels, PsiRange p
                     k.arith.cos_width = c;
                     k.arith.rounding = r;
                     k.arith.carry_in = cin;
-                    k.cost = form.cost(k.arith, pixels);
+                    k.cost = form.cost(k.arith, domain.pixels);
                     k.cost_ge = cost_ge(k.cost);
-                    if (with_bounds) k.bound = form.error_bound(k.arith, pixels, psi);
+                    k.total_cost_ge = k.cost_ge;
+                    if (with_bounds) k.bound = form.error_bound(k.arith, domain);
                     all.push_back(k);
                 }
     auto key = [](const Candidate& k) {
-        return std::make_tuple(k.cost_ge, k.cost.register_bits, k.arith.width, k.arith.cos_width,
+        return std::make_tuple(k.total_cost_ge, k.cost.register_bits, k.arith.width, k.arith.cos_width,
                                static_cast<int>(k.arith.rounding), -k.arith.carry_in);
     };
     std::sort(all.begin(), all.end(), [&](const Candidate& a, const Candidate& b) { return key(a) < key(b); });
@@ -76,9 +77,9 @@ std::string describe(const Candidate& k) {
 // through the full search would.
 class BreakerPool {
 public:
-    bool breaks(const Form& form, const Candidate& k, long long pixels, const SearchTarget& target) {
+    bool breaks(const Form& form, const Candidate& k, const SearchTarget& target) {
         for (std::size_t i = 0; i < lines_.size(); ++i)
-            if (target.broken_by(measure_line(form, k.arith, pixels, lines_[i]))) {
+            if (target.broken_by(measure_line(form, k.arith, lines_[i]))) {
                 std::rotate(lines_.begin(), lines_.begin() + static_cast<long>(i), lines_.begin() + static_cast<long>(i) + 1);
                 return true;
             }
@@ -91,23 +92,28 @@ private:
 };
 }  // namespace
 
-std::vector<WidthAnswer> choose_widths(const WidthQuery& q) {
+std::vector<WidthAnswer> choose_widths(const WidthQuery& q) { return choose_widths(q, candidates(*q.form, q.domain, true)); }
+
+std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Candidate>& all) {
     const Form& form = *q.form;
-    const std::vector<Candidate> all = candidates(form, q.pixels, q.psi, true);
+    const long long pixels = q.domain.pixels;
     SearchOptions full = q.search;
-    full.psi = q.psi;
+    full.psi = q.domain.psi;
+    full.min_pixels = q.domain.min_pixels;
     full.target = q.target.search_target();
     full.stop_at_break = false;
     SearchOptions breaking = full;
     breaking.stop_at_break = true;
     auto say = [&](const std::string& m) {
-        if (q.progress) q.progress(form.name() + " n=" + std::to_string(q.pixels) + ": " + m);
+        if (q.progress) q.progress(form.name() + " n=" + std::to_string(pixels) + ": " + m);
     };
 
     WidthAnswer certified{"certified", cheapest_certified(all, q.target), {}, ""};
     if (certified.choice) {
         say("certified " + describe(*certified.choice) + ", searching it");
-        certified.search = adversarial_search(form, certified.choice->arith, q.pixels, full);
+        SearchOptions own = full;
+        own.probes = {*certified.choice->bound};
+        certified.search = adversarial_search(form, certified.choice->arith, pixels, own);
         const ErrorBound& b = *certified.choice->bound;
         if (certified.search.worst.shade8 > b.shade8() || certified.search.worst.degrees > b.degrees())
             throw std::logic_error("the search found " + std::to_string(certified.search.worst.shade8) +
@@ -126,8 +132,8 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q) {
     const SearchTarget target = q.target.search_target();
     long long full_searches = 0;
     for (const Candidate& k : all) {
-        if (certified.choice && k.cost_ge > certified.choice->cost_ge) break;
-        if (pool.breaks(form, k, q.pixels, target)) continue;
+        if (certified.choice && k.total_cost_ge > certified.choice->total_cost_ge) break;
+        if (pool.breaks(form, k, target)) continue;
         if (certified.choice && k.arith.width == certified.choice->arith.width &&
             k.arith.cos_width == certified.choice->arith.cos_width && k.arith.rounding == certified.choice->arith.rounding &&
             k.arith.carry_in == certified.choice->arith.carry_in) {
@@ -137,7 +143,9 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q) {
         }
         ++full_searches;
         say("trying " + describe(k));
-        const SearchResult r = adversarial_search(form, k.arith, q.pixels, breaking);
+        SearchOptions own = breaking;
+        if (k.bound && std::isfinite(k.bound->normal)) own.probes = {*k.bound};
+        const SearchResult r = adversarial_search(form, k.arith, pixels, own);
         if (r.broken) {
             pool.add(r.worst.line);
             continue;
@@ -148,7 +156,7 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q) {
     }
     if (!unbroken.choice) {
         unbroken.note = "every configuration up to W=C=48 is broken; worst line shown for the richest one";
-        unbroken.search = adversarial_search(form, all.back().arith, q.pixels, full);
+        unbroken.search = adversarial_search(form, all.back().arith, pixels, full);
     }
     say("done after " + std::to_string(full_searches) + " full searches");
     return {certified, unbroken};

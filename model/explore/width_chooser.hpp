@@ -23,7 +23,8 @@ struct WidthTarget {
 struct Candidate {
     ref::ArithConfig arith;
     Cost cost;
-    double cost_ge = 0;
+    double cost_ge = 0;        // the datapath
+    double total_cost_ge = 0;  // the datapath and its external unit: what "cheapest" ranks by
     std::optional<ErrorBound> bound;
 };
 
@@ -36,21 +37,22 @@ struct WidthAnswer {
 
 struct WidthQuery {
     const Form* form = nullptr;
-    long long pixels = 0;
+    BoundDomain domain;  // every span of min_pixels .. pixels, psi, the set-up's error
     WidthTarget target;
-    PsiRange psi;
     SearchOptions search;  // threads, seed, effort; psi and target are the query's
     std::function<void(const std::string&)> progress;
 };
 
 // Every configuration over the form's axes (unused axes hold the sweep's placeholders), in
-// order of cost_ge, then register bits, W, C, rounding, carry-in.
-std::vector<Candidate> candidates(const Form& form, long long pixels, PsiRange psi, bool with_bounds);
+// order of total_cost_ge, then register bits, W, C, rounding, carry-in.
+std::vector<Candidate> candidates(const Form& form, const BoundDomain& domain, bool with_bounds);
 
 // The cheapest candidate whose bound meets the target (a pure scan over `all`).
 std::optional<Candidate> cheapest_certified(const std::vector<Candidate>& all, const WidthTarget& target);
 
 // Both answers. Throws std::logic_error if the search finds a line above a certified bound.
 std::vector<WidthAnswer> choose_widths(const WidthQuery& query);
+// The same over candidates(*query.form, query.domain, true), computed once for several targets.
+std::vector<WidthAnswer> choose_widths(const WidthQuery& query, const std::vector<Candidate>& all);
 
 }  // namespace normgen::explore

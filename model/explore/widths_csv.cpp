@@ -9,7 +9,8 @@ const std::vector<std::string> widths_columns = {
     "form", "pixels", "kind", "width", "cos_width", "rounding", "carry_in", "target_shade8_lsb", "bound_shade8_lsb",
     "worst_found_shade8_lsb", "worst_psi_deg", "worst_na", "worst_nb", "cost_ge", "multipliers", "adders",
     "register_bits", "table_bits", "target_deg", "bound_deg", "worst_found_deg", "bound_setup_shade8_lsb",
-    "bound_rounding_shade8_lsb", "bound_coefficient_shade8_lsb", "lines_searched", "note"};
+    "bound_rounding_shade8_lsb", "bound_coefficient_shade8_lsb", "lines_searched", "note", "min_pixels", "worst_pixels",
+    "bound_pixels", "total_cost_ge", "patent_share"};
 
 namespace {
 // A note may hold a comma: quote it as RFC 4180 does.
@@ -82,6 +83,14 @@ void write_widths_row(std::ostream& out, const WidthsRow& row) {
     }
     out << ',' << a.search.lines_tried << ',';
     write_text(out, a.note);
+    out << ',' << row.domain.min_pixels << ',';
+    if (searched) out << a.search.worst.line.pixels;
+    out << ',';
+    if (bounded) out << a.choice->bound->span;
+    out << ',';
+    if (chosen) out << a.choice->total_cost_ge;
+    out << ',';
+    if (chosen && row.patent_total_cost_ge) out << a.choice->total_cost_ge / *row.patent_total_cost_ge;
     out << '\n';
 }
 

@@ -29,10 +29,12 @@ Rounding parse_rounding(const std::string& text) {
     throw FieldError({"rounding"}, "rounding must be truncate or nearest, got '" + text + "'");
 }
 
+// In double, exactly: a product by a power of two and std::round are exact, and every code of up
+// to 48 bits is a double.
 code_t quantize(double value, int frac_bits, code_t min_code, code_t max_code) {
-    const long double scaled = std::round(static_cast<long double>(value) * std::ldexp(1.0L, frac_bits));
-    if (scaled >= static_cast<long double>(max_code)) return max_code;
-    if (scaled <= static_cast<long double>(min_code)) return min_code;
+    const double scaled = std::round(value * std::ldexp(1.0, frac_bits));
+    if (scaled >= static_cast<double>(max_code)) return max_code;
+    if (scaled <= static_cast<double>(min_code)) return min_code;
     return static_cast<code_t>(scaled);
 }
 

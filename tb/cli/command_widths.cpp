@@ -1,7 +1,8 @@
-// `normgen widths`: which W and C for n pixels at a target accuracy (docs/error-bound.md,
-// docs/exploration.md "Certified widths"). For each form and n: the cheapest configuration whose
-// proven bound meets the target (certified) and the cheapest the adversarial search cannot
-// break (unbroken). Its options are typed: CLI11 binds them to a tb::WidthsRequest.
+// `normgen widths`: which W and C for a device drawing spans of up to n pixels at a target
+// accuracy (docs/error-bound.md, docs/exploration.md "Certified widths"). For each form, n and
+// target: the cheapest configuration whose proven bound meets the target (certified) and the
+// cheapest the adversarial search cannot break (unbroken). Its options are typed: CLI11 binds
+// them to a tb::WidthsRequest.
 #include <iostream>
 
 #include "command_line.hpp"
@@ -11,22 +12,31 @@ namespace normgen::cli {
 
 int command_widths(const Args& args) {
     tb::WidthsRequest r;
-    CLI::App app{"For each form and pixel count: the cheapest configuration whose proven error bound meets the\n"
-                 "target (kind certified) and the cheapest one the adversarial search cannot break (kind\n"
-                 "unbroken). One CSV row per (form, pixels, kind); columns: docs/exploration.md.",
+    CLI::App app{"For each form, pixel count n and target: the cheapest configuration (datapath and set-up unit)\n"
+                 "whose proven error bound meets the target on every span of --min-pixels..n pixels (kind\n"
+                 "certified) and the cheapest one the adversarial search cannot break (kind unbroken). A table\n"
+                 "on standard output; one CSV row per (form, pixels, target, kind) with --csv; columns:\n"
+                 "docs/exploration.md.",
                  "widths"};
     app.add_option("--pixels", r.pixels, "n, pixels per line: a list, ranges A..B[:STEP], 3.." + std::to_string(tb::max_widths_pixels))
         ->required();
-    app.add_option("--target-shade8", r.target_shade8, "largest error 255|N - ideal| allowed, 8-bit shade LSB")
-        ->check(CLI::Range(1e-9, 255.0))
+    app.add_option("--target-shade8", r.target_shade8,
+                   "largest error 255|N - ideal| allowed, 8-bit shade LSB, in [1e-9, 255]: a list, one answer each")
         ->capture_default_str();
-    app.add_option("--target-deg", r.target_deg, "largest angle to the ideal allowed, degrees (also)")->check(CLI::Range(1e-12, 180.0));
+    app.add_option("--target-deg", r.target_deg, "largest angle to the ideal allowed, degrees, in [1e-12, 180] (also): a list");
+    app.add_option("--min-pixels", r.min_pixels, "answers hold for every span from this length to n")
+        ->check(CLI::Range(3LL, tb::max_widths_pixels))
+        ->capture_default_str();
+    app.add_option("--setup-error-lsb", r.setup_error_lsb,
+                   "the set-up unit delivers every loaded code within this many LSB (0.5: correctly rounded, 1: faithful)")
+        ->check(CLI::Range(0.5, 4.0))
+        ->capture_default_str();
     app.add_option("--forms", r.forms, "forms, as in normgen sweep")->capture_default_str();
     app.add_option("--psi-min-deg", r.psi_min_deg, "lines with psi from this angle")->check(CLI::Range(0.0, explore::max_psi_deg))
         ->capture_default_str();
     app.add_option("--psi-max-deg", r.psi_max_deg, "lines with psi up to this angle")->check(CLI::Range(0.0, explore::max_psi_deg))
         ->capture_default_str();
-    app.add_option("--csv", r.csv, "the CSV (default: standard output)");
+    app.add_option("--csv", r.csv, "the CSV into this file; - : the CSV alone on standard output (default: a table there)");
     app.add_option("--threads", r.threads, "search threads (default: all cores)")->check(CLI::Range(1, 256));
     app.add_option("--seed", r.seed, "seed of the random small-psi lines")->check(CLI::Range(0LL, 1LL << 62))->capture_default_str();
     app.add_flag("--no-progress", r.no_progress, "no progress lines on standard error");

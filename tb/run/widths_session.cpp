@@ -1,6 +1,9 @@
 #include "widths_session.hpp"
 
+#include <chrono>
 #include <cstdio>
+#include <map>
+#include <unistd.h>
 
 #include "field_text.hpp"
 #include "form_registry.hpp"
@@ -8,6 +11,7 @@
 #include "list_parse.hpp"
 #include "output_set.hpp"
 #include "widths_csv.hpp"
+#include "widths_table.hpp"
 
 namespace normgen::tb {
 
@@ -15,47 +19,124 @@ WidthsJob widths_job(const WidthsRequest& r, const std::string& command_line) {
     if (r.psi_min_deg > r.psi_max_deg) throw InputError("--psi-min-deg must not exceed --psi-max-deg");
     WidthsJob job;
     job.pixels = explore::parse_int_list(r.pixels, "--pixels", 3, max_widths_pixels);
+    for (const long long n : job.pixels)
+        if (r.min_pixels > n)
+            throw InputError("--min-pixels " + std::to_string(r.min_pixels) + " exceeds --pixels " + std::to_string(n));
     job.forms = explore::parse_forms(r.forms);
-    job.target.shade8 = r.target_shade8;
-    job.target.degrees = r.target_deg;
+    const std::vector<double> shades = explore::parse_real_list(r.target_shade8, "--target-shade8", 1e-9, 255);
+    std::vector<std::optional<double>> angles{std::nullopt};
+    if (r.target_deg) {
+        angles.clear();
+        for (const double a : explore::parse_real_list(*r.target_deg, "--target-deg", 1e-12, 180)) angles.emplace_back(a);
+    }
+    for (const double shade : shades)
+        for (const auto& angle : angles) job.targets.push_back({shade, angle});
+    job.min_pixels = r.min_pixels;
+    job.setup_error_lsb = r.setup_error_lsb;
     job.psi_min_deg = r.psi_min_deg;
     job.psi_max_deg = r.psi_max_deg;
     job.threads = r.threads;
     job.seed = static_cast<std::uint64_t>(r.seed);
     job.progress = !r.no_progress;
     job.command_line = command_line;
-    if (!r.csv.empty()) job.csv = NamedFile{r.csv, "--csv"};
+    job.csv_on_stdout = r.csv == "-";
+    if (!r.csv.empty() && !job.csv_on_stdout) job.csv = NamedFile{r.csv, "--csv"};
     return job;
 }
+
+namespace {
+std::string list_text(const std::vector<explore::WidthTarget>& targets, bool degrees) {
+    std::string text;
+    for (const auto& t : targets) {
+        const std::string item = degrees ? (t.degrees ? real_text(*t.degrees) : "") : real_text(t.shade8);
+        if (item.empty() || text.find(item) != std::string::npos) continue;
+        text += (text.empty() ? "" : ",") + item;
+    }
+    return text;
+}
+
+// One updating line on a terminal (a line per step otherwise): the step and the time left, by the
+// pixels done so far (the work of a step grows with n).
+class Progress {
+public:
+    Progress(bool on, double total_work) : on_(on), tty_(on && isatty(STDERR_FILENO)), total_(total_work) {}
+    void step(const std::string& what, double work) {
+        if (!on_) return;
+        std::string eta;
+        if (done_ > 0) {
+            const double seconds = elapsed() * (total_ - done_) / done_;
+            eta = ", about " + std::to_string(static_cast<long long>(seconds + 0.5)) + " s left";
+        }
+        std::fprintf(stderr, tty_ ? "\r\033[Knormgen widths: %s%s" : "normgen widths: %s%s\n", what.c_str(), eta.c_str());
+        done_ += work;
+    }
+    void finish() {
+        if (on_ && tty_) std::fprintf(stderr, "\r\033[K");
+    }
+
+private:
+    double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+    bool on_, tty_;
+    double total_, done_ = 0;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+}  // namespace
 
 void widths_session(const WidthsJob& job, std::ostream& standard_output) {
     output::announce_written_files(job.progress);  // --no-progress: no "wrote FILE" lines either
     output::OutputSet outputs;
     output::AtomicFile* csv = job.csv ? &outputs.add(job.csv->path, job.csv->name) : nullptr;
-    const explore::WidthTarget& target = job.target;
+    std::string ranges;
+    for (const long long n : job.pixels) ranges += (ranges.empty() ? "" : ",") + std::to_string(job.min_pixels) + ".." + std::to_string(n);
     explore::HeaderKeys keys = {{"command", job.command_line},
-                                {"target_shade8_lsb", real_text(target.shade8)},
+                                {"target_shade8_lsb", list_text(job.targets, false)},
                                 {"psi_range_deg", real_text(job.psi_min_deg) + ".." + real_text(job.psi_max_deg)},
+                                {"pixels_range", ranges},
+                                {"setup_error_lsb", real_text(job.setup_error_lsb)},
                                 {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"},
-                                {"certified", "bound_shade8_lsb is proven for every line in psi_range_deg (docs/error-bound.md)"},
+                                {"certified", "bound_shade8_lsb is proven for every line of pixels_range and psi_range_deg (docs/error-bound.md)"},
                                 {"unbroken", "no line the adversarial search tried exceeds the target: evidence, not proof"}};
-    if (target.degrees) keys.emplace_back("target_deg", real_text(*target.degrees));
-    std::ostream& out = csv ? csv->stream() : standard_output;
-    explore::write_widths_header(out, keys);
+    if (job.targets.front().degrees) keys.emplace_back("target_deg", list_text(job.targets, true));
+    std::ostream* csv_out = job.csv_on_stdout ? &standard_output : csv ? &csv->stream() : nullptr;
+    if (csv_out) explore::write_widths_header(*csv_out, keys);
+
+    explore::WidthsTable table;
+    table.domain = {job.min_pixels, 0, {job.psi_min_deg, job.psi_max_deg}, job.setup_error_lsb};
+    double total_work = 0;
+    for (const long long n : job.pixels) total_work += static_cast<double>(n) * static_cast<double>(job.forms.size());
+    Progress progress(job.progress, total_work);
+    const auto patent_form = explore::make_form("patent");
+    std::map<long long, std::vector<explore::Candidate>> patent_by_n;  // the reference of the share column
     for (const auto& form : job.forms)
         for (const long long n : job.pixels) {
+            progress.step(form->name() + " n=" + std::to_string(n), static_cast<double>(n));
             explore::WidthQuery q;
             q.form = form.get();
-            q.pixels = n;
-            q.target = target;
-            q.psi = {job.psi_min_deg, job.psi_max_deg};
+            q.domain = {job.min_pixels, n, {job.psi_min_deg, job.psi_max_deg}, job.setup_error_lsb};
             q.search.threads = job.threads;
             q.search.seed = job.seed;
-            if (job.progress) q.progress = [](const std::string& m) { std::fprintf(stderr, "normgen widths: %s\n", m.c_str()); };
-            for (const explore::WidthAnswer& a : explore::choose_widths(q))
-                explore::write_widths_row(out, {form->name(), n, target, form.get(), a});
-            out.flush();
+            const std::vector<explore::Candidate> all = explore::candidates(*form, q.domain, true);
+            auto reference_n = patent_by_n.find(n);
+            if (reference_n == patent_by_n.end())
+                reference_n = patent_by_n.emplace(n, form->name() == "patent" ? all : explore::candidates(*patent_form, q.domain, true)).first;
+            const std::vector<explore::Candidate>& patent = reference_n->second;
+            for (const explore::WidthTarget& target : job.targets) {
+                q.target = target;
+                const auto reference = explore::cheapest_certified(patent, target);
+                for (const explore::WidthAnswer& a : explore::choose_widths(q, all)) {
+                    explore::WidthsRow row{form->name(), n, target, form.get(), a, q.domain, std::nullopt};
+                    if (reference) row.patent_total_cost_ge = reference->total_cost_ge;
+                    if (csv_out) explore::write_widths_row(*csv_out, row);
+                    table.rows.push_back(row);
+                }
+            }
+            if (csv_out) csv_out->flush();
         }
+    progress.finish();
+    if (!job.csv_on_stdout) {
+        explore::write_widths_table(standard_output, table);
+        standard_output.flush();
+    }
     if (csv) outputs.commit();
 }
 

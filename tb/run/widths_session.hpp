@@ -1,7 +1,8 @@
 #pragma once
-// `normgen widths` end to end: for each form and pixel count, the certified and the unbroken
-// configuration (explore::choose_widths), one CSV row each, on `out` without a file; progress
-// and the file written on standard error.
+// `normgen widths` end to end: for each form, pixel count and target, the certified and the
+// unbroken configuration (explore::choose_widths) for every span up to n; a table a person reads
+// on standard output, the CSV into --csv FILE (or alone on standard output for --csv -);
+// progress and the file written on standard error.
 #include <optional>
 #include <ostream>
 #include <string>
@@ -18,13 +19,16 @@ namespace normgen::tb {
 struct WidthsJob {
     std::vector<std::unique_ptr<explore::Form>> forms;
     std::vector<long long> pixels;
-    explore::WidthTarget target;
+    std::vector<explore::WidthTarget> targets;  // one row pair per target
+    long long min_pixels = 3;                   // every span min_pixels .. n
+    double setup_error_lsb = 0.5;
     double psi_min_deg = 0, psi_max_deg = 0;
     int threads = 1;
     std::uint64_t seed = 1;
     bool progress = true;
     std::string command_line;  // for the CSV header
     std::optional<NamedFile> csv;
+    bool csv_on_stdout = false;  // --csv -: standard output is the CSV alone, no table
 };
 
 // The request as tb/cli's CLI11 binds widths' options.
@@ -36,16 +40,21 @@ constexpr long long max_widths_pixels = 16384;
 
 struct WidthsRequest {
     std::string pixels, forms = default_forms, csv;
-    double target_shade8 = 0.5, psi_min_deg = 0, psi_max_deg = explore::max_psi_deg;
-    std::optional<double> target_deg;
+    std::string target_shade8 = "0.5";  // lists
+    std::optional<std::string> target_deg;
+    long long min_pixels = 3;
+    double setup_error_lsb = 0.5;
+    double psi_min_deg = 0, psi_max_deg = explore::max_psi_deg;
     int threads = all_cores();
     long long seed = 1;
     bool no_progress = false;
 };
 
-// The job of a request: lists parsed, the psi range checked; `command_line` heads the CSV.
+// The job of a request: lists parsed, the psi range and the span lengths checked; `command_line`
+// heads the CSV.
 WidthsJob widths_job(const WidthsRequest& request, const std::string& command_line);
 
+// The table on `out` (and the CSV into --csv FILE), or the CSV alone on `out` for --csv -.
 void widths_session(const WidthsJob& job, std::ostream& out);
 
 }  // namespace normgen::tb

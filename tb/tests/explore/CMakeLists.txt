@@ -34,7 +34,7 @@ foreach(mode identical bad-input worker-killed)
 endforeach()
 
 # The certified-widths engine: the bound against measured errors, the chooser against scans.
-add_executable(bound_tests error_bound_test.cpp new_forms_test.cpp width_chooser_test.cpp)
+add_executable(bound_tests error_bound_test.cpp new_forms_test.cpp span_domain_test.cpp width_chooser_test.cpp)
 target_link_libraries(bound_tests PRIVATE normgen_explore GTest::gtest_main)
 gtest_discover_tests(bound_tests TEST_FILTER "-*Regression*" PROPERTIES LABELS "unit")
 gtest_discover_tests(bound_tests TEST_FILTER "*Regression*" PROPERTIES LABELS "regression")

@@ -59,7 +59,7 @@ std::vector<TestLine> random_lines(std::size_t count, std::uint64_t seed) {
         const auto [a, b] = random_pair(seed + k);
         lines.push_back({a, b});
     }
-    const auto small = random_small_psi_lines(static_cast<long long>(count), seed, {0, 179.9});
+    const auto small = random_small_psi_lines(static_cast<long long>(count), seed, {0, 179.9}, 0);
     lines.insert(lines.end(), small.begin(), small.end());
     return lines;
 }
@@ -71,12 +71,12 @@ protected:
         const BoundCase& c = GetParam();
         const auto form = make_form(c.form);
         const ref::ArithConfig a = arith_of(c);
-        const auto whole = form->error_bound(a, c.pixels, {0, 179.9});
+        const auto whole = form->error_bound(a, exact_length(c.pixels, {0, 179.9}));
         ASSERT_TRUE(whole && std::isfinite(whole->normal)) << "the case must have a finite bound";
         double worst_ratio = 0;
         for (const TestLine& line : lines) {
             const LineError e = measure_line(*form, a, c.pixels, line);
-            const auto own = form->error_bound(a, c.pixels, {e.psi_deg, e.psi_deg});
+            const auto own = form->error_bound(a, exact_length(c.pixels, {e.psi_deg, e.psi_deg}));
             ASSERT_TRUE(own.has_value());
             ASSERT_LE(e.shade8, own->shade8()) << "psi " << e.psi_deg;
             ASSERT_LE(e.degrees, own->degrees()) << "psi " << e.psi_deg;
@@ -89,7 +89,7 @@ protected:
 
 TEST_P(BoundHolds, OnRandomAndSmallPsiLines) { check_lines(random_lines(150, 11)); }
 
-TEST_P(BoundHolds, OnDenseLinesOfTheSearchPlanes) { check_lines(dense_lines({0, 179.9}, 0.2)); }
+TEST_P(BoundHolds, OnDenseLinesOfTheSearchPlanes) { check_lines(dense_lines({0, 179.9}, 0, 0.2)); }
 
 TEST_P(BoundHolds, OnTheAdversarialSearchsWorstLine) {
     const BoundCase& c = GetParam();
@@ -116,7 +116,7 @@ TEST(BoundTightness, SearchReachesMostOfThePatentBound) {
     SearchOptions o;
     o.threads = 2;
     const SearchResult r = adversarial_search(*form, arith_of(c), c.pixels, o);
-    const double bound = form->error_bound(arith_of(c), c.pixels, {0, 179.9})->shade8();
+    const double bound = form->error_bound(arith_of(c), exact_length(c.pixels, {0, 179.9}))->shade8();
     EXPECT_GT(r.worst.shade8, 0.75 * bound);
     EXPECT_LE(r.worst.shade8, bound);
 }
@@ -157,7 +157,7 @@ TEST(ChebyshevSums, AtThetaZeroAreTheIntegers) {
 // Forms without a derivation say so rather than guess.
 TEST(ErrorBound, LerpFormsHaveNone) {
     for (const char* name : {"lyon", "deering:256", "linear-renorm"})
-        EXPECT_FALSE(make_form(name)->error_bound(ref::ArithConfig{}, 64, {0, 10}).has_value()) << name;
+        EXPECT_FALSE(make_form(name)->error_bound(ref::ArithConfig{}, exact_length(64, {0, 10})).has_value()) << name;
 }
 
 // Too few bits for the no-wrap assumption: no bound at all, not a small one.
@@ -165,7 +165,7 @@ TEST(ErrorBound, InfiniteWhereARegisterCouldWrap) {
     ref::ArithConfig a;
     a.width = 8;
     a.cos_width = 8;
-    EXPECT_TRUE(std::isinf(make_form("patent")->error_bound(a, 4096, {0, 179.9})->normal));
+    EXPECT_TRUE(std::isinf(make_form("patent")->error_bound(a, exact_length(4096, {0, 179.9}))->normal));
 }
 }  // namespace
 
@@ -176,7 +176,7 @@ TEST(RegressionCertifiedAnswers, HoldOnLinesTheSearchNeverSaw) {
     for (const char* name : {"patent", "feedback", "reinsch", "reinsch-scaled:12", "restart:16", "slerp"})
         for (const long long n : {64LL, 256LL, 1024LL}) {
             const auto form = make_form(name);
-            const auto chosen = cheapest_certified(candidates(*form, n, {0, 179.9}, true), {0.5, std::nullopt});
+            const auto chosen = cheapest_certified(candidates(*form, exact_length(n, {0, 179.9}), true), {0.5, std::nullopt});
             ASSERT_TRUE(chosen.has_value()) << name << " n " << n;
             double worst = 0;
             for (const TestLine& line : random_lines(1500, 777000 + static_cast<std::uint64_t>(n))) {

@@ -33,10 +33,10 @@ TEST(WidthChooser, CertifiedIsTheCheapestBoundWithinTargetOfTheWholeGrid) {
                         for (const int cin : {0, 1}) {
                             ref::ArithConfig a;
                             a.width = w, a.cos_width = c, a.rounding = r, a.carry_in = cin;
-                            const auto b = form->error_bound(a, 200, {0, 179.9});
+                            const auto b = form->error_bound(a, exact_length(200, {0, 179.9}));
                             if (b && b->shade8() <= target) best = std::min(best, cost_ge(form->cost(a, 200)));
                         }
-            const auto chosen = cheapest_certified(candidates(*form, 200, {0, 179.9}, true), {target, std::nullopt});
+            const auto chosen = cheapest_certified(candidates(*form, exact_length(200, {0, 179.9}), true), {target, std::nullopt});
             ASSERT_TRUE(chosen.has_value()) << name;
             EXPECT_EQ(chosen->cost_ge, best) << name << " target " << target;
             EXPECT_LE(chosen->bound->shade8(), target);
@@ -46,7 +46,7 @@ TEST(WidthChooser, CertifiedIsTheCheapestBoundWithinTargetOfTheWholeGrid) {
 
 TEST(WidthChooser, AnAngleTargetIsMetToo) {
     const auto form = make_form("patent");
-    const auto all = candidates(*form, 128, {0, 179.9}, true);
+    const auto all = candidates(*form, exact_length(128, {0, 179.9}), true);
     const auto chosen = cheapest_certified(all, {255.0, 0.01});
     ASSERT_TRUE(chosen.has_value());
     EXPECT_LE(chosen->bound->degrees(), 0.01);
@@ -59,22 +59,25 @@ TEST(WidthChooser, UnbrokenIsTheFirstCandidateTheLinesDoNotBreak) {
         const auto form = make_form(name);
         WidthQuery q;
         q.form = form.get();
-        q.pixels = 48;
+        q.domain = exact_length(48, {0, 30});
         q.target = {0.5, std::nullopt};
-        q.psi = {0, 30};
         q.search = fixed_lines();
         const auto answers = choose_widths(q);
         ASSERT_EQ(answers.size(), 2u);
         const WidthAnswer& unbroken = answers[1];
         ASSERT_EQ(unbroken.kind, "unbroken");
 
-        const std::vector<TestLine> lines = dense_lines(q.psi, q.search.density);
         const SearchTarget target = q.target.search_target();
         std::optional<Candidate> scanned;
-        for (const Candidate& k : candidates(*form, q.pixels, q.psi, false)) {
+        for (const Candidate& k : candidates(*form, q.domain, true)) {
+            // The lines the chooser's full search of this candidate tries: its bound's peak, then the dense ones.
+            SearchOptions own = q.search;
+            own.psi = q.domain.psi;
+            own.min_pixels = q.domain.min_pixels;
+            if (k.bound && std::isfinite(k.bound->normal)) own.probes = {*k.bound};
             bool broken = false;
-            for (const TestLine& line : lines)
-                if ((broken = target.broken_by(measure_line(*form, k.arith, q.pixels, line)))) break;
+            for (const TestLine& line : search_lines(k.arith, q.domain.pixels, own))
+                if ((broken = target.broken_by(measure_line(*form, k.arith, line)))) break;
             if (!broken) {
                 scanned = k;
                 break;
@@ -97,8 +100,7 @@ TEST(WidthChooser, AFormWithoutABoundIsNotCertified) {
     const auto form = make_form("lyon");
     WidthQuery q;
     q.form = form.get();
-    q.pixels = 16;
-    q.psi = {0, 179.9};
+    q.domain = exact_length(16, {0, 179.9});
     q.search = fixed_lines();
     const auto answers = choose_widths(q);
     EXPECT_FALSE(answers[0].choice.has_value());

@@ -82,22 +82,26 @@ TEST(WidthsCli, CsvHasTheContractColumnsAndOneRowPerFormPixelsKind) {
     EXPECT_EQ(t.rows[4].at("note"), "no proven bound for this form");
 }
 
-// A row's worst line, measured again by the sweep with the row's configuration, gives the
-// row's worst error.
+// A row's worst line, measured again by the sweep with the row's configuration at the length
+// the row names (worst_pixels), gives the row's worst error.
 TEST(WidthsCli, WorstLineReplaysThroughTheSweep) {
-    const auto r = run_normgen("widths --no-progress --pixels 64 --forms patent --psi-max-deg 20");
+    const auto r = run_normgen("widths --no-progress --pixels 64 --forms patent,restart:8 --psi-max-deg 20 --csv -");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const Table t = parse(r.out);
-    ASSERT_EQ(t.rows.size(), 2u);
+    ASSERT_EQ(t.rows.size(), 4u);
     for (const auto& row : t.rows) {
+        EXPECT_EQ(row.at("min_pixels"), "3");
+        const long long m = std::stoll(row.at("worst_pixels"));
+        EXPECT_GE(m, 3);
+        EXPECT_LE(m, 64);
         const std::string lines = temp_path("replay_lines.txt");
         {
             std::ofstream out(lines);
             out << with_commas(row.at("worst_na")) << ' ' << with_commas(row.at("worst_nb")) << '\n';
         }
-        const auto replay = run_normgen("sweep --no-progress --forms patent --widths " + row.at("width") + " --cos-widths " +
-                                        row.at("cos_width") + " --rounding " + row.at("rounding") + " --carry-in " +
-                                        row.at("carry_in") + " --pixels 64 --lines " + lines);
+        const auto replay = run_normgen("sweep --no-progress --forms " + row.at("form") + " --widths " + row.at("width") +
+                                        " --cos-widths " + row.at("cos_width") + " --rounding " + row.at("rounding") +
+                                        " --carry-in " + row.at("carry_in") + " --pixels " + std::to_string(m) + " --lines " + lines);
         ASSERT_EQ(replay.exit_code, 0) << replay.err;
         const Table s = parse(replay.out);
         ASSERT_EQ(s.rows.size(), 1u);
@@ -105,11 +109,61 @@ TEST(WidthsCli, WorstLineReplaysThroughTheSweep) {
     }
 }
 
+// Standard output is a table a person reads, with or without --csv FILE; --csv - keeps it pure CSV.
+TEST(WidthsCli, StandardOutputIsATableUnlessTheCsvGoesThere) {
+    const std::string args = "widths --no-progress --threads 1 --pixels 16 --forms patent,lyon --psi-max-deg 30 --target-shade8 0.5,2";
+    const auto table = run_normgen(args);
+    ASSERT_EQ(table.exit_code, 0) << table.err;
+    EXPECT_EQ(table.out.rfind("Lines of 3..n pixels, psi 0.0..30.0 deg", 0), 0u) << table.out;
+    EXPECT_EQ(table.out.find("# normgen widths csv"), std::string::npos);
+    // One line per (form, n, target, kind) below the two heading lines.
+    EXPECT_EQ(std::count(table.out.begin(), table.out.end(), '\n'), 2 + 2 * 2 * 2) << table.out;
+    EXPECT_NE(table.out.find("none: no proven bound for this form"), std::string::npos);
+
+    const std::string csv = temp_path("widths_table.csv");
+    const auto both = run_normgen(args + " --csv " + csv);
+    ASSERT_EQ(both.exit_code, 0) << both.err;
+    EXPECT_EQ(both.out, table.out);
+    const auto pure = run_normgen(args + " --csv -");
+    ASSERT_EQ(pure.exit_code, 0) << pure.err;
+    auto without_command = [](const std::string& text) { return text.substr(text.find("# target_shade8_lsb")); };
+    EXPECT_EQ(without_command(pure.out), without_command(read_file(csv)));
+    const Table t = parse(pure.out);
+    ASSERT_EQ(t.rows.size(), 8u);
+    EXPECT_NE(std::find(t.comments.begin(), t.comments.end(), "pixels_range=3..16"), t.comments.end());
+    EXPECT_NE(std::find(t.comments.begin(), t.comments.end(), "target_shade8_lsb=0.5,2"), t.comments.end());
+    // One certified/unbroken pair per target, in the order given; a looser target costs no more.
+    EXPECT_EQ(t.rows[0].at("target_shade8_lsb"), "0.5");
+    EXPECT_EQ(t.rows[2].at("target_shade8_lsb"), "2");
+    EXPECT_LE(std::stod(t.rows[2].at("total_cost_ge")), std::stod(t.rows[0].at("total_cost_ge")));
+    EXPECT_DOUBLE_EQ(std::stod(t.rows[0].at("patent_share")), 1.0);
+}
+
+// --min-pixels narrows the domain: a coarse restart coefficient that breaks on short spans is
+// certified again when the device never draws them.
+TEST(WidthsCli, MinPixelsSetsTheDomain) {
+    const auto all = run_normgen("widths --no-progress --pixels 1024 --forms restart:16 --csv -");
+    const auto long_only = run_normgen("widths --no-progress --pixels 1024 --min-pixels 1024 --forms restart:16 --csv -");
+    ASSERT_EQ(all.exit_code, 0) << all.err;
+    ASSERT_EQ(long_only.exit_code, 0) << long_only.err;
+    const Table a = parse(all.out), b = parse(long_only.out);
+    EXPECT_EQ(b.rows[0].at("min_pixels"), "1024");
+    EXPECT_EQ(b.rows[0].at("worst_pixels"), "1024");
+    EXPECT_LT(std::stoi(b.rows[0].at("cos_width")), std::stoi(a.rows[0].at("cos_width")));
+}
+
 TEST(WidthsCli, BadInputExitsTwoWithOneLine) {
     const std::pair<const char*, const char*> cases[] = {
         {"", "--pixels is required"},
         {"--pixels 2", "--pixels must list integers in [3, 16384], got 2"},
         {"--pixels 64 --target-shade8 -1", "--target-shade8"},
+        {"--pixels 64 --target-shade8 0.5,,1", "--target-shade8"},
+        {"--pixels 64 --target-shade8 0.5,x", "--target-shade8 must list numbers in [1e-09, 255], got 'x'"},
+        {"--pixels 64 --target-shade8 1,1", "--target-shade8"},
+        {"--pixels 64 --target-deg 0.1,nan", "--target-deg must list numbers in [1e-12, 180], got 'nan'"},
+        {"--pixels 64,16 --min-pixels 20", "--min-pixels 20 exceeds --pixels 16"},
+        {"--pixels 64 --min-pixels 2", "--min-pixels"},
+        {"--pixels 64 --setup-error-lsb 0.4", "--setup-error-lsb"},
         {"--pixels 64 --forms bogus", "unknown form 'bogus'"},
         {"--pixels 64 --psi-max-deg 200", "--psi-max-deg"},
         {"--pixels 64 --psi-min-deg 30 --psi-max-deg 20", "--psi-min-deg must not exceed --psi-max-deg"},
@@ -130,7 +184,7 @@ TEST(WidthsCli, HelpListsTheOptions) {
     const auto r = run_normgen("widths --help");
     EXPECT_EQ(r.exit_code, 0);
     for (const char* option : {"--pixels", "--target-shade8", "--target-deg", "--forms", "--psi-max-deg", "--csv", "--threads",
-                               "--no-progress"})
+                               "--no-progress", "--min-pixels", "--setup-error-lsb"})
         EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 }  // namespace

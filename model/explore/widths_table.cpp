@@ -1,0 +1,63 @@
+#include "widths_table.hpp"
+
+#include <cstdio>
+#include <limits>
+#include <string>
+
+namespace normgen::explore {
+
+namespace {
+std::string fixed(double value, int decimals) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    return text;
+}
+
+std::string configuration(const WidthsRow& row) {
+    const Candidate& k = *row.answer.choice;
+    const Form& f = *row.form_model;
+    std::string text = "W " + std::to_string(k.arith.width);
+    if (f.uses_cos_width()) text += " C " + std::to_string(k.arith.cos_width);
+    if (f.uses_rounding()) text += k.arith.rounding == ref::Rounding::nearest ? " nearest" : " truncate";
+    if (f.uses_carry_in()) text += " cin " + std::to_string(k.arith.carry_in);
+    return text;
+}
+
+void cells(std::ostream& out, const std::vector<std::string>& items, const std::vector<int>& widths) {
+    std::string line;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        std::string item = items[i];
+        if (i + 1 < items.size()) item.resize(std::max<std::size_t>(item.size(), static_cast<std::size_t>(widths[i])), ' ');
+        line += (i ? "  " : "") + item;
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out << line << '\n';
+}
+}  // namespace
+
+void write_widths_table(std::ostream& out, const WidthsTable& t) {
+    out << "Lines of " << t.domain.min_pixels << "..n pixels, psi " << fixed(t.domain.psi.lo_deg, 1) << ".."
+        << fixed(t.domain.psi.hi_deg, 1) << " deg, set-up codes within " << fixed(t.domain.setup_error_lsb, 3)
+        << " LSB; errors in 8-bit shade LSB (255 |N - ideal|). certified: proven bound; unbroken: no line found above the target.\n";
+    const std::vector<int> widths = {18, 5, 6, 9, 28, 7, 7, 6, 10, 7};
+    cells(out, {"form", "n", "target", "kind", "configuration", "bound", "worst", "at m", "total GE", "patent"}, widths);
+    for (const WidthsRow& row : t.rows) {
+        const WidthAnswer& a = row.answer;
+        std::vector<std::string> items = {row.form, std::to_string(row.pixels), fixed(row.target.shade8, 2), a.kind};
+        if (!a.choice) {
+            items.push_back("none: " + a.note);
+            cells(out, items, widths);
+            continue;
+        }
+        items.push_back(configuration(row));
+        const auto& bound = a.choice->bound;
+        items.push_back(bound && bound->normal < std::numeric_limits<double>::infinity() ? fixed(bound->shade8(), 3) : "-");
+        items.push_back(a.search.lines_tried > 0 ? fixed(a.search.worst.shade8, 3) : "-");
+        items.push_back(a.search.lines_tried > 0 ? std::to_string(a.search.worst.line.pixels) : "-");
+        items.push_back(fixed(a.choice->total_cost_ge, 0));
+        items.push_back(row.patent_total_cost_ge ? fixed(100 * a.choice->total_cost_ge / *row.patent_total_cost_ge, 0) + " %" : "-");
+        cells(out, items, widths);
+    }
+}
+
+}  // namespace normgen::explore
