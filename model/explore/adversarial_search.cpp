@@ -257,7 +257,7 @@ std::vector<TestLine> random_small_psi_lines(long long count, std::uint64_t seed
 
 std::vector<long long> short_spans(long long min_pixels, long long pixels) {
     std::vector<long long> spans;
-    for (long long m = std::max(3LL, min_pixels); m < pixels; m = m < 8 ? m + 1 : m + (m + 1) / 2) spans.push_back(m);
+    for (long long m = std::max(3LL, min_pixels); m < pixels; m = m < 8 ? m + 1 : 2 * m) spans.push_back(m);
     return spans;
 }
 
@@ -297,7 +297,7 @@ std::vector<TestLine> search_lines(const ref::ArithConfig& arith, long long pixe
     std::vector<TestLine> dense = dense_lines(options.psi, pixels, options.density);
     if (options.min_pixels > 0)
         for (const long long m : short_spans(options.min_pixels, pixels)) {
-            const std::vector<TestLine> shorter = dense_lines(options.psi, m, options.density / 4);
+            const std::vector<TestLine> shorter = dense_lines(options.psi, m, options.density / 8);
             dense.insert(dense.end(), shorter.begin(), shorter.end());
         }
     if (options.stop_at_break) dense = coarse_to_fine(dense);

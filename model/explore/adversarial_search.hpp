@@ -2,9 +2,9 @@
 // A search that tries to break an accuracy claim: the line, of any span length the device draws
 // (min_pixels .. n), on which a configuration's error is largest. A search can show that an answer
 // is wrong, never that it is right; the bound (error_bound.hpp) is what proves. Lines tried, in
-// order: dense psi in six planes (the sweep's, the three axis planes, two diagonal ones) at n
-// pixels and, coarser, at short spans; lines where the bound peaks and where register 13's code
-// changes with the span; seeded random small-psi pairs of random lengths; then a coordinate search
+// order: lines where the bound peaks and where register 13's code changes with the span; dense
+// psi in six planes (the sweep's, the three axis planes, two diagonal ones) at n pixels and,
+// coarser, at short spans; seeded random small-psi pairs of random lengths; then a coordinate search
 // over N_A, N_B and the length from the worst lines found.
 #include <atomic>
 #include <cstdint>
@@ -64,7 +64,8 @@ struct SearchResult {
 // Lines of `pixels` pixels.
 std::vector<TestLine> dense_lines(PsiRange psi, long long pixels, double density = 1);
 std::vector<TestLine> random_small_psi_lines(long long count, std::uint64_t seed, PsiRange psi, long long pixels);
-// The span lengths the search tries below n: every length to 8, then about 1.5 apart.
+// The span lengths the search tries below n, at an eighth of the dense angles: every length to 8,
+// then doubling.
 std::vector<long long> short_spans(long long min_pixels, long long pixels);
 
 // The lines the search tries before its local search, in order (coarse to fine with stop_at_break).

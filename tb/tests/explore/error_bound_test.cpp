@@ -3,6 +3,7 @@
 // No line may exceed the bound at its own psi, nor the bound over the whole range.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -170,19 +171,24 @@ TEST(ErrorBound, InfiniteWhereARegisterCouldWrap) {
 }  // namespace
 
 namespace {
-// The Done-when of the certified-widths issue: every certified answer for n = 64, 256, 1024 at
-// 0.5 shade LSB holds on lines the search never saw (fresh seeds, small psi in random planes).
-TEST(RegressionCertifiedAnswers, HoldOnLinesTheSearchNeverSaw) {
+// Every certified answer for n = 64, 256, 1024, 4096 at 0.5 shade LSB over spans of 3..n holds on
+// lines the search never saw (fresh seeds, small psi in random planes), at random lengths 3..n and
+// at n itself.
+TEST(RegressionCertifiedAnswers, HoldOnLinesTheSearchNeverSawAtEveryLength) {
     for (const char* name : {"patent", "feedback", "reinsch", "reinsch-scaled:12", "restart:16", "slerp"})
-        for (const long long n : {64LL, 256LL, 1024LL}) {
+        for (const long long n : {64LL, 256LL, 1024LL, 4096LL}) {
             const auto form = make_form(name);
-            const auto chosen = cheapest_certified(candidates(*form, exact_length(n, {0, 179.9}), true), {0.5, std::nullopt});
+            const auto chosen = cheapest_certified(candidates(*form, BoundDomain{3, n, {0, 179.9}, 0.5}, true), {0.5, std::nullopt});
             ASSERT_TRUE(chosen.has_value()) << name << " n " << n;
+            std::mt19937_64 rng(4242 + static_cast<std::uint64_t>(n));
+            std::uniform_real_distribution<double> log_length(std::log(3.0), std::log(static_cast<double>(n) + 1));
             double worst = 0;
-            for (const TestLine& line : random_lines(1500, 777000 + static_cast<std::uint64_t>(n))) {
-                const LineError e = measure_line(*form, chosen->arith, n, line);
+            long long k = 0;
+            for (const TestLine& line : random_lines(n >= 4096 ? 400 : 1500, 777000 + static_cast<std::uint64_t>(n))) {
+                const long long m = k++ % 4 == 0 ? n : std::clamp(static_cast<long long>(std::exp(log_length(rng))), 3LL, n);
+                const LineError e = measure_line(*form, chosen->arith, m, line);
                 worst = std::max(worst, e.shade8);
-                ASSERT_LE(e.shade8, chosen->bound->shade8()) << name << " n " << n << " psi " << e.psi_deg;
+                ASSERT_LE(e.shade8, chosen->bound->shade8()) << name << " n " << n << " m " << m << " psi " << e.psi_deg;
             }
             ASSERT_LE(worst, 0.5) << name << " n " << n;
         }

@@ -1,0 +1,62 @@
+// `normgen widths` end to end (the session a user runs, table and all) on the two queries the
+// device-widths work is held to, over the whole span domain 3..n, against the same queries over
+// lines of exactly n pixels (the narrower question answered before) in the same run. Wall and CPU
+// seconds of each; the ratio says what the domain costs. Usage: widths_bench [threads]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <time.h>
+
+#include "widths_session.hpp"
+
+using namespace normgen;
+
+namespace {
+double cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Seconds {
+    double wall, cpu;
+};
+
+Seconds run(tb::WidthsRequest request) {
+    request.no_progress = true;
+    const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = cpu_seconds();
+    std::ostringstream table;
+    tb::widths_session(tb::widths_job(request, "widths_bench"), table);
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), cpu_seconds() - cpu_start};
+}
+
+void query(const char* name, tb::WidthsRequest request) {
+    const Seconds domain = run(request);
+    request.min_pixels = std::stoll(request.pixels.substr(request.pixels.rfind(',') + 1));  // lines of n only (one n)
+    const bool one_n = request.pixels.find(',') == std::string::npos;
+    std::printf("%-44s 3..n: %6.1f s wall %6.1f s CPU", name, domain.wall, domain.cpu);
+    if (one_n) {
+        const Seconds exact = run(request);
+        std::printf("   n only: %6.1f s wall %6.1f s CPU   ratio %.2f (CPU)", exact.wall, exact.cpu, domain.cpu / exact.cpu);
+    }
+    std::printf("\n");
+}
+}  // namespace
+
+// libsystemc (which the session library pulls in) provides main and calls sc_main.
+int sc_main(int argc, char** argv) {
+    const int threads = argc > 1 ? std::atoi(argv[1]) : tb::all_cores();
+    std::printf("widths_bench: default forms, %d threads\n", threads);
+    tb::WidthsRequest r;
+    r.threads = threads;
+    r.pixels = "1024";
+    query("--pixels 1024", r);
+    r.pixels = "64,256,1024";
+    query("--pixels 64,256,1024", r);
+    r.pixels = "1920";
+    r.target_shade8 = "1,2";
+    query("--pixels 1920 --target-shade8 1,2", r);
+    return 0;
+}

@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""Worst error against span length m for certified configurations, the answer for lines of exactly
+n pixels beside the answer for every span of 3..n (docs/error-bound.md, "Every span up to n").
+
+Usage: plot_span_error.py NORMGEN OUT.png [--pixels N] [--pairs K]
+
+Runs `normgen sweep` (K seeded random line pairs and the short-span line of the domain issue, at
+every length to 8 and then about 1.4 apart up to N) for each configuration in CONFIGS and draws the
+worst over the lines at each m.
+"""
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+
+import matplotlib.pyplot as plt
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import style  # noqa: E402
+import sweep_csv  # noqa: E402
+
+# (label, form, W, C): the certified answers of `normgen widths --pixels 1024` for lines of exactly
+# 1024 pixels (--min-pixels 1024) and for every span 3..1024 (the default).
+CONFIGS = [("restart:16 W 19 C 6 (lines of 1024 only)", "restart:16", 19, 6, ":"),
+           ("restart:16 W 19 C 18 (every span 3..1024)", "restart:16", 19, 18, "-"),
+           ("patent W 31 C 30 (both)", "patent", 31, 30, "-")]
+ISSUE_LINE = "0.0,0.0,1.0 0.06293439140386105,0.0,-0.9980176663659945\n"
+
+
+def lengths(n):
+    m, out = 3, []
+    while m < n:
+        out.append(m)
+        m = m + 1 if m < 8 else int(m * 1.4)
+    return out + [n]
+
+
+def worst_by_length(normgen, form, w, c, n, pairs, lines_file):
+    pixels = ",".join(map(str, lengths(n)))
+    common = ["--forms", form, "--widths", str(w), "--cos-widths", str(c), "--rounding", "nearest", "--carry-in", "1",
+              "--pixels", pixels, "--no-progress"]
+    worst = {}
+    for source in (["--random-pairs", str(pairs)], ["--lines", lines_file]):
+        out = subprocess.run([normgen, "sweep", *common, *source], check=True, capture_output=True, text=True).stdout
+        with tempfile.NamedTemporaryFile("w", suffix=".csv", delete=False) as f:
+            f.write(out)
+        try:
+            rows = sweep_csv.read(f.name)
+        finally:
+            os.unlink(f.name)
+        for m, err in rows.groupby("pixels")["max_err_shade8_lsb"].max().items():
+            worst[int(m)] = max(worst.get(int(m), 0.0), float(err))
+    return sorted(worst.items())
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("normgen", help="the normgen binary")
+    parser.add_argument("out", help="the PNG to write")
+    parser.add_argument("--pixels", type=int, default=1024, help="the longest span n (default 1024)")
+    parser.add_argument("--pairs", type=int, default=300, help="random line pairs per length (default 300)")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as scratch:
+        lines_file = os.path.join(scratch, "issue_line.txt")
+        with open(lines_file, "w") as f:
+            f.write(ISSUE_LINE)
+        fig, ax = plt.subplots(figsize=(8, 4.8))
+        for label, form, w, c, linestyle in CONFIGS:
+            curve = worst_by_length(args.normgen, form, w, c, args.pixels, args.pairs, lines_file)
+            ax.loglog([m for m, _ in curve], [sweep_csv.FLOOR + e for _, e in curve], marker="o", ms=3, label=label,
+                      color=style.form_colour(form), ls=linestyle)
+    ax.axhline(0.5, **style.TARGET_LINE)
+    ax.set(xlabel="span length m, pixels", ylabel="worst error, 8-bit shade LSB",
+           title=f"certified for n = {args.pixels}: error on every shorter span")
+    ax.grid(True, which="both")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(args.out)
+    print(f"plot_span_error.py: wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()
