@@ -4,9 +4,9 @@
 #include <cmath>
 #include <mutex>
 #include <random>
-#include <thread>
 
 #include "sweep_grid.hpp"
+#include "worker_pool.hpp"
 
 namespace normgen::explore {
 
@@ -200,10 +200,7 @@ SearchResult worst_of(const Form& form, const ref::ArithConfig& arith, long long
         merge_into(result, local, options.target);
     };
     const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(lines.size())));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    run_workers(threads, work, &stop);
     return result;
 }
 
@@ -241,10 +238,7 @@ SearchResult adversarial_search(const Form& form, const ref::ArithConfig& arith,
         for (std::size_t i; (i = next++) < starts.size();)
             found[i] = local_search(form, arith, pixels, starts[i], options, options.seed + 7919 * (i + 1), evaluations[i]);
     };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::min<int>(options.threads, static_cast<int>(starts.size())); ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    run_workers(std::min<int>(options.threads, static_cast<int>(starts.size())), work);
     for (std::size_t i = 0; i < found.size(); ++i) {
         SearchResult r;
         r.worst = found[i];

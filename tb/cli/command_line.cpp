@@ -2,13 +2,50 @@
 
 #include <iostream>
 
+#include "field_text.hpp"
 #include "input_error.hpp"
 #include "standard_output.hpp"
 
 namespace normgen::cli {
 
+namespace {
+// CLI11 would take `--csv --pixels 8` as a --csv without a value and a stray 8, `--pixels 8
+// --pixels 9` as the last and `--flag=1` as a set flag; the contract names the mistake, so the
+// pairs are checked first, for every command alike.
+std::vector<std::string> checked_pairs(const CLI::App& app, const Args& args) {
+    std::vector<std::string> pairs;
+    std::map<std::string, int> seen;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        const std::size_t eq = arg.find('=');
+        const std::string name = arg.rfind("--", 0) == 0 ? arg.substr(0, eq) : "";
+        const CLI::Option* option = name.empty() ? nullptr : app.get_option_no_throw(name);
+        if (!option) throw InputError("unknown option '" + arg + "' (see --help)");
+        if (option->get_expected_max() == 0) {
+            if (eq != std::string::npos) throw InputError(name + " takes no value");
+            pairs.push_back(name);
+            continue;
+        }
+        if (seen[name]++) throw InputError(name + " given twice");
+        if (eq == std::string::npos) {
+            if (i + 1 >= args.size()) throw InputError(name + " needs a value");
+            // A value starting with "--" goes as --csv=--x.
+            if (args[i + 1].rfind("--", 0) == 0)
+                throw InputError(name + " needs a value, got the option '" + args[i + 1] + "'");
+            pairs.insert(pairs.end(), {name, args[++i]});
+        } else if (eq + 1 == arg.size()) {
+            pairs.insert(pairs.end(), {name, ""});  // CLI11 reads `--x=` as no value
+        } else {
+            pairs.push_back(arg);
+        }
+    }
+    return pairs;
+}
+}  // namespace
+
 std::optional<int> parse(CLI::App& app, const Args& args) {
-    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
+    const std::vector<std::string> pairs = checked_pairs(app, args);
+    std::vector<std::string> reversed(pairs.rbegin(), pairs.rend());  // CLI11 takes them last first
     try {
         app.parse(reversed);
     } catch (const CLI::CallForHelp&) {
@@ -22,6 +59,25 @@ std::optional<int> parse(CLI::App& app, const Args& args) {
         throw InputError(message);
     }
     return std::nullopt;
+}
+
+CLI::Validator number_in(const std::string& name, double min, double max, tb::Lower lower) {
+    const std::string range = std::string(lower == tb::Lower::open ? "(" : "[") + tb::real_text(min) + ", " + tb::real_text(max) + "]";
+    return CLI::Validator([=](std::string& text) {
+        tb::parse_number(name, text, min, max, lower);
+        return std::string();
+    }, "in " + range);
+}
+
+CLI::Validator integer_in(const std::string& name, long long min, long long max) {
+    return CLI::Validator([=](std::string& text) {
+        try {
+            tb::parse_integer(name, text, min, max);
+        } catch (const FieldError& e) {
+            throw InputError(e.what());  // named by its option already
+        }
+        return std::string();
+    }, "in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
 }
 
 std::string command_text(const std::string& program, const Args& args) {
@@ -42,38 +98,6 @@ void CommandLine::value(const std::string& name, const std::string& value_name, 
 
 void CommandLine::flag(const std::string& name, const std::string& help, const std::string& group) {
     app_.add_flag(name, flags_[name], help)->group(group);
-}
-
-std::optional<int> CommandLine::parse(const Args& args) {
-    // CLI11 would take `--csv --pixels 8` as a --csv without a value and a stray 8, and `--pixels
-    // 8 --pixels 9` as the last; the contract names the mistake, so the pairs are checked first.
-    std::vector<std::string> pairs;
-    std::map<std::string, int> seen;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& arg = args[i];
-        const std::size_t eq = arg.find('=');
-        const std::string name = arg.rfind("--", 0) == 0 ? arg.substr(0, eq) : "";
-        const CLI::Option* option = name.empty() ? nullptr : app_.get_option_no_throw(name);
-        if (!option) throw InputError("unknown option '" + arg + "' (see --help)");
-        if (option->get_expected_max() == 0) {
-            if (eq != std::string::npos) throw InputError(name + " takes no value");
-            pairs.push_back(name);
-            continue;
-        }
-        if (seen[name]++) throw InputError(name + " given twice");
-        if (eq == std::string::npos) {
-            if (i + 1 >= args.size()) throw InputError(name + " needs a value");
-            // A value starting with "--" goes as --csv=--x.
-            if (args[i + 1].rfind("--", 0) == 0)
-                throw InputError(name + " needs a value, got the option '" + args[i + 1] + "'");
-            pairs.insert(pairs.end(), {name, args[++i]});
-        } else if (eq + 1 == arg.size()) {
-            pairs.insert(pairs.end(), {name, ""});  // CLI11 reads `--x=` as no value
-        } else {
-            pairs.push_back(arg);
-        }
-    }
-    return cli::parse(app_, pairs);
 }
 
 }  // namespace normgen::cli

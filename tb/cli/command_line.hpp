@@ -12,9 +12,16 @@
 
 namespace normgen::cli {
 
-// Parses `args` into `app`. Returns 0 after --help (printed on standard output, checked), nullopt
-// when the command should go on; a parse error is an InputError.
+// The one parser path of every command: names unknown options, a value given to a flag
+// (`--no-progress=1`), missing values and options given twice, then parses `args` into `app`.
+// Returns 0 after --help (printed on standard output, checked), nullopt when the command should
+// go on; every error is an InputError.
 std::optional<int> parse(CLI::App& app, const Args& args);
+
+// Checks for typed CLI11 options, with the messages of tb::parse_number / tb::parse_integer:
+// finite (NaN passes CLI::Range), in range, the range printed as it is enforced.
+CLI::Validator number_in(const std::string& name, double min, double max, tb::Lower lower = tb::Lower::closed);
+CLI::Validator integer_in(const std::string& name, long long min, long long max);
 
 // "normgen sweep --widths 8..10": the command as given, for a CSV header.
 std::string command_text(const std::string& program, const Args& args);
@@ -28,8 +35,7 @@ public:
                const std::string& group = "Options");
     void flag(const std::string& name, const std::string& help, const std::string& group = "Options");
 
-    // cli::parse after naming unknown options, missing values and options given twice (InputErrors).
-    std::optional<int> parse(const Args& args);
+    std::optional<int> parse(const Args& args) { return cli::parse(app_, args); }
 
     using tb::OptionValues::flag;
     using tb::OptionValues::value;

@@ -12,7 +12,7 @@ namespace normgen::cli {
 namespace {
 void add_options(CLI::App& app, tb::RenderRequest& r) {
     app.add_option("--surface", r.surface, render::surface_names_help)->required();
-    app.add_option("--size", r.size, "image width and height, pixels")->required()->check(CLI::Range(tb::min_render_size, tb::max_render_size));
+    app.add_option("--size", r.size, "image width and height, pixels")->required()->check(integer_in("--size", tb::min_render_size, tb::max_render_size));
     app.add_option("--form", r.form, std::string("form computing the spans: ") + explore::form_names_help)
         ->capture_default_str();
     app.add_option("--width", r.arith.width, "W, normal registers, bits, 6..48")->capture_default_str();
@@ -27,7 +27,7 @@ void add_options(CLI::App& app, tb::RenderRequest& r) {
         ->capture_default_str();
     app.add_option("--specular-exp", r.specular_exp, "Phong specular exponent")
         ->capture_default_str()
-        ->check(CLI::Range(1.0, 1000.0));
+        ->check(number_in("--specular-exp", 1.0, 1000.0));
     app.add_option("--csv", r.csv, "per-pixel CSV (docs/render.md)")->required();
     app.add_flag("--quiet", r.quiet, "no summary on standard output, no 'wrote FILE' line; errors and the exit code stay");
 }

@@ -18,17 +18,17 @@ int command_widths(const Args& args) {
     app.add_option("--pixels", r.pixels, "n, pixels per line: a list, ranges A..B[:STEP], 3.." + std::to_string(tb::max_widths_pixels))
         ->required();
     app.add_option("--target-shade8", r.target_shade8, "largest error 255|N - ideal| allowed, 8-bit shade LSB")
-        ->check(CLI::Range(1e-9, 255.0))
+        ->check(number_in("--target-shade8", 1e-9, 255.0))
         ->capture_default_str();
-    app.add_option("--target-deg", r.target_deg, "largest angle to the ideal allowed, degrees (also)")->check(CLI::Range(1e-12, 180.0));
+    app.add_option("--target-deg", r.target_deg, "largest angle to the ideal allowed, degrees (also)")->check(number_in("--target-deg", 1e-12, 180.0));
     app.add_option("--forms", r.forms, "forms, as in normgen sweep")->capture_default_str();
-    app.add_option("--psi-min-deg", r.psi_min_deg, "lines with psi from this angle")->check(CLI::Range(0.0, explore::max_psi_deg))
+    app.add_option("--psi-min-deg", r.psi_min_deg, "lines with psi from this angle")->check(number_in("--psi-min-deg", 0.0, explore::max_psi_deg))
         ->capture_default_str();
-    app.add_option("--psi-max-deg", r.psi_max_deg, "lines with psi up to this angle")->check(CLI::Range(0.0, explore::max_psi_deg))
+    app.add_option("--psi-max-deg", r.psi_max_deg, "lines with psi up to this angle")->check(number_in("--psi-max-deg", 0.0, explore::max_psi_deg))
         ->capture_default_str();
     app.add_option("--csv", r.csv, "the CSV (default: standard output)");
-    app.add_option("--threads", r.threads, "search threads (default: all cores)")->check(CLI::Range(1, 256));
-    app.add_option("--seed", r.seed, "seed of the random small-psi lines")->check(CLI::Range(0LL, 1LL << 62))->capture_default_str();
+    app.add_option("--threads", r.threads, "search threads (default: all cores)")->check(integer_in("--threads", 1, 256));
+    app.add_option("--seed", r.seed, "seed of the random small-psi lines")->check(integer_in("--seed", 0, 1LL << 62))->capture_default_str();
     app.add_flag("--no-progress", r.no_progress, "no progress lines on standard error");
     if (const auto done = parse(app, args)) return *done;
     tb::widths_session(tb::widths_job(r, command_text("normgen widths", args)), std::cout);

@@ -1,6 +1,7 @@
 #include "field_text.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -18,6 +19,17 @@ long long parse_integer(const std::string& field, const std::string& text, long 
     if (text.empty() || *end != '\0' || errno == ERANGE)
         throw FieldError({field}, field + range + ", got '" + text + "'" + because);
     if (parsed < min || parsed > max) throw FieldError({field}, field + range + ", got " + text + because);
+    return parsed;
+}
+
+double parse_number(const std::string& name, const std::string& text, double min, double max, Lower lower) {
+    char* end = nullptr;
+    errno = 0;
+    const double parsed = std::strtod(text.c_str(), &end);
+    const bool below = lower == Lower::open ? !(parsed > min) : !(parsed >= min);
+    if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(parsed) || below || !(parsed <= max))
+        throw InputError(name + " must be a number in " + (lower == Lower::open ? "(" : "[") + real_text(min) + ", " +
+                         real_text(max) + "], got '" + text + "'");
     return parsed;
 }
 

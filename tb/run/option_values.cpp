@@ -1,10 +1,5 @@
 #include "option_values.hpp"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <sstream>
-
 #include "field_text.hpp"
 #include "input_error.hpp"
 
@@ -27,17 +22,7 @@ long long OptionValues::integer(const std::string& name, long long fallback, lon
 
 double OptionValues::real(const std::string& name, double fallback, double min, double max, Lower lower) const {
     const auto& v = value(name);
-    if (!v) return fallback;
-    char* end = nullptr;
-    errno = 0;
-    const double parsed = std::strtod(v->c_str(), &end);
-    const bool below = lower == Lower::open ? !(parsed > min) : !(parsed >= min);
-    if (v->empty() || *end != '\0' || errno == ERANGE || !std::isfinite(parsed) || below || parsed > max) {
-        std::ostringstream range;
-        range << (lower == Lower::open ? "(" : "[") << min << ", " << max << "]";
-        throw InputError(name + " must be a number in " + range.str() + ", got '" + *v + "'");
-    }
-    return parsed;
+    return v ? parse_number(name, *v, min, max, lower) : fallback;
 }
 
 }  // namespace normgen::tb

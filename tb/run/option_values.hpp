@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "field_text.hpp"
+
 namespace normgen::tb {
 
 class OptionValues {
@@ -17,8 +19,8 @@ public:
     // `why`, if given, follows the message in parentheses: where a bound comes from.
     long long integer(const std::string& name, long long fallback, long long min, long long max,
                       const std::string& why = "") const;
-    // A finite number in (min, max], or [min, max] with Lower::closed.
-    enum class Lower { open, closed };
+    // A finite number in (min, max], or [min, max] with Lower::closed (tb::parse_number).
+    using Lower = tb::Lower;
     double real(const std::string& name, double fallback, double min, double max, Lower lower = Lower::open) const;
 
 protected:

@@ -16,6 +16,12 @@ WidthsJob widths_job(const WidthsRequest& r, const std::string& command_line) {
     WidthsJob job;
     job.pixels = explore::parse_int_list(r.pixels, "--pixels", 3, max_widths_pixels);
     job.forms = explore::parse_forms(r.forms);
+    long double work = 0;  // the search's lines are n pixels long, per form: counted before any search
+    for (const long long n : job.pixels) work += static_cast<long double>(n) * static_cast<long double>(job.forms.size());
+    if (work > max_widths_work)
+        throw InputError("--pixels: the query has " + std::to_string(static_cast<long long>(work)) +
+                         " pixels over all forms (the sum of n times " + std::to_string(job.forms.size()) +
+                         " forms), more than " + std::to_string(max_widths_work) + ": narrow --pixels or --forms");
     job.target.shade8 = r.target_shade8;
     job.target.degrees = r.target_deg;
     job.psi_min_deg = r.psi_min_deg;

@@ -33,6 +33,9 @@ const char* const default_forms =
     "patent,feedback,reinsch,reinsch-scaled:12,restart:16,lyon,deering:256,linear-renorm,slerp";
 // The search tries about 1.4e4 lines of n pixels per configuration it searches in full.
 constexpr long long max_widths_pixels = 16384;
+// The work cap, like sweep's grid cap: the sum of n over --pixels times the forms (every form at
+// n = 16384 four times over, or 3..16384 refused at once rather than run for days).
+constexpr long long max_widths_work = 1LL << 20;
 
 struct WidthsRequest {
     std::string pixels, forms = default_forms, csv;

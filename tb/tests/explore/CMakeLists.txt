@@ -10,6 +10,7 @@ add_executable(explore_tests
   sweep_shard_test.cpp
   sweep_shard_cli_test.cpp
   widths_cli_test.cpp
+  worker_pool_test.cpp
   ../cli/run_binary.cpp)
 target_link_libraries(explore_tests PRIVATE normgen_explore GTest::gtest_main)
 target_include_directories(explore_tests PRIVATE ../cli)
