@@ -61,10 +61,11 @@ int guarded(const std::string& who, const std::function<int()>& body) {
 int sc_main(int argc, char* argv[]) {
     (void)banner_disabled;
     const std::string first = argc >= 2 ? argv[1] : "";
-    if (first == "--version" || first == "-V") {
-        std::cout << "normgen " << NORMGEN_VERSION << " (SystemC " << sc_core::sc_release() << ")\n";
-        return 0;
-    }
+    if (first == "--version" || first == "-V")
+        return guarded("normgen", [] {
+            std::cout << "normgen " << NORMGEN_VERSION << " (SystemC " << sc_core::sc_release() << ")\n";
+            return 0;
+        });
     if (argc < 2) {
         print_usage(std::cerr);
         return 2;

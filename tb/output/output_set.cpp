@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "input_error.hpp"
+#include "standard_output.hpp"
 
 namespace normgen::output {
 
@@ -31,6 +32,9 @@ void announce_written_files(bool on) { announce = on; }
 
 void OutputSet::commit() {
     for (const auto& f : files_) f->finish();
+    // Exit 2 promises no file under its final name: what the command printed so far must have
+    // reached standard output before the first rename.
+    finish_standard_output();
     for (const auto& f : files_) f->publish();
     if (!announce) return;
     for (const auto& f : files_)

@@ -17,6 +17,9 @@ public:
     // `-` is standard output.
     AtomicFile& add(const std::string& path, const std::string& option);
     void discard(const AtomicFile& file);  // not written after all: its temporary is removed
+    // Finishes every file, checks standard output (what the command printed before), then renames
+    // each onto its target: an error in any leaves none of them under its final name. Whatever
+    // the command still prints after commit must not be able to fail it.
     void commit();
 
 private:

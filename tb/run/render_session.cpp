@@ -103,8 +103,8 @@ void render_session(const RenderJob& r, const render::SpanDevice& device, std::o
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const render::RenderSummary summary = render::summarize(image);
     render::write_render_csv(csv.stream(), image, header(r, device, phong, image, summary));
+    print_summary(out, r, image, summary, seconds);  // before the commit, which checks standard output
     outputs.commit();
-    print_summary(out, r, image, summary, seconds);
 }
 
 }  // namespace normgen::tb
