@@ -22,6 +22,22 @@ std::string name_of(const std::string& path) {
     const std::size_t slash = path.rfind('/');
     return slash == std::string::npos ? path : path.substr(slash + 1);
 }
+
+// A dangling symlink names the file it points to: that is what is created (a link to an
+// existing file is written through too), the link itself stays. Follows a chain of links.
+std::string link_target(const std::string& path, const std::string& cannot) {
+    std::string current = path;
+    for (int depth = 0; depth < 40; ++depth) {
+        struct stat s {};
+        if (lstat(current.c_str(), &s) != 0 || !S_ISLNK(s.st_mode)) return current;
+        char buffer[PATH_MAX];
+        const ssize_t n = readlink(current.c_str(), buffer, sizeof buffer - 1);
+        if (n <= 0) throw InputError(cannot + std::strerror(errno));
+        const std::string target(buffer, static_cast<std::size_t>(n));
+        current = target.front() == '/' ? target : directory_of(current) + "/" + target;
+    }
+    throw InputError(cannot + std::strerror(ELOOP));
+}
 }  // namespace
 
 std::string directory_of(const std::string& path) {
@@ -56,13 +72,15 @@ OutputTarget check_target(const std::string& path, const std::string& option) {
     } else if (errno != ENOENT && errno != ENOTDIR) {
         throw InputError(cannot + std::strerror(errno));
     }
-    const std::string dir = directory_of(t.exists ? t.resolved : path);
-    if (stat(dir.c_str(), &s) != 0) throw InputError(cannot + "directory '" + dir + "' does not exist");
-    if (!S_ISDIR(s.st_mode)) throw InputError(cannot + "'" + dir + "' is not a directory");
-    if (access(dir.c_str(), W_OK) != 0) throw InputError(cannot + "directory '" + dir + "' is not writable");
+    const std::string created = t.exists ? t.resolved : link_target(path, cannot);
+    const std::string via = created == path || t.exists ? "" : "(a symlink to '" + created + "') ";
+    const std::string dir = directory_of(created);
+    if (stat(dir.c_str(), &s) != 0) throw InputError(cannot + via + "directory '" + dir + "' does not exist");
+    if (!S_ISDIR(s.st_mode)) throw InputError(cannot + via + "'" + dir + "' is not a directory");
+    if (access(dir.c_str(), W_OK) != 0) throw InputError(cannot + via + "directory '" + dir + "' is not writable");
     if (!t.exists) {
         const std::string real_dir = real_path(dir);
-        t.resolved = real_dir + (real_dir.back() == '/' ? "" : "/") + name_of(path);
+        t.resolved = real_dir + (real_dir.back() == '/' ? "" : "/") + name_of(created);
     }
     return t;
 }
