@@ -14,6 +14,22 @@ void check_end(const ref::Vec3& v, const std::string& where, const char* which) 
     const double largest = std::max(std::fabs(v.x), std::max(std::fabs(v.y), std::fabs(v.z)));
     if (!(largest > 0)) throw InputError(where + ": " + which + " is not a non-zero vector");
 }
+
+// The next row of `in` into `row`, false at the end; InputError past max_row_chars characters
+// (`--lines /dev/zero` is one endless row) or past max_file_rows rows (endless blank rows).
+bool next_row(std::istream& in, std::string& row, long long number, const std::string& file) {
+    row.clear();
+    if (number > max_file_rows && in.peek() != std::char_traits<char>::eof())
+        throw InputError(file + ": more than " + std::to_string(max_file_rows) + " rows (comments and blank rows count)");
+    for (int c; (c = in.get()) != std::char_traits<char>::eof();) {
+        if (c == '\n') return true;
+        if (row.size() >= static_cast<std::size_t>(max_row_chars))
+            throw InputError(file + " row " + std::to_string(number) + ": longer than " + std::to_string(max_row_chars) +
+                             " characters");
+        row.push_back(static_cast<char>(c));
+    }
+    return !row.empty();
+}
 }  // namespace
 
 std::vector<LineEnds> read_line_file(const std::string& path, const std::string& option) {
@@ -21,7 +37,7 @@ std::vector<LineEnds> read_line_file(const std::string& path, const std::string&
     if (!in) throw InputError(option + ": cannot read '" + path + "'");
     std::vector<LineEnds> lines;
     std::string row;
-    for (long long number = 1; std::getline(in, row); ++number) {
+    for (long long number = 1; next_row(in, row, number, option + " " + path); ++number) {
         if (const auto hash = row.find('#'); hash != std::string::npos) row.erase(hash);
         std::istringstream fields(row);
         std::string a, b, extra;
