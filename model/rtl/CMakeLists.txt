@@ -4,7 +4,7 @@
 add_library(normgen_rtl STATIC device_harness.cpp leaf_block.cpp verilated_device.cpp verilated_library.cpp
   verilog_blocks.cpp verilog_netlist.cpp)
 target_include_directories(normgen_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(normgen_rtl PUBLIC normgen_pin ${CMAKE_DL_LIBS})
+target_link_libraries(normgen_rtl PUBLIC normgen_pin normgen_output ${CMAKE_DL_LIBS})  # output: child processes, scratch cleanup
 
 # The RTL tests, the Verilated model and synthesis need these; a missing one stops the configure
 # rather than leaving those parts silently out (tools/setup.sh installs them).

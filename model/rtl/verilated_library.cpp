@@ -1,28 +1,27 @@
 #include "verilated_library.hpp"
 
 #include <dlfcn.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-extern char** environ;
+#include "child_process.hpp"
+#include "temporaries.hpp"
 
 namespace normgen::rtl {
 
 namespace fs = std::filesystem;
 
 namespace {
-// Bumped when the glue's ABI or the build recipe changes: old entries are then not reused.
-constexpr const char* recipe = "normgen-rtl-2 verilator --cc -O3; c++ -std=c++17 -O2 -fPIC -shared, shared runtime objects";
+// Bumped when the glue's ABI or the build recipe changes (3: device.so.sum): old entries are then not reused.
+constexpr const char* recipe = "normgen-rtl-3 verilator --cc -O3; c++ -std=c++17 -O2 -fPIC -shared, shared runtime objects";
 constexpr const char* library_name = "device.so";
 
 std::runtime_error failure(const std::string& what) { return std::runtime_error("--model rtl: " + what); }
@@ -51,35 +50,75 @@ bool on_path(const std::string& tool) {
     return false;
 }
 
-// Runs argv with standard output and error appended to `log`; the exit status, -1 if not started.
+// Runs argv with standard output and error appended to `log`, as a child that ends with normgen
+// (output::run_child); the exit status, -1 if not started.
 int run_logged(const std::vector<std::string>& argv, const fs::path& log) {
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    pid_t pid = 0;
-    const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (spawned != 0) return -1;
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR) return -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return output::run_child(argv, {log.string(), true});
 }
 
-// The first line a command prints (verilator --version, --getenv VERILATOR_ROOT).
-std::string first_line_of(const std::vector<std::string>& argv, const fs::path& scratch) {
-    fs::remove(scratch);
-    if (run_logged(argv, scratch) != 0) throw failure("'" + argv[0] + " " + argv[1] + "' failed");
-    std::ifstream in(scratch);
+// A private directory for scratch files (never the cache: it may be read-only), gone with it.
+class ScratchDirectory {
+public:
+    ScratchDirectory() {
+        std::error_code error;
+        std::string pattern = (fs::temp_directory_path(error) / "normgen-rtl-XXXXXX").string();
+        if (error || !mkdtemp(pattern.data()))
+            throw failure("cannot create a scratch directory in '" + fs::path(pattern).parent_path().string() +
+                          "' (set TMPDIR)");
+        path_ = pattern;
+        slot_ = output::track_scratch_directory(path_.string());
+    }
+    ~ScratchDirectory() {
+        std::error_code error;
+        fs::remove_all(path_, error);
+        output::untrack_temporary(slot_);
+    }
+    const fs::path& path() const { return path_; }
+
+private:
+    fs::path path_;
+    int slot_ = -1;
+};
+
+// The first line a command prints (verilator --version, --getenv VERILATOR_ROOT), at most 4096 characters.
+std::string first_line_of(const std::vector<std::string>& argv) {
+    const ScratchDirectory scratch;
+    const fs::path out = scratch.path() / "out";
+    if (run_logged(argv, out) != 0) throw failure("'" + argv[0] + " " + argv[1] + "' failed");
+    std::ifstream in(out);
     std::string line;
-    std::getline(in, line);
-    fs::remove(scratch);
+    for (int c; line.size() < 4096 && (c = in.get()) != std::char_traits<char>::eof() && c != '\n';)
+        line.push_back(static_cast<char>(c));
     return line;
 }
+
+// size and FNV-1a hash of a file, as "SIZE HASH": recorded beside device.so when it is built and
+// compared before every dlopen (a truncated library would end the process in SIGBUS).
+std::string file_sum(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return "";
+    std::uint64_t h = 14695981039346656037ULL, size = 0;
+    std::vector<char> buffer(1 << 16);
+    while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
+        const std::size_t n = static_cast<std::size_t>(in.gcount());
+        for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(buffer[i])) * 1099511628211ULL;
+        size += n;
+    }
+    return std::to_string(size) + " " + hex(h);
+}
+constexpr const char* sum_name = "device.so.sum";
+
+std::string recorded_sum(const fs::path& entry) {
+    std::ifstream in(entry / sum_name);
+    std::string line;
+    for (int c; line.size() < 64 && (c = in.get()) != std::char_traits<char>::eof() && c != '\n';)
+        line.push_back(static_cast<char>(c));
+    return line;
+}
+
+bool writable(const fs::path& dir) { return access(dir.c_str(), W_OK) == 0; }
+
+std::string set_cache_hint() { return "set NORMGEN_RTL_CACHE to a writable directory"; }
 
 std::vector<std::string> compiler() {
     std::istringstream words(environment("CXX").empty() ? "c++" : environment("CXX"));
@@ -129,11 +168,26 @@ std::vector<std::string> compile_command(const std::string& root, const std::str
     return cxx;
 }
 
+// A build directory while it is built: a signal removes it (and ends the compilers first); a
+// failed build keeps it, its build.log named in the message.
+class RemovedOnSignal {
+public:
+    explicit RemovedOnSignal(const fs::path& dir) : slot_(output::track_scratch_directory(dir.string())) {}
+    ~RemovedOnSignal() { output::untrack_temporary(slot_); }
+    RemovedOnSignal(const RemovedOnSignal&) = delete;
+    RemovedOnSignal& operator=(const RemovedOnSignal&) = delete;
+
+private:
+    int slot_;
+};
+
 // A fresh build directory beside the entries, renamed to `entry` once complete: another process
 // that completed the same entry first wins, and this copy goes.
 fs::path build_directory(const fs::path& cache) {
     std::string pattern = (cache / ".build-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw failure("cannot create a build directory in '" + cache.string() + "'");
+    if (!mkdtemp(pattern.data()))
+        throw failure("cannot create a build directory in the cache '" + cache.string() + "' (" + std::strerror(errno) +
+                      "): " + set_cache_hint());
     return pattern;
 }
 void move_into_place(const fs::path& dir, const fs::path& entry, const char* marker) {
@@ -149,6 +203,7 @@ fs::path runtime_objects(const fs::path& cache, const std::string& key_text, con
     const fs::path entry = cache / ("runtime-" + hex(fnv1a(key_text + '\n' + root)));
     if (fs::exists(entry / "verilated_threads.o")) return entry;
     const fs::path dir = build_directory(cache), log = dir / "build.log";
+    const RemovedOnSignal removed(dir);
     for (const char* name : {"verilated", "verilated_threads"}) {
         std::vector<std::string> cxx = compile_command(root, "");
         cxx.insert(cxx.end(), {"-c", root + "/include/" + name + ".cpp", "-o", (dir / (std::string(name) + ".o")).string()});
@@ -191,6 +246,9 @@ void build(const std::vector<VerilogFile>& files, const std::string& glue_text, 
     cxx.insert(cxx.end(), {"-o", (dir / library_name).string()});
     if (run_logged(cxx, log) != 0)
         throw failure("compiling the Verilated device failed (" + cxx[0] + ", log: " + log.string() + ")");
+    std::ofstream sum(dir / sum_name);
+    sum << file_sum(dir / library_name) << '\n';
+    if (!sum.flush()) throw failure("cannot write '" + (dir / sum_name).string() + "'");
 }
 }  // namespace
 
@@ -208,23 +266,39 @@ fs::path verilated_library(const std::vector<VerilogFile>& files, const DeviceCo
     const fs::path cache = rtl_cache_directory();
     std::error_code error;
     fs::create_directories(cache, error);
-    if (error) throw failure("cannot create the cache directory '" + cache.string() + "': " + error.message());
+    if (error)
+        throw failure("cannot create the cache directory '" + cache.string() + "': " + error.message() + ": " + set_cache_hint());
 
-    const std::string version = first_line_of({"verilator", "--version"}, cache / (".version-" + std::to_string(getpid())));
+    const std::string version = first_line_of({"verilator", "--version"});
     const std::string glue_text = glue(config);
     const std::string tools = std::string(recipe) + '\n' + version + '\n' + environment("CXX");
     std::uint64_t key = fnv1a(tools + '\n' + glue_text);
     for (const VerilogFile& f : files) key = fnv1a(f.name + '\n' + f.text, key);
-    const fs::path entry = cache / hex(key);
-    if (fs::exists(entry / library_name)) return entry / library_name;
+    const fs::path entry = cache / hex(key), library = entry / library_name;
+    if (fs::exists(library)) {
+        const std::string recorded = recorded_sum(entry), found = file_sum(library);
+        if (!recorded.empty() && recorded == found) return library;
+        if (!writable(cache))
+            throw failure("the cache entry '" + library.string() + "' is damaged (size and hash " + found + ", built as " +
+                          (recorded.empty() ? "unrecorded" : recorded) + ") and the cache is not writable: remove the entry, or " +
+                          set_cache_hint());
+        // Rebuilt below: the damaged entry is moved aside first (a rename onto an empty directory).
+        const fs::path aside = build_directory(cache);
+        if (std::rename(entry.c_str(), aside.c_str()) != 0 && fs::exists(library))
+            throw failure("cannot replace the damaged cache entry '" + entry.string() + "': " + std::strerror(errno));
+        fs::remove_all(aside, error);
+    } else if (!writable(cache)) {
+        throw failure("the cache directory '" + cache.string() + "' is not writable and holds no entry for this "
+                      "configuration: " + set_cache_hint());
+    }
 
-    const std::string root =
-        first_line_of({"verilator", "--getenv", "VERILATOR_ROOT"}, cache / (".root-" + std::to_string(getpid())));
+    const std::string root = first_line_of({"verilator", "--getenv", "VERILATOR_ROOT"});
     const fs::path runtime = runtime_objects(cache, tools, root);
     const fs::path dir = build_directory(cache);
+    const RemovedOnSignal removed(dir);
     build(files, glue_text, dir, root, runtime);
     move_into_place(dir, entry, library_name);
-    return entry / library_name;
+    return library;
 }
 
 VerilatedModel::VerilatedModel(const fs::path& library) {

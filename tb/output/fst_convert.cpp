@@ -1,18 +1,14 @@
 #include "fst_convert.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
-#include <vector>
 
+#include "child_process.hpp"
 #include "input_error.hpp"
-
-extern char** environ;
+#include "temporaries.hpp"
 
 namespace normgen::output {
 
@@ -37,23 +33,17 @@ std::string find_vcd2fst(const std::string& option) {
 void convert_to_fst(const std::string& vcd2fst, AtomicFile& vcd, AtomicFile& fst) {
     vcd.finish();
     // vcd2fst opens its output by name and truncates it: the FST's temporary keeps its inode,
-    // so the AtomicFile publishes what vcd2fst wrote.
-    std::vector<std::string> args = {vcd2fst, "--vcdname=" + vcd.temporary(), "--fstname=" + fst.temporary()};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);  // its banner
-    pid_t child = 0;
-    const int spawned = posix_spawn(&child, vcd2fst.c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (spawned != 0) throw std::runtime_error("cannot start " + vcd2fst);
-    int status = 0;
-    while (waitpid(child, &status, 0) < 0)
-        if (errno != EINTR) throw std::runtime_error("waiting for " + vcd2fst + " failed");
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        throw std::runtime_error(vcd2fst + " failed to convert the VCD into " + fst.target().path);
+    // so the AtomicFile publishes what vcd2fst wrote. Its scratch FSTNAME.hier goes on every exit.
+    // vcd2fst may write a new inode under the temporary's name, which the AtomicFile would not
+    // take for its own: while it runs, a signal removes the name whatever it holds.
+    const std::string hier = fst.temporary() + ".hier";
+    const int slots[] = {track_scratch_name(hier), track_scratch_name(fst.temporary())};
+    const int status = run_child({vcd2fst, "--vcdname=" + vcd.temporary(), "--fstname=" + fst.temporary()},
+                                 {"/dev/null", false});  // its banner
+    std::remove(hier.c_str());
+    if (status != 0) std::remove(fst.temporary().c_str());
+    for (const int slot : slots) untrack_temporary(slot);
+    if (status != 0) throw std::runtime_error(vcd2fst + " failed to convert the VCD into " + fst.target().path);
 }
 
 }  // namespace normgen::output

@@ -1,11 +1,17 @@
 #include "temporaries.hpp"
 
+#include <dirent.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <iterator>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
@@ -14,14 +20,17 @@ namespace normgen::output {
 
 namespace {
 // Fixed storage, no allocation: the handler may only read it (async-signal-safe).
+enum class Kind { own_file, name, directory };
 struct Slot {
     std::atomic<int> state{0};  // 0 free, 1 being filled, 2 tracked
     char path[PATH_MAX];
+    Kind kind;
     dev_t dev;
     ino_t ino;
 };
 constexpr int slot_count = 32;
 Slot slots[slot_count];
+std::atomic<pid_t> children[8];
 const int cleanup_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGABRT};
 
 bool is_own(const char* path, dev_t dev, ino_t ino) {
@@ -29,9 +38,43 @@ bool is_own(const char* path, dev_t dev, ino_t ino) {
     return lstat(path, &s) == 0 && s.st_dev == dev && s.st_ino == ino;
 }
 
+// The tree under the directory `at` in `parent`, with async-signal-safe calls only.
+void remove_tree(int parent, const char* at, int depth) {
+    const int fd = openat(parent, at, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) return;
+    alignas(8) char buffer[4096];
+    for (long n; depth < 16 && (n = syscall(SYS_getdents64, fd, buffer, sizeof buffer)) > 0;)
+        for (long offset = 0; offset < n;) {
+            const auto* entry = reinterpret_cast<const dirent64*>(buffer + offset);
+            offset += entry->d_reclen;
+            const char* name = entry->d_name;
+            if (name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'))) continue;
+            if (unlinkat(fd, name, 0) != 0 && errno == EISDIR) {
+                remove_tree(fd, name, depth + 1);
+                unlinkat(fd, name, AT_REMOVEDIR);
+            }
+        }
+    close(fd);
+}
+
 void on_signal(int signal) {
-    for (Slot& s : slots)
-        if (s.state.load() == 2 && is_own(s.path, s.dev, s.ino)) unlink(s.path);
+    // The children first: a helper still running could write its output again.
+    for (auto& child : children)
+        if (const pid_t pid = child.load(); pid > 0) {
+            kill(-pid, SIGTERM);
+            kill(pid, SIGTERM);
+            int status;
+            while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+        }
+    for (Slot& s : slots) {
+        if (s.state.load() != 2) continue;
+        if (s.kind == Kind::own_file && is_own(s.path, s.dev, s.ino)) unlink(s.path);
+        if (s.kind == Kind::name) unlink(s.path);
+        if (s.kind == Kind::directory) {
+            remove_tree(AT_FDCWD, s.path, 0);
+            rmdir(s.path);
+        }
+    }
     // The default action, as if normgen had no handler: the exit status still names the signal.
     struct sigaction action {};
     action.sa_handler = SIG_DFL;
@@ -51,9 +94,8 @@ void install_handlers() {
         sigaction(signal, &action, nullptr);
     }
 }
-}  // namespace
 
-int track_temporary(const std::string& path, dev_t dev, ino_t ino) {
+int track(const std::string& path, Kind kind, dev_t dev, ino_t ino) {
     static std::once_flag installed;
     std::call_once(installed, install_handlers);
     if (path.size() >= PATH_MAX) throw std::length_error("temporary path too long: " + path);
@@ -61,6 +103,7 @@ int track_temporary(const std::string& path, dev_t dev, ino_t ino) {
         int expected = 0;
         if (!slots[i].state.compare_exchange_strong(expected, 1)) continue;
         std::memcpy(slots[i].path, path.c_str(), path.size() + 1);
+        slots[i].kind = kind;
         slots[i].dev = dev;
         slots[i].ino = ino;
         slots[i].state.store(2);
@@ -68,6 +111,23 @@ int track_temporary(const std::string& path, dev_t dev, ino_t ino) {
     }
     throw std::length_error("more than 32 temporary files at once");
 }
+}  // namespace
+
+int track_temporary(const std::string& path, dev_t dev, ino_t ino) { return track(path, Kind::own_file, dev, ino); }
+int track_scratch_name(const std::string& path) { return track(path, Kind::name, 0, 0); }
+int track_scratch_directory(const std::string& path) { return track(path, Kind::directory, 0, 0); }
+
+int track_child(pid_t pid) {
+    static std::once_flag installed;
+    std::call_once(installed, install_handlers);
+    for (int i = 0; i < static_cast<int>(std::size(children)); ++i) {
+        pid_t expected = 0;
+        if (children[i].compare_exchange_strong(expected, pid)) return i;
+    }
+    throw std::length_error("more than 8 child processes at once");
+}
+
+void untrack_child(int slot) { children[slot].store(0); }
 
 void untrack_temporary(int slot) { slots[slot].state.store(0); }
 
