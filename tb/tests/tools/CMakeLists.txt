@@ -3,3 +3,10 @@ add_test(NAME tools.help
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python -m unittest -v test_tools_help
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(tools.help PROPERTIES LABELS "integration" ENVIRONMENT "NORMGEN_TOOLS=${PROJECT_SOURCE_DIR}/tools")
+
+# tools/cluster_sweep.py's output rules, failures and signals under pytest (docs/robustness.md).
+add_test(NAME tools.cluster_sweep_robustness
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest test_cluster_sweep.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(tools.cluster_sweep_robustness PROPERTIES LABELS "integration" TIMEOUT 300
+  ENVIRONMENT "NORMGEN_TOOLS=${PROJECT_SOURCE_DIR}/tools;NORMGEN_BINARY=$<TARGET_FILE:normgen>;PYTHONDONTWRITEBYTECODE=1")
