@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -37,9 +38,42 @@ std::string read_file(const std::string& path) {
     return s.str();
 }
 
+namespace {
+// One directory per test process under $TMPDIR, removed with everything in it when the process
+// ends: the suite leaves /tmp as it found it.
+class TestDirectory {
+public:
+    TestDirectory() {
+        const char* dir = std::getenv("TMPDIR");
+        std::string pattern = std::string(dir && *dir ? dir : "/tmp") + "/normgen_test_XXXXXX";
+        if (!mkdtemp(pattern.data())) std::abort();
+        path_ = pattern;
+    }
+    ~TestDirectory() {
+        std::error_code error;
+        std::filesystem::permissions(path_, std::filesystem::perms::owner_all, std::filesystem::perm_options::add, error);
+        std::filesystem::remove_all(path_, error);
+    }
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+};
+}  // namespace
+
 std::string temp_path(const std::string& name) {
-    const char* dir = std::getenv("TMPDIR");
-    return std::string(dir ? dir : "/tmp") + "/normgen_test_" + std::to_string(getpid()) + "_" + name;
+    static const TestDirectory directory;
+    return directory.path() + "/" + name;
+}
+
+ProcessResult run_normgen(const std::string& args, const std::string& stdout_path) {
+    const std::string err = temp_path("stderr.txt");
+    const std::string command = std::string(NORMGEN_BINARY) + " " + args + " >" + stdout_path + " 2>" + err + " </dev/null";
+    const int status = std::system(command.c_str());
+    ProcessResult r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.err = without_asan_stack_notice(read_file(err));
+    return r;
 }
 
 }  // namespace normgen::test

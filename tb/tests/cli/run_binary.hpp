@@ -11,12 +11,15 @@ struct ProcessResult {
 };
 
 ProcessResult run_normgen(const std::string& args);
+// The same with standard output sent to `stdout_path` (/dev/full); `out` stays empty.
+ProcessResult run_normgen(const std::string& args, const std::string& stdout_path);
 
 // `err` without AddressSanitizer's notice that it cannot unpoison SystemC's coroutine stacks when
 // an exception is thrown after the kernel ran (printed once per process, ASan builds only): it is
 // the sanitizer's line, not normgen's. Real ASan reports stay.
 std::string without_asan_stack_notice(const std::string& err);
 std::string read_file(const std::string& path);
-std::string temp_path(const std::string& name);  // a fresh path under the test's temp directory
+// `name` in the test process's own directory under $TMPDIR, removed with it when the process ends.
+std::string temp_path(const std::string& name);
 
 }  // namespace normgen::test

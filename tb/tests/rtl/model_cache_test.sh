@@ -3,7 +3,11 @@
 # error and exit 3. failing: a compiler that fails (CXX=false), one line naming the build log,
 # exit 3, no entry. concurrent: two runs building the same entry (and Verilator's runtime) at
 # once both pass and leave one complete entry and one runtime, no build directory.
-# usage: model_cache_test.sh NORMGEN WORK missing|failing|concurrent
+# damaged: a truncated device.so in a copy of the populated cache CACHE is found before dlopen
+# (no SIGBUS) and rebuilt; in a read-only copy it is refused in one line naming the entry and
+# NORMGEN_RTL_CACHE. read-only: a read-only populated cache runs and gains no file; a read-only
+# cache without the entry is one line naming the directory and NORMGEN_RTL_CACHE.
+# usage: model_cache_test.sh NORMGEN WORK missing|failing|concurrent|damaged|read-only [CACHE]
 normgen=$1 work=$2 mode=$3
 rm -rf "$work" && mkdir -p "$work" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
@@ -28,6 +32,54 @@ if [ "$mode" = failing ]; then
     [ -f "$log" ] || fail "no build log at '$log'"
     [ "$(find "$work/cache" -name device.so | wc -l)" -eq 0 ] || fail "a failed build left a library"
     echo "PASS: $(cat "$work/err")"
+    exit 0
+fi
+if [ "$mode" = damaged ] || [ "$mode" = read-only ]; then
+    fixture=$4
+    cp -r "$fixture" "$work/cache" || fail "no populated cache at '$fixture'"
+    find "$work/cache" -name '.build-*' -prune -exec rm -rf {} +
+    chmod -R a+rX "$work" && chmod 777 "$work" && mkdir -m 777 "$work/tmp"
+    # As root, write bits do not stop a write: the read-only runs are those of nobody.
+    as_reader() { if [ "$(id -u)" -eq 0 ]; then setpriv --reuid=nobody --regid=nogroup --clear-groups "$@"; else "$@"; fi; }
+    read_only() { chmod -R a-w "$work/cache"; }
+fi
+if [ "$mode" = damaged ]; then
+    [ -n "$(find "$work/cache" -name device.so.sum)" ] || fail "the populated cache has no device.so with a recorded sum"
+    for library in "$work"/cache/*/device.so; do head -c 5000 "$library" >"$work/short" && cp "$work/short" "$library"; done
+    read_only
+    as_reader env TMPDIR="$work/tmp" NORMGEN_RTL_CACHE="$work/cache" "$normgen" run --model rtl --pixels 4 --rows 0 \
+        >"$work/out" 2>"$work/err"
+    code=$?
+    [ "$code" -eq 3 ] || fail "read-only, damaged: exit $code, expected 3: $(cat "$work/err")"
+    [ "$(wc -l <"$work/err")" -eq 1 ] || fail "expected one line on stderr: $(cat "$work/err")"
+    grep -q "the cache entry '$work/cache/[0-9a-f]*/device.so' is damaged .*NORMGEN_RTL_CACHE" "$work/err" || fail "$(cat "$work/err")"
+    library=$(sed "s/.*the cache entry '\([^']*\)'.*/\1/" "$work/err")
+    chmod -R u+w "$work/cache"
+    TMPDIR="$work/tmp" NORMGEN_RTL_CACHE="$work/cache" "$normgen" run --model rtl --pixels 4 --rows 0 >"$work/out" 2>"$work/err" ||
+        fail "writable, damaged: exit $?: $(cat "$work/err")"
+    grep -q "^result: PASS" "$work/out" || fail "the rebuilt device did not pass"
+    [ "$(wc -c <"$library")" -gt 5000 ] || fail "the damaged library was not rebuilt"
+    [ -z "$(ls -A "$work/tmp")" ] || fail "scratch left in TMPDIR: $(ls -A "$work/tmp")"
+    [ -z "$(find "$work/cache" -maxdepth 1 -name '.*' ! -name . )" ] || fail "left in the cache: $(ls -A "$work/cache")"
+    echo "PASS: damaged entry refused read-only, rebuilt when writable"
+    exit 0
+fi
+if [ "$mode" = read-only ]; then
+    read_only
+    before=$(ls -AR "$work/cache" | md5sum)
+    as_reader env TMPDIR="$work/tmp" NORMGEN_RTL_CACHE="$work/cache" "$normgen" run --model rtl --pixels 4 --rows 0 \
+        >"$work/out" 2>"$work/err" || fail "read-only populated cache: exit $?: $(cat "$work/err")"
+    grep -q "^result: PASS" "$work/out" || fail "no PASS from the read-only cache"
+    [ "$(ls -AR "$work/cache" | md5sum)" = "$before" ] || fail "the read-only cache changed"
+    [ -z "$(ls -A "$work/tmp")" ] || fail "scratch left in TMPDIR: $(ls -A "$work/tmp")"
+    as_reader env TMPDIR="$work/tmp" NORMGEN_RTL_CACHE="$work/cache" "$normgen" run --model rtl --pixels 4 --rows 0 \
+        --width 9 --cos-width 9 >"$work/out" 2>"$work/err"
+    code=$?
+    [ "$code" -eq 3 ] || fail "read-only, no entry: exit $code, expected 3: $(cat "$work/err")"
+    [ "$(wc -l <"$work/err")" -eq 1 ] || fail "expected one line on stderr: $(cat "$work/err")"
+    grep -q "the cache directory '$work/cache' is not writable .*NORMGEN_RTL_CACHE" "$work/err" || fail "$(cat "$work/err")"
+    chmod -R u+w "$work/cache"
+    echo "PASS: read-only populated cache runs; without the entry: $(cat "$work/err")"
     exit 0
 fi
 [ "$mode" = concurrent ] || fail "unknown mode '$mode'"
