@@ -43,17 +43,24 @@ void remove_tree(int parent, const char* at, int depth) {
     const int fd = openat(parent, at, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
     if (fd < 0) return;
     alignas(8) char buffer[4096];
-    for (long n; depth < 16 && (n = syscall(SYS_getdents64, fd, buffer, sizeof buffer)) > 0;)
-        for (long offset = 0; offset < n;) {
-            const auto* entry = reinterpret_cast<const dirent64*>(buffer + offset);
-            offset += entry->d_reclen;
-            const char* name = entry->d_name;
-            if (name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'))) continue;
-            if (unlinkat(fd, name, 0) != 0 && errno == EISDIR) {
-                remove_tree(fd, name, depth + 1);
-                unlinkat(fd, name, AT_REMOVEDIR);
+    // Reading on while removing may skip entries: read again from the start until a pass removes nothing.
+    for (bool removed = true; removed && depth < 16;) {
+        removed = false;
+        lseek(fd, 0, SEEK_SET);
+        for (long n; (n = syscall(SYS_getdents64, fd, buffer, sizeof buffer)) > 0;)
+            for (long offset = 0; offset < n;) {
+                const auto* entry = reinterpret_cast<const dirent64*>(buffer + offset);
+                offset += entry->d_reclen;
+                const char* name = entry->d_name;
+                if (name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'))) continue;
+                if (unlinkat(fd, name, 0) == 0) {
+                    removed = true;
+                } else if (errno == EISDIR) {
+                    remove_tree(fd, name, depth + 1);
+                    removed = unlinkat(fd, name, AT_REMOVEDIR) == 0 || removed;
+                }
             }
-        }
+    }
     close(fd);
 }
 
@@ -95,9 +102,13 @@ void install_handlers() {
     }
 }
 
-int track(const std::string& path, Kind kind, dev_t dev, ino_t ino) {
+void ensure_handlers() {
     static std::once_flag installed;
     std::call_once(installed, install_handlers);
+}
+
+int track(const std::string& path, Kind kind, dev_t dev, ino_t ino) {
+    ensure_handlers();
     if (path.size() >= PATH_MAX) throw std::length_error("temporary path too long: " + path);
     for (int i = 0; i < slot_count; ++i) {
         int expected = 0;
@@ -118,8 +129,7 @@ int track_scratch_name(const std::string& path) { return track(path, Kind::name,
 int track_scratch_directory(const std::string& path) { return track(path, Kind::directory, 0, 0); }
 
 int track_child(pid_t pid) {
-    static std::once_flag installed;
-    std::call_once(installed, install_handlers);
+    ensure_handlers();
     for (int i = 0; i < static_cast<int>(std::size(children)); ++i) {
         pid_t expected = 0;
         if (children[i].compare_exchange_strong(expected, pid)) return i;

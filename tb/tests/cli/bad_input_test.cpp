@@ -305,8 +305,8 @@ TEST(BadInput, AValueWithANewlineStillGivesOneLine) {
         {"run --width '1\n2'", {"--width must be an integer in [6, 48], got '1\\n2'"}},
         {"ref --csv '" + temp_path("no\ndir") + "/x.csv'", {"--csv: cannot write", "no\\ndir", "does not exist"}},
         {"run --delay 'gate=1ns\nx'", {"--delay gate takes times", "1ns\\nx"}},
-        // A value CLI11 checks (widths, render) is quoted in CLI11's message: a tab in it is escaped too.
-        {"render --surface sphere --csv x.csv --size '1\t2'", {"--size: Value 1\\t2 not in range 8 to 2048"}},
+        // A typed option of widths or render has the same message: a tab in it is escaped too.
+        {"render --surface sphere --csv x.csv --size '1\t2'", {"--size must be an integer in [8, 2048], got '1\\t2'"}},
     });
 }
 

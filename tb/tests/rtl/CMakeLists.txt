@@ -79,19 +79,19 @@ endforeach()
 
 add_executable(rtl_model_tests rtl_model_test.cpp lock_step.cpp)
 target_link_libraries(rtl_model_tests PRIVATE normgen_test_support normgen_sc_gtest_main normgen_rtl)
-# testing::TempDir() in the build tree, not /tmp: the suite leaves /tmp as it found it.
-file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 gtest_discover_tests(rtl_model_tests TEST_FILTER "-*Regression*" PROPERTIES LABELS "integration"
-  ENVIRONMENT "NORMGEN_RTL_CACHE=${rtl_cache};TEST_TMPDIR=${CMAKE_CURRENT_BINARY_DIR}/tmp/" FIXTURES_REQUIRED rtl_cache)
+  ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache} FIXTURES_REQUIRED rtl_cache)
 gtest_discover_tests(rtl_model_tests TEST_FILTER "*Regression*" PROPERTIES LABELS "regression"
-  ENVIRONMENT "NORMGEN_RTL_CACHE=${rtl_cache};TEST_TMPDIR=${CMAKE_CURRENT_BINARY_DIR}/tmp/" FIXTURES_REQUIRED rtl_cache)
+  ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache} FIXTURES_REQUIRED rtl_cache)
 
 set(cache_test ${CMAKE_CURRENT_SOURCE_DIR}/model_cache_test.sh)
 add_test(NAME rtl_model_without_verilator
   COMMAND ${cache_test} $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/without_verilator missing)
 add_test(NAME rtl_model_build_failure
   COMMAND ${cache_test} $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/build_failure failing)
-set_tests_properties(rtl_model_without_verilator rtl_model_build_failure PROPERTIES LABELS "integration")
+add_test(NAME rtl_model_build_signal
+  COMMAND ${cache_test} $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/build_signal signal)
+set_tests_properties(rtl_model_without_verilator rtl_model_build_failure rtl_model_build_signal PROPERTIES LABELS "integration")
 # A damaged entry and a read-only cache, on copies of the populated fixture cache.
 foreach(mode damaged read-only)
   add_test(NAME rtl_model_cache_${mode}

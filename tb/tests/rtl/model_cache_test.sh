@@ -7,7 +7,9 @@
 # (no SIGBUS) and rebuilt; in a read-only copy it is refused in one line naming the entry and
 # NORMGEN_RTL_CACHE. read-only: a read-only populated cache runs and gains no file; a read-only
 # cache without the entry is one line naming the directory and NORMGEN_RTL_CACHE.
-# usage: model_cache_test.sh NORMGEN WORK missing|failing|concurrent|damaged|read-only [CACHE]
+# signal: SIGTERM while the compiler builds an entry ends the compiler's process group too and
+# leaves no build directory in the cache and no scratch in TMPDIR.
+# usage: model_cache_test.sh NORMGEN WORK missing|failing|concurrent|damaged|read-only|signal [CACHE]
 normgen=$1 work=$2 mode=$3
 rm -rf "$work" && mkdir -p "$work" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
@@ -80,6 +82,32 @@ if [ "$mode" = read-only ]; then
     grep -q "the cache directory '$work/cache' is not writable .*NORMGEN_RTL_CACHE" "$work/err" || fail "$(cat "$work/err")"
     chmod -R u+w "$work/cache"
     echo "PASS: read-only populated cache runs; without the entry: $(cat "$work/err")"
+    exit 0
+fi
+if [ "$mode" = signal ]; then
+    mkdir "$work/tmp"
+    TMPDIR="$work/tmp" NORMGEN_RTL_CACHE="$work/cache" "$normgen" run --model rtl --pixels 4 --width 10 --cos-width 10 \
+        >"$work/out" 2>"$work/err" &
+    pid=$! child=
+    for _ in $(seq 1 1200); do
+        if ls -d "$work"/cache/.build-* >/dev/null 2>&1; then child=$(pgrep -P $pid | head -1); [ -n "$child" ] && break; fi
+        sleep 0.05
+    done
+    [ -n "$child" ] || { kill $pid; fail "no build started"; }
+    descendants() { for p in $(pgrep -P "$1"); do echo "$p"; descendants "$p"; done; }
+    helpers=$(descendants $pid)
+    kill -TERM $pid
+    wait $pid
+    code=$?
+    [ "$code" -eq 143 ] || fail "exit $code, expected 143 (SIGTERM)"
+    sleep 1
+    for p in $helpers; do
+        state=$(ps -o stat= -p "$p")
+        case "$state" in ''|Z*) ;; *) fail "helper $p still running: $(ps -o args= -p "$p")" ;; esac
+    done
+    [ -z "$(ls -A "$work/cache" | grep '^\.build-')" ] || fail "a build directory was left: $(ls -A "$work/cache")"
+    [ -z "$(ls -A "$work/tmp")" ] || fail "scratch left in TMPDIR: $(ls -A "$work/tmp")"
+    echo "PASS: SIGTERM during the build of an entry: compiler ended, no build directory left"
     exit 0
 fi
 [ "$mode" = concurrent ] || fail "unknown mode '$mode'"

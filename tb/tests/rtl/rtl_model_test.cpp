@@ -68,7 +68,7 @@ TEST(RtlTestbench, ScoreboardAndCheckersPassWithAVcdOfThePins) {
     options.config = config;
     options.model = tb::DeviceModel::rtl;
     options.timing_checks = tb::TimingLimits{};
-    options.vcd_path = testing::TempDir() + "rtl_testbench";
+    options.vcd_path = "rtl_testbench";  // in the test's working directory, its build tree; removed below
     const auto jobs = random_lines(config, 16, 20, 3, 64);
     PinRun run = run_pin(options, jobs);
     EXPECT_TRUE(run.result.finished);
@@ -91,6 +91,7 @@ TEST(RtlTestbench, ScoreboardAndCheckersPassWithAVcdOfThePins) {
     for (std::size_t at = text.find("$var"); at != std::string::npos; at = text.find("$var", at + 1)) ++vars;
     EXPECT_EQ(vars, 20u);
     EXPECT_NE(text.find("pin_35_busy"), std::string::npos);
+    std::filesystem::remove(options.vcd_path + ".vcd");
 }
 
 }  // namespace
