@@ -1,7 +1,8 @@
 #pragma once
-// The command line on CLI11: CLI11 holds every option, prints the help and parses. Commands with
-// typed options (widths, render) bind them to a request with CLI11 checking the ranges; the others
-// take their values as text in a CommandLine, typed by tb::OptionValues into the contract messages.
+// The command line on CLI11: CLI11 holds every option, prints the help and parses, every command
+// through cli::parse. Commands with typed options (widths, render) bind them to a request, checked
+// by number_in / integer_in; the others take their values as text in a CommandLine, typed by
+// tb::OptionValues; both give the same contract messages (tb/run/field_text.hpp).
 #include <optional>
 #include <string>
 
