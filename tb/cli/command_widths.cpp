@@ -25,20 +25,20 @@ int command_widths(const Args& args) {
         ->capture_default_str();
     app.add_option("--target-deg", r.target_deg, "largest angle to the ideal allowed, degrees, in [1e-12, 180] (also): a list");
     app.add_option("--min-pixels", r.min_pixels, "answers hold for every span from this length to n")
-        ->check(CLI::Range(3LL, tb::max_widths_pixels))
+        ->check(integer_in("--min-pixels", 3, tb::max_widths_pixels))
         ->capture_default_str();
     app.add_option("--setup-error-lsb", r.setup_error_lsb,
                    "the set-up unit delivers every loaded code within this many LSB (0.5: correctly rounded, 1: faithful)")
-        ->check(CLI::Range(0.5, 4.0))
+        ->check(number_in("--setup-error-lsb", 0.5, 4.0))
         ->capture_default_str();
     app.add_option("--forms", r.forms, "forms, as in normgen sweep")->capture_default_str();
-    app.add_option("--psi-min-deg", r.psi_min_deg, "lines with psi from this angle")->check(CLI::Range(0.0, explore::max_psi_deg))
+    app.add_option("--psi-min-deg", r.psi_min_deg, "lines with psi from this angle")->check(number_in("--psi-min-deg", 0.0, explore::max_psi_deg))
         ->capture_default_str();
-    app.add_option("--psi-max-deg", r.psi_max_deg, "lines with psi up to this angle")->check(CLI::Range(0.0, explore::max_psi_deg))
+    app.add_option("--psi-max-deg", r.psi_max_deg, "lines with psi up to this angle")->check(number_in("--psi-max-deg", 0.0, explore::max_psi_deg))
         ->capture_default_str();
     app.add_option("--csv", r.csv, "the CSV into this file; - : the CSV alone on standard output (default: a table there)");
-    app.add_option("--threads", r.threads, "search threads (default: all cores)")->check(CLI::Range(1, 256));
-    app.add_option("--seed", r.seed, "seed of the random small-psi lines")->check(CLI::Range(0LL, 1LL << 62))->capture_default_str();
+    app.add_option("--threads", r.threads, "search threads (default: all cores)")->check(integer_in("--threads", 1, 256));
+    app.add_option("--seed", r.seed, "seed of the random small-psi lines")->check(integer_in("--seed", 0, 1LL << 62))->capture_default_str();
     app.add_flag("--no-progress", r.no_progress, "no progress lines on standard error");
     if (const auto done = parse(app, args)) return *done;
     tb::widths_session(tb::widths_job(r, command_text("normgen widths", args)), std::cout);

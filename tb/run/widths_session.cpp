@@ -31,6 +31,13 @@ WidthsJob widths_job(const WidthsRequest& r, const std::string& command_line) {
     }
     for (const double shade : shades)
         for (const auto& angle : angles) job.targets.push_back({shade, angle});
+    long double work = 0;  // the search's lines are at most n pixels long, per form and target: counted before any search
+    for (const long long n : job.pixels)
+        work += static_cast<long double>(n) * static_cast<long double>(job.forms.size()) * static_cast<long double>(job.targets.size());
+    if (work > max_widths_work)
+        throw InputError("--pixels: the query has " + std::to_string(static_cast<long long>(work)) +
+                         " pixels (the sum of n, times " + std::to_string(job.forms.size()) + " forms and " +
+                         std::to_string(job.targets.size()) + " targets), more than " + std::to_string(max_widths_work) + ": narrow --pixels, --forms or the targets");
     job.min_pixels = r.min_pixels;
     job.setup_error_lsb = r.setup_error_lsb;
     job.psi_min_deg = r.psi_min_deg;
