@@ -53,8 +53,8 @@ TEST(Reliability, NonFiniteValuesFailTheRangeOfEveryFloatingOption) {
         const std::string v = nan;
         expect_input_error("widths --pixels 8 --psi-max-deg " + v, "--psi-max-deg must be a number in [0, 179.9], got '" + v + "'");
         expect_input_error("widths --pixels 8 --psi-min-deg " + v, "--psi-min-deg must be a number in [0, 179.9], got '" + v + "'");
-        expect_input_error("widths --pixels 8 --target-shade8 " + v, "--target-shade8 must be a number in [1e-09, 255], got '" + v + "'");
-        expect_input_error("widths --pixels 8 --target-deg " + v, "--target-deg must be a number in [1e-12, 180], got '" + v + "'");
+        expect_input_error("widths --pixels 8 --target-shade8 " + v, "--target-shade8 must list numbers in [1e-09, 255], got '" + v + "'");
+        expect_input_error("widths --pixels 8 --target-deg " + v, "--target-deg must list numbers in [1e-12, 180], got '" + v + "'");
         expect_input_error("render --surface sphere --size 8 --csv " + temp_path("r.csv") + " --specular-exp " + v,
                            "--specular-exp must be a number in [1, 1000], got '" + v + "'");
         expect_input_error("run --clock-ns " + v, "--clock-ns must be a number in (0, 1e+09], got '" + v + "'");
@@ -65,7 +65,7 @@ TEST(Reliability, NonFiniteValuesFailTheRangeOfEveryFloatingOption) {
     }
     EXPECT_FALSE(fs::exists(temp_path("r.csv")));
     // The range as the code enforces it (it said "Value 0 not in range 0.000000 to 255.000000").
-    expect_input_error("widths --pixels 8 --target-shade8 0", "--target-shade8 must be a number in [1e-09, 255], got '0'");
+    expect_input_error("widths --pixels 8 --target-shade8 0", "--target-shade8 must list numbers in [1e-09, 255], got '0'");
     expect_input_error("widths --pixels 8 --threads 0", "--threads must be an integer in [1, 256], got 0");
     expect_input_error("render --surface sphere --size 7 --csv " + temp_path("r.csv"), "--size must be an integer in [8, 2048], got 7");
     // A line file's vectors are checked the same way.
