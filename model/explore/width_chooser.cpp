@@ -8,6 +8,7 @@
 
 #include "gate_cost.hpp"
 #include "sweep_grid.hpp"
+#include "worker_pool.hpp"
 
 namespace normgen::explore {
 
@@ -22,7 +23,7 @@ bool WidthTarget::met_by(const ErrorBound& b) const {
     return b.shade8() <= shade8 && (!degrees || b.degrees() <= *degrees);
 }
 
-std::vector<Candidate> candidates(const Form& form, const BoundDomain& domain, bool with_bounds) {
+std::vector<Candidate> candidates(const Form& form, const BoundDomain& domain, bool with_bounds, int threads) {
     std::vector<Candidate> all;
     const std::vector<int> widths = [] {
         std::vector<int> w;
@@ -47,9 +48,17 @@ std::vector<Candidate> candidates(const Form& form, const BoundDomain& domain, b
                     k.cost = form.cost(k.arith, domain.pixels);
                     k.cost_ge = cost_ge(k.cost);
                     k.total_cost_ge = k.cost_ge;
-                    if (with_bounds) k.bound = form.error_bound(k.arith, domain);
                     all.push_back(k);
                 }
+    if (with_bounds) {
+        // One C at a time per thread: the candidates of one C share the bound's interval terms.
+        std::atomic<std::size_t> next{0};
+        run_workers(threads, [&] {
+            for (std::size_t i; (i = next++) < cos_widths.size();)
+                for (Candidate& k : all)
+                    if (k.arith.cos_width == cos_widths[i]) k.bound = form.error_bound(k.arith, domain);
+        });
+    }
     auto key = [](const Candidate& k) {
         return std::make_tuple(k.total_cost_ge, k.cost.register_bits, k.arith.width, k.arith.cos_width,
                                static_cast<int>(k.arith.rounding), -k.arith.carry_in);
@@ -92,7 +101,9 @@ private:
 };
 }  // namespace
 
-std::vector<WidthAnswer> choose_widths(const WidthQuery& q) { return choose_widths(q, candidates(*q.form, q.domain, true)); }
+std::vector<WidthAnswer> choose_widths(const WidthQuery& q) {
+    return choose_widths(q, candidates(*q.form, q.domain, true, q.search.threads));
+}
 
 std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Candidate>& all) {
     const Form& form = *q.form;

@@ -44,15 +44,15 @@ struct WidthQuery {
 };
 
 // Every configuration over the form's axes (unused axes hold the sweep's placeholders), in
-// order of total_cost_ge, then register bits, W, C, rounding, carry-in.
-std::vector<Candidate> candidates(const Form& form, const BoundDomain& domain, bool with_bounds);
+// order of total_cost_ge, then register bits, W, C, rounding, carry-in; bounds on `threads` threads.
+std::vector<Candidate> candidates(const Form& form, const BoundDomain& domain, bool with_bounds, int threads = 1);
 
 // The cheapest candidate whose bound meets the target (a pure scan over `all`).
 std::optional<Candidate> cheapest_certified(const std::vector<Candidate>& all, const WidthTarget& target);
 
 // Both answers. Throws std::logic_error if the search finds a line above a certified bound.
 std::vector<WidthAnswer> choose_widths(const WidthQuery& query);
-// The same over candidates(*query.form, query.domain, true), computed once for several targets.
+// The same over candidates(*query.form, query.domain, true, ...), computed once for several targets.
 std::vector<WidthAnswer> choose_widths(const WidthQuery& query, const std::vector<Candidate>& all);
 
 }  // namespace normgen::explore

@@ -122,10 +122,10 @@ void widths_session(const WidthsJob& job, std::ostream& standard_output) {
             q.domain = {job.min_pixels, n, {job.psi_min_deg, job.psi_max_deg}, job.setup_error_lsb};
             q.search.threads = job.threads;
             q.search.seed = job.seed;
-            const std::vector<explore::Candidate> all = explore::candidates(*form, q.domain, true);
+            const std::vector<explore::Candidate> all = explore::candidates(*form, q.domain, true, job.threads);
             auto reference_n = patent_by_n.find(n);
             if (reference_n == patent_by_n.end())
-                reference_n = patent_by_n.emplace(n, form->name() == "patent" ? all : explore::candidates(*patent_form, q.domain, true)).first;
+                reference_n = patent_by_n.emplace(n, form->name() == "patent" ? all : explore::candidates(*patent_form, q.domain, true, job.threads)).first;
             const std::vector<explore::Candidate>& patent = reference_n->second;
             for (const explore::WidthTarget& target : job.targets) {
                 q.target = target;
