@@ -1,5 +1,7 @@
 #include "form.hpp"
 
+#include "setup_unit.hpp"
+
 namespace normgen::explore {
 
 ref::LineSetup patent_setup(ref::Vec3 na, ref::Vec3 nb, long long pixels, const ref::ArithConfig& arith) {
@@ -7,6 +9,23 @@ ref::LineSetup patent_setup(ref::Vec3 na, ref::Vec3 nb, long long pixels, const 
     config.arith = arith;
     config.counter_width = ref::max_counter_width;  // the sweep measures arithmetic, not counter 14
     return ref::setup_line(na, nb, pixels, config);
+}
+
+ref::LineSetup patent_setup(const ref::LineSetup& line, const ref::ArithConfig& arith) {
+    ref::LineSetup s = patent_setup(line.na, line.nb, line.pixels, arith);
+    if (line.device_guard_bits != ref::setup_exact) {
+        DeviceConfig config = DeviceConfig::preset("corrected");
+        config.arith = arith;
+        config.counter_width = ref::max_counter_width;
+        ref::load_from_setup_unit(s, config, line.device_guard_bits);
+    }
+    return s;
+}
+
+std::array<ref::code_t, 3> reload_normal(const LineInput& line, long long t, const ref::ArithConfig& arith) {
+    if (line.setup.device_guard_bits == ref::setup_exact) return quantize_normal(line.ideal.vec(t), arith);
+    return ref::setup_unit_for(line.setup, arith, ref::max_counter_width, line.setup.device_guard_bits)
+        .normal(t, arith.frac_bits(), arith.min_code(), arith.max_code());
 }
 
 std::array<ref::code_t, 3> quantize_normal(ref::Vec3 v, const ref::ArithConfig& arith) {

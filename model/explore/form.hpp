@@ -55,9 +55,12 @@ public:
 // The patent's set-up (pins 16-23) for `arith`: codes of N(0), N(1) and cos phi, by
 // ref::setup_line with a counter wide enough for any line the sweep takes.
 ref::LineSetup patent_setup(ref::Vec3 na, ref::Vec3 nb, long long pixels, const ref::ArithConfig& arith);
-inline ref::LineSetup patent_setup(const ref::LineSetup& line, const ref::ArithConfig& arith) {
-    return patent_setup(line.na, line.nb, line.pixels, arith);
-}
+// With line.device_guard_bits >= 0 (or ref::setup_auto_guard_bits), the codes are the set-up
+// unit's (--setup device, docs/setup-unit.md).
+ref::LineSetup patent_setup(const ref::LineSetup& line, const ref::ArithConfig& arith);
+
+// Restart's reload N(t): the nearest codes of the ideal normal, or the set-up unit's.
+std::array<ref::code_t, 3> reload_normal(const LineInput& line, long long t, const ref::ArithConfig& arith);
 
 // Nearest W-bit codes of a real normal, saturated, as the external unit loads them.
 std::array<ref::code_t, 3> quantize_normal(ref::Vec3 v, const ref::ArithConfig& arith);

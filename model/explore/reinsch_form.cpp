@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "fixed_cut.hpp"
+#include "setup_unit.hpp"
 
 namespace normgen::explore {
 
@@ -26,6 +27,14 @@ ScaledCoefficient scale_coefficient(double k, int cos_width) {
 }
 
 ScaledCoefficient line_coefficient(const ref::LineSetup& setup, int cos_width) {
+    if (setup.device_guard_bits != ref::setup_exact) {  // the set-up unit's k (docs/setup-unit.md)
+        ref::ArithConfig arith;
+        arith.width = cos_width;  // F from C: k keeps C significant bits
+        arith.cos_width = cos_width;
+        const ref::UnitCoefficient k = ref::setup_unit_for(setup, arith, ref::max_counter_width, setup.device_guard_bits)
+                                           .coefficient_k(cos_width, (1 << reinsch_exponent_bits) - 8);
+        return {k.mantissa, k.frac_bits};
+    }
     const double half_phi_sin = std::sin(setup.phi / 2);
     return scale_coefficient(4 * half_phi_sin * half_phi_sin, cos_width);
 }

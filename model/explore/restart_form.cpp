@@ -19,10 +19,10 @@ void RestartForm::run(const LineInput& line, const ref::ArithConfig& arith, Line
     // The first segment is the patent's own set-up, so K >= n gives the patent form exactly.
     const ref::LineSetup s = patent_setup(line.setup, arith);
     for (long long start = 0; start < s.pixels; start += period_) {
-        const auto n0 = start == 0 ? s.n0 : quantize_normal(line.ideal.vec(start), arith);
+        const auto n0 = start == 0 ? s.n0 : reload_normal(line, start, arith);
         metrics.add(start, n0, false);
         if (start + 1 >= s.pixels) break;
-        const auto n1 = start == 0 ? s.n1 : quantize_normal(line.ideal.vec(start + 1), arith);
+        const auto n1 = start == 0 ? s.n1 : reload_normal(line, start + 1, arith);
         metrics.add(start + 1, n1, false);
         run_recurrence(n0, n1, s.cos_code, start + 1, std::min(start + period_, s.pixels), arith, metrics);
     }

@@ -49,6 +49,7 @@ public:
                 const std::size_t line = unit / chunks_per_line_, chunk = unit % chunks_per_line_;
                 if (line != cached_line) {
                     setup = line_setup(lines_[line]);
+                    setup.device_guard_bits = options_.setup_guard_bits;
                     ideal = std::make_unique<IdealLine>(setup);
                     cached_line = line;
                 }
@@ -56,7 +57,8 @@ public:
                 const std::size_t end = std::min(points_.size(), (chunk + 1) * chunk_size_);
                 Batch batch;
                 for (std::size_t p = chunk * chunk_size_; p < end && !stop_; ++p) {
-                    if (options_.lane_engine && !options_.trace_pixels && lane_eligible(points_[p])) {
+                    if (options_.lane_engine && !options_.trace_pixels && options_.setup_guard_bits == ref::setup_exact &&
+                        lane_eligible(points_[p])) {
                         batch.index[batch.count++] = p;
                         if (batch.count == lane_count) run_batch(input, line, batch);
                         continue;

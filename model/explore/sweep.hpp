@@ -26,6 +26,9 @@ struct SweepOptions {
     bool trace_pixels = false;
     bool lane_engine = true;  // the patent form's points through run_patent_lanes (same results; off: one by one)
     double threshold_shade8 = 0.5;
+    // --setup: ref::setup_exact, or the set-up unit at these guard bits (ref::setup_auto_guard_bits:
+    // each point's default); the lane engine takes only the exact set-up.
+    int setup_guard_bits = ref::setup_exact;
     double progress_interval_s = 1.0;
     std::function<void(const SweepProgress&)> progress;  // called from the calling thread
 };

@@ -2,8 +2,12 @@
 add_library(normgen_ref STATIC
   device_config.cpp
   fixed_point.cpp
+  cordic.cpp
   line_setup.cpp
   reference_line.cpp
+  setup_unit.cpp
+  setup_unit_bound.cpp
   variant.cpp
   vec3.cpp)
 target_include_directories(normgen_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(normgen_ref PUBLIC quadmath)

@@ -15,6 +15,8 @@ constexpr double antiparallel_limit_rad = 1e-6;
 // Below this |N_B - N_A (N_A.N_B)| the inputs are treated as parallel: psi = 0, N(t) = N_A.
 constexpr double parallel_limit = 1e-12;
 
+constexpr int setup_exact = -1, setup_auto_guard_bits = -2;
+
 struct LineSetup {
     Vec3 na, nb;                  // unit inputs (normalised copies of what was given)
     Vec3 nk;                      // unit vector orthogonal to na in the plane of na, nb (0 if parallel)
@@ -28,6 +30,10 @@ struct LineSetup {
     std::array<code_t, 3> n1{};   // pins 17/19/21
     code_t cos_code = 0;          // pin 22
     long long counter = 0;        // pin 23 (n-2 or n-3, per the variant)
+    // -1: the codes are the double-precision set-up's (--setup exact); else they are the set-up
+    // unit's at these guard bits (--setup device, docs/setup-unit.md); setup_auto_guard_bits: at
+    // the guard bits that give 1/32 LSB at each configuration's widths.
+    int device_guard_bits = -1;
 
     Vec3 ideal(long long t) const;   // closed form (6): na cos(t phi) + nk sin(t phi)
 };

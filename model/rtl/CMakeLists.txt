@@ -5,6 +5,10 @@ add_library(normgen_rtl STATIC device_harness.cpp leaf_block.cpp verilated_devic
   verilog_blocks.cpp verilog_netlist.cpp)
 target_include_directories(normgen_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(normgen_rtl PUBLIC normgen_pin ${CMAKE_DL_LIBS})
+# The external set-up unit's Verilog (docs/setup-unit.md): plain C++ on normgen_ref.
+add_library(normgen_setup_rtl STATIC setup_unit_verilog.cpp)
+target_include_directories(normgen_setup_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(normgen_setup_rtl PUBLIC normgen_ref)
 
 # The RTL tests, the Verilated model and synthesis need these; a missing one stops the configure
 # rather than leaving those parts silently out (tools/setup.sh installs them).

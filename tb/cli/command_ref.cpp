@@ -11,6 +11,7 @@ int command_ref(const Args& args) {
                   "and prints every normal against the ideal slerp; with --lines FILE, every line of FILE.");
     add_device_options(o);
     add_line_options(o);
+    add_setup_options(o);
     o.value("--lines", "FILE", "lines, one row 'ax,ay,az bx,by,bz' each (# comments), of --pixels pixels, instead of --na/--nb");
     o.value("--csv", "FILE", "per-pixel CSV of the (first) line (docs/csv-format.md)");
     o.value("--rows", "R", "rows printed, 0 for none (default 40)");

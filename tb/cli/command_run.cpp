@@ -38,6 +38,7 @@ void add_delay_options(CommandLine& c) {
 void add_options(CommandLine& c) {
     add_device_options(c);
     add_line_options(c);
+    add_setup_options(c);
     c.value("--clock-ns", "P",
             "period of clock 32 in ns, a multiple of 0.002 (default 100; with --delays/--delay, the shortest period "
             "their paths allow)");

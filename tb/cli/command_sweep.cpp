@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "command_line.hpp"
+#include "device_options.hpp"
 #include "sweep_session.hpp"
 
 namespace normgen::cli {
@@ -36,6 +37,7 @@ int command_sweep(const Args& args) {
                   "bit widths and lines; one CSV row per grid point (columns: docs/exploration.md).\n"
                   "Lists are comma-separated; integer lists also take ranges A..B and A..B:STEP.");
     add_options(o);
+    add_setup_options(o);
     if (const auto done = o.parse(args)) return *done;
     tb::sweep_session(tb::sweep_job(o, command_text("normgen sweep", args)), std::cout);
     return 0;

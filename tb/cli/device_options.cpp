@@ -25,4 +25,12 @@ void add_line_options(CommandLine& c) {
     c.value("--pixels", "N", "pixels in the line, >= 3 (default 16)", group);
 }
 
+void add_setup_options(CommandLine& c) {
+    const char* const group = "Set-up";
+    c.value("--setup", "exact|device", "what loads N(0), N(1), cos phi (and k, reloads): the double-precision set-up, or the "
+            "bit-accurate set-up unit of docs/setup-unit.md (default exact)", group);
+    c.value("--setup-guard-bits", "G", "with --setup device: the unit's guard bits, 0..58 (default: the fewest giving "
+            "1/32 LSB beyond rounding at the widths)", group);
+}
+
 }  // namespace normgen::cli

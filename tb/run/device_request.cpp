@@ -4,6 +4,7 @@
 
 #include "input_error.hpp"
 #include "line_file.hpp"
+#include "setup_unit.hpp"
 
 namespace normgen::tb {
 
@@ -46,9 +47,28 @@ bool lines_from_file(const OptionValues& o) {
     return value && value->find_first_not_of("0123456789") != std::string::npos;
 }
 
+int parse_setup_guard_bits(const OptionValues& o) {
+    const std::string mode = o.text("--setup", "exact");
+    if (mode != "exact" && mode != "device") throw InputError("--setup must be exact or device, got '" + mode + "'");
+    if (mode == "exact") {
+        if (o.has("--setup-guard-bits")) throw InputError("--setup-guard-bits applies to --setup device only");
+        return ref::setup_exact;
+    }
+    return static_cast<int>(o.integer("--setup-guard-bits", ref::setup_auto_guard_bits, 0, 58));
+}
+
+namespace {
+ref::LineSetup loaded_setup(const LineRequest& line, const DeviceConfig& config, int guard_bits) {
+    ref::LineSetup s = ref::setup_line(line.na, line.nb, line.pixels, config);
+    if (guard_bits != ref::setup_exact) ref::load_from_setup_unit(s, config, guard_bits);
+    return s;
+}
+}  // namespace
+
 std::vector<ref::LineSetup> parse_line_setups(const OptionValues& o, const DeviceConfig& config) {
     const LineRequest line = parse_line(o, config);
-    if (!lines_from_file(o)) return {ref::setup_line(line.na, line.nb, line.pixels, config)};
+    const int guard_bits = parse_setup_guard_bits(o);
+    if (!lines_from_file(o)) return {loaded_setup({line.na, line.nb, line.pixels}, config, guard_bits)};
     for (const char* option : {"--na", "--nb"})
         if (o.has(option)) throw InputError(std::string(option) + " and --lines FILE exclude each other: give one");
     const auto ends = explore::read_line_file(*o.value("--lines"), "--lines");
@@ -59,7 +79,7 @@ std::vector<ref::LineSetup> parse_line_setups(const OptionValues& o, const Devic
     std::vector<ref::LineSetup> setups;
     for (std::size_t k = 0; k < ends.size(); ++k) {
         try {
-            setups.push_back(ref::setup_line(ends[k].first, ends[k].second, line.pixels, config));
+            setups.push_back(loaded_setup({ends[k].first, ends[k].second, line.pixels}, config, guard_bits));
         } catch (const FieldError& e) {
             throw FieldError(e.fields(), "--lines line " + std::to_string(k + 1) + ": " + e.what());  // tb/cli names the fields
         } catch (const InputError& e) {

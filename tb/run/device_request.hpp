@@ -27,6 +27,8 @@ LineRequest parse_line(const OptionValues& options, const DeviceConfig& config);
 // pixels, excluding --na/--nb), else the line of --na/--nb. A --lines value of digits only is not
 // a file: `run` reads it as a repeat count (write ./K for a file named K).
 bool lines_from_file(const OptionValues& options);
+// --setup exact|device and --setup-guard-bits: ref::setup_exact, ref::setup_auto_guard_bits or G.
+int parse_setup_guard_bits(const OptionValues& options);
 std::vector<ref::LineSetup> parse_line_setups(const OptionValues& options, const DeviceConfig& config);
 
 }  // namespace normgen::tb

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <thread>
 
+#include "device_request.hpp"
 #include "form_registry.hpp"
 #include "input_error.hpp"
 #include "line_file.hpp"
@@ -27,6 +28,7 @@ std::vector<T> int_list(const OptionValues& o, const std::string& name, const st
 
 SweepJob sweep_job(const OptionValues& o, const std::string& command_line) {
     SweepJob r;
+    r.setup_guard_bits = parse_setup_guard_bits(o);
     explore::SweepGrid& g = r.grid;
     g.forms = explore::parse_forms(o.text("--forms", "patent"));
     // The same defaults as run: the variant's preset (DeviceConfig::preset).
@@ -93,6 +95,7 @@ void sweep_session(const SweepJob& job, std::ostream& out) {
     options.threads = job.threads;
     options.trace_pixels = per_pixel;
     options.threshold_shade8 = job.grid.threshold_shade8;
+    options.setup_guard_bits = job.setup_guard_bits;
     if (job.progress) options.progress = print_progress;
     const auto start = std::chrono::steady_clock::now();
     const auto results = explore::run_sweep_range(lines, points, plan.range, options);
@@ -100,9 +103,14 @@ void sweep_session(const SweepJob& job, std::ostream& out) {
 
     std::ostringstream threshold;
     threshold << job.grid.threshold_shade8;
-    const explore::HeaderKeys keys = {{"command", job.command_line},
-                                      {"threshold_shade8_lsb", threshold.str()},
-                                      {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"}};
+    explore::HeaderKeys keys = {{"command", job.command_line},
+                                {"threshold_shade8_lsb", threshold.str()},
+                                {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"}};
+    if (job.setup_guard_bits != ref::setup_exact) {  // --setup device (docs/setup-unit.md)
+        keys.push_back({"setup", "device"});
+        keys.push_back({"setup_guard_bits", job.setup_guard_bits == ref::setup_auto_guard_bits
+                                                ? std::string("auto") : std::to_string(job.setup_guard_bits)});
+    }
     explore::write_summary_csv(csv ? csv->stream() : out, lines, points, results, keys, plan.range.begin);
     if (pixel_csv) explore::write_per_pixel_csv(pixel_csv->stream(), lines, points, results, keys, plan.range.begin);
     outputs.commit();

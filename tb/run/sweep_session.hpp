@@ -23,6 +23,7 @@ struct SweepJob {
     explore::Shard shard;
     std::string command_line;  // for the CSV header
     std::optional<NamedFile> csv, per_pixel_csv;
+    int setup_guard_bits = -1;  // --setup: ref::setup_exact (-1), ref::setup_auto_guard_bits or G
 };
 
 // The job of sweep's options (tb/cli declares them); `command_line` heads the CSV.

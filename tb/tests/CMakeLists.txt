@@ -1,5 +1,6 @@
 add_subdirectory(support)
 add_subdirectory(ref)
+add_subdirectory(setup)
 add_subdirectory(pin)
 add_subdirectory(cli)
 add_subdirectory(explore)

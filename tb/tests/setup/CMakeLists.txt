@@ -1,0 +1,13 @@
+add_executable(setup_tests setup_unit_test.cpp)
+target_include_directories(setup_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(setup_tests PRIVATE normgen_ref GTest::gtest_main)
+gtest_discover_tests(setup_tests TEST_FILTER "SetupUnit.*" PROPERTIES LABELS "unit")
+gtest_discover_tests(setup_tests TEST_FILTER "SetupUnitRegression.*" PROPERTIES LABELS "regression")
+
+# The generated Verilog under Icarus, against the C++ unit.
+if(NORMGEN_RTL)
+  add_executable(setup_rtl_tests setup_rtl_test.cpp)
+  target_link_libraries(setup_rtl_tests PRIVATE normgen_setup_rtl GTest::gtest_main)
+  target_compile_definitions(setup_rtl_tests PRIVATE NORMGEN_IVERILOG="${IVERILOG_EXECUTABLE}" NORMGEN_VVP="${VVP_EXECUTABLE}")
+  gtest_discover_tests(setup_rtl_tests PROPERTIES LABELS "unit")
+endif()
