@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "input_error.hpp"
 #include "setup_unit_bound.hpp"
@@ -129,21 +130,25 @@ int resolve_guard_bits(int guard_bits, const ArithConfig& arith, int counter_bit
 }
 
 SetupUnit setup_unit_for(const LineSetup& setup, const ArithConfig& arith, int counter_bits, int guard_bits) {
-    guard_bits = resolve_guard_bits(guard_bits, arith, counter_bits);
-    const int frac = std::max(arith.frac_bits(), arith.cos_frac_bits()) + guard_bits;
-    if (guard_bits < 0 || frac > cordic::max_frac_bits)
-        throw FieldError({"setup_guard_bits"}, "setup_guard_bits must be in [0, " +
-                         std::to_string(cordic::max_frac_bits - std::max(arith.frac_bits(), arith.cos_frac_bits())) +
-                         "] at W=" + std::to_string(arith.width) + ", C=" + std::to_string(arith.cos_width) +
-                         " (the set-up unit model holds at most " + std::to_string(cordic::max_frac_bits) +
-                         " fraction bits), got " + std::to_string(guard_bits));
-    return SetupUnit(setup.na, setup.nb, setup.pixels, setup_unit_widths(frac - guard_bits, guard_bits, counter_bits));
+    const int register_frac = std::max(arith.frac_bits(), arith.cos_frac_bits());
+    const int resolved = resolve_guard_bits(guard_bits, arith, counter_bits);
+    const std::string at = " at W=" + std::to_string(arith.width) + ", C=" + std::to_string(arith.cos_width) +
+                           " (the set-up unit model holds at most " + std::to_string(cordic::max_frac_bits) + " fraction bits)";
+    if (resolved < 0 || register_frac + resolved > cordic::max_frac_bits) {
+        const std::string range = "[0, " + std::to_string(cordic::max_frac_bits - register_frac) + "]";
+        if (guard_bits == setup_auto_guard_bits)
+            throw FieldError({"setup_guard_bits"}, "setup_guard_bits: the default (1/32 LSB) needs " +
+                             (resolved < 0 ? std::string("more than the model holds") : std::to_string(resolved)) + at +
+                             "; give setup_guard_bits in " + range);
+        throw FieldError({"setup_guard_bits"}, "setup_guard_bits must be in " + range + at + ", got " + std::to_string(guard_bits));
+    }
+    return SetupUnit(setup.na, setup.nb, setup.pixels, setup_unit_widths(register_frac, resolved, counter_bits));
 }
 
 void load_from_setup_unit(LineSetup& setup, const DeviceConfig& config, int guard_bits) {
     const ArithConfig& a = config.arith;
     const SetupUnit unit = setup_unit_for(setup, a, config.counter_width, guard_bits);
-    guard_bits = resolve_guard_bits(guard_bits, a, config.counter_width);
+    guard_bits = unit.widths().frac_bits - std::max(a.frac_bits(), a.cos_frac_bits());
     setup.n0 = unit.normal(0, a.frac_bits(), a.min_code(), a.max_code());
     setup.n1 = unit.normal(1, a.frac_bits(), a.min_code(), a.max_code());
     setup.cos_code = unit.cos_code(a.cos_frac_bits(), a.cos_max_code());

@@ -11,3 +11,11 @@ if(NORMGEN_RTL)
   target_compile_definitions(setup_rtl_tests PRIVATE NORMGEN_IVERILOG="${IVERILOG_EXECUTABLE}" NORMGEN_VVP="${VVP_EXECUTABLE}")
   gtest_discover_tests(setup_rtl_tests PROPERTIES LABELS "unit")
 endif()
+
+# The options of run, ref and sweep, through the binary.
+add_executable(setup_cli_tests setup_cli_test.cpp ${PROJECT_SOURCE_DIR}/tb/tests/cli/run_binary.cpp)
+target_include_directories(setup_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tb/tests/cli)
+target_link_libraries(setup_cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(setup_cli_tests PRIVATE NORMGEN_BINARY="$<TARGET_FILE:normgen>")
+add_dependencies(setup_cli_tests normgen)
+gtest_discover_tests(setup_cli_tests PROPERTIES LABELS "integration")
