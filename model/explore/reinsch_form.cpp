@@ -27,12 +27,10 @@ ScaledCoefficient scale_coefficient(double k, int cos_width) {
 }
 
 ScaledCoefficient line_coefficient(const ref::LineSetup& setup, int cos_width) {
-    if (setup.device_guard_bits != ref::setup_exact) {  // the set-up unit's k (docs/setup-unit.md)
-        ref::ArithConfig arith;
-        arith.width = cos_width;  // F from C: k keeps C significant bits
-        arith.cos_width = cos_width;
-        const ref::UnitCoefficient k = ref::setup_unit_for(setup, arith, ref::max_counter_width, setup.device_guard_bits)
-                                           .coefficient_k(cos_width, (1 << reinsch_exponent_bits) - 8);
+    if (setup.device_guard_bits >= 0) {  // the set-up unit's k, at the F that loaded N(0), N(1) (docs/setup-unit.md)
+        const ref::SetupUnit unit(setup.na, setup.nb, setup.pixels,
+                                  ref::setup_unit_widths(setup.device_frac_bits, 0, ref::max_counter_width));
+        const ref::UnitCoefficient k = unit.coefficient_k(cos_width, (1 << reinsch_exponent_bits) - 8);
         return {k.mantissa, k.frac_bits};
     }
     const double half_phi_sin = std::sin(setup.phi / 2);

@@ -7,7 +7,8 @@
 // price_setup_unit: the model of the bit-accurate unit ref::SetupUnit, one sequential unit (a
 // CORDIC core with barrel shifters and an arctangent ROM, a restoring divider, a shift-add
 // multiplier, the per-line registers), priced item by item with GatePrices and replicated when
-// one unit needs more clocks than a line of `pixels` gives it.
+// one unit needs more clocks than a line of `pixels` gives it; exact normals beyond N(0), N(1)
+// on rotation engines (iterative cores or unrolled rotators, the cheaper).
 #include "form.hpp"
 #include "gate_cost.hpp"
 
@@ -30,6 +31,7 @@ struct SetupNeeds {
     // interpolation is ill-conditioned there), and k is relative, so proven for phi >= k_phi_min_rad.
     double psi_max_rad = 179.9 * 3.14159265358979323846 / 180;
     int counter_bits = 0;        // L: bits of t (0: the bits of pixels - 1)
+    double k_phi_min_rad = 0;    // coef_is_k: the smallest phi the k bound must cover (0: what the normals' guard bits give)
 };
 struct SetupUnitPrice {
     int guard_bits = 0;          // internal width = state_bits + guard_bits (F = max(W-2, C-1) + guard_bits fraction bits)
@@ -39,7 +41,9 @@ struct SetupUnitPrice {
     // Added:
     int frac_bits = 0;           // F
     int iterations = 0;          // N = F + 1
-    long long units = 1;         // replicated units so that clocks / units <= pixels
+    long long units = 1;         // set-up units (for N(0), N(1), psi, phi, the coefficient) so that each has `pixels` clocks
+    long long reload_engines = 0;  // for normals beyond N(0), N(1): rotation engines sharing the unit's directions
+    bool reload_unrolled = false;  // the engines are unrolled N-stage rotators (else iterative cores)
     double k_phi_min_rad = 0;    // coef_is_k: error_lsb holds for phi >= this (0 otherwise)
 };
 SetupUnitPrice price_setup_unit(const SetupNeeds& needs);
@@ -54,8 +58,13 @@ struct SetupUnitItems {
     double ge(const GatePrices& prices = {}) const;
 };
 SetupUnitItems setup_unit_items(int frac_bits, int iterations, int counter_bits, int state_bits, int coef_bits);
-// The CORDIC core alone (x, y, z adders and registers, shifters, ROM): the generated block.
+// What model/rtl/setup_unit_verilog generates (module setup_unit), and its three blocks.
+SetupUnitItems setup_unit_rtl_items(int frac_bits, int iterations, int counter_bits);
 SetupUnitItems cordic_core_items(int frac_bits, int iterations);
+SetupUnitItems divider_items(int frac_bits, int counter_bits);
+SetupUnitItems multiplier_items(int frac_bits, int counter_bits);
+// An unrolled rotation CORDIC, one rotation a clock (not generated: priced from the core's items).
+SetupUnitItems unrolled_rotator_items(int frac_bits, int iterations);
 long long setup_unit_clocks(int frac_bits, int iterations, int counter_bits, bool coef_is_k, long long normals_per_line);
 
 }  // namespace normgen::explore

@@ -34,6 +34,7 @@ struct LineSetup {
     // unit's at these guard bits (--setup device, docs/setup-unit.md); setup_auto_guard_bits: at
     // the guard bits that give 1/32 LSB at each configuration's widths.
     int device_guard_bits = -1;
+    int device_frac_bits = 0;     // the unit's F when device_guard_bits >= 0
 
     Vec3 ideal(long long t) const;   // closed form (6): na cos(t phi) + nk sin(t phi)
 };

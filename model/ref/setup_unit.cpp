@@ -153,6 +153,7 @@ void load_from_setup_unit(LineSetup& setup, const DeviceConfig& config, int guar
     setup.n1 = unit.normal(1, a.frac_bits(), a.min_code(), a.max_code());
     setup.cos_code = unit.cos_code(a.cos_frac_bits(), a.cos_max_code());
     setup.device_guard_bits = guard_bits;
+    setup.device_frac_bits = unit.widths().frac_bits;
 }
 
 }  // namespace normgen::ref

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "setup_unit.hpp"
+#include "setup_unit_cost.hpp"
 #include "setup_unit_verilog.hpp"
 
 using namespace normgen;
@@ -76,10 +78,12 @@ void run_config(int guard_bits, int register_frac, int l, int count) {
        << "  wire [" << qw - 1 << ":0] phi_fine;\n  wire signed [" << wd - 1 << ":0] cos_val, sin_val, n0, n1, n2;\n"
        << "  setup_unit dut(clk, rst, start, a0, a1, a2, b0, b1, b2, nm1, t, done, parallel, half_psi, phi_fine,\n"
        << "                 cos_val, sin_val, n0, n1, n2);\n  always #5 clk = !clk;\n"
+       << "  integer cycles = 0, begun = 0;\n  always @(posedge clk) cycles = cycles + 1;\n"
        << "  task line(input [" << wd - 1 << ":0] ia0, ia1, ia2, ib0, ib1, ib2, input [" << l - 1 << ":0] inm1, it);\n"
        << "    begin a0 = ia0; a1 = ia1; a2 = ia2; b0 = ib0; b1 = ib1; b2 = ib2; nm1 = inm1; t = it;\n"
-       << "      @(negedge clk) start = 1; @(negedge clk) start = 0; @(posedge done); #1\n"
-       << "      $display(\"%h %h %h %h %h %h %h %h\", parallel, half_psi, phi_fine, cos_val, sin_val, n0, n1, n2); end\n"
+       << "      @(negedge clk) start = 1; begun = cycles; @(negedge clk) start = 0; @(posedge done); #1\n"
+       << "      $display(\"%h %h %h %h %h %h %h %h %0d\", parallel, half_psi, phi_fine, cos_val, sin_val, n0, n1, n2,\n"
+       << "               cycles - begun); end\n"
        << "  endtask\n  initial begin @(negedge clk) rst = 0;\n";
     for (const Line& line : ls) {
         const SetupUnit u(line.na, line.nb, line.n, w);
@@ -102,15 +106,26 @@ void run_config(int guard_bits, int register_frac, int l, int count) {
     std::ifstream out(dir / "out.txt");
     std::string row;
     std::size_t k = 0;
+    long long fewest = 1LL << 40, most = 0;
     while (std::getline(out, row) && k < expected.size()) {
         std::istringstream fields(row);
         std::ostringstream got;
         std::string field;
-        for (int j = 0; fields >> field; ++j) got << (j ? " " : "") << strip(field);
+        for (int j = 0; j < 8 && fields >> field; ++j) got << (j ? " " : "") << strip(field);
         EXPECT_EQ(got.str(), expected[k]) << "line " << k << " F=" << f;
+        long long cycles = 0;
+        fields >> cycles;
+        if (expected[k][0] == '0') fewest = std::min(fewest, cycles);  // a parallel line skips D's path
+        most = std::max(most, cycles);
         ++k;
     }
     EXPECT_EQ(k, expected.size());
+    // The cost model's clocks: the sequencer's worst case (D shifted F times) plus 4 roundings.
+    const long long model = explore::setup_unit_clocks(f, w.iterations, l, false, 2) - 4;
+    std::printf("F=%d N=%d L=%d: %zu lines, clocks per set-up (non-parallel) %lld..%lld, model %lld\n", f, w.iterations, l, k, fewest,
+                most, model);
+    EXPECT_LE(most, model);
+    EXPECT_GE(fewest, model - 2 * f);
     std::filesystem::remove_all(dir);
 }
 }  // namespace

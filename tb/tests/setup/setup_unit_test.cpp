@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <random>
 #include <vector>
 
 #include "exact_setup.hpp"
+#include "device_config.hpp"
 #include "line_setup.hpp"
 #include "setup_unit_bound.hpp"
 
@@ -28,6 +30,7 @@ struct Worst {
     double value = 0;   // measured: |unit value before rounding - exact|, LSB (what the proven excess bounds)
     double k_excess = 0;
     long long codes = 0;
+    long long differ_from_double = 0;  // codes unlike the double set-up's (ref::setup_line), each by 1
 };
 
 Vec3 unit(Vec3 v) { return (1.0 / norm(v)) * v; }
@@ -59,7 +62,20 @@ void check_line(Vec3 na, Vec3 nb, long long n, const Config& c, const SetupUnitW
             ++worst.codes;
         }
     }
+    // Against today's double set-up: the same code, or (near a tie) one step away.
+    DeviceConfig config = DeviceConfig::preset("corrected");
+    config.arith.width = c.width;
+    config.arith.cos_width = c.cos_width;
+    config.counter_width = c.counter_bits;
+    const LineSetup exact_codes = setup_line(na, nb, n, config);
+    const auto n1 = unit_.normal(1, frac, lo, hi);
+    for (int i = 0; i < 3; ++i) {
+        ASSERT_LE(std::llabs(n1[i] - exact_codes.n1[i]), 1);
+        worst.differ_from_double += n1[i] != exact_codes.n1[i];
+    }
     const code_t cos_code = unit_.cos_code(cos_frac, (code_t{1} << c.cos_width) - 1);
+    ASSERT_LE(std::llabs(cos_code - exact_codes.cos_code), 1);
+    worst.differ_from_double += cos_code != exact_codes.cos_code;
     const double e = lsb_error(cos_code, exact.cos_phi(), cos_frac) - 0.5;
     worst.excess = std::max(worst.excess, e);
     const __float128 cv = ldexpq(static_cast<__float128>(unit_.cos_phi_value()), -w.frac_bits);
@@ -119,9 +135,10 @@ void run_lines(const Config& c, long long random_lines, unsigned seed) {
         if (::testing::Test::HasFatalFailure()) return;
     }
     std::printf("W=%d C=%d g=%d F=%d N=%d: %lld codes; unit value error worst %.4g LSB, proven excess %.4g "
-                "(measured/bound %.3f); codes: worst error %.4g LSB; k (phi >= %.3g): worst %.4g LSB\n",
+                "(measured/bound %.3f); codes: worst error %.4g LSB, %lld N(1)/cos codes unlike the double set-up's; "
+                "k (phi >= %.3g): worst %.4g LSB\n",
                 c.width, c.cos_width, g, w.frac_bits, w.iterations, worst.codes, worst.value, bound, worst.value / bound,
-                0.5 + worst.excess, k_phi_min, 0.5 + worst.k_excess);
+                0.5 + worst.excess, worst.differ_from_double, k_phi_min, 0.5 + worst.k_excess);
     EXPECT_GT(worst.codes, 1000);
     EXPECT_LE(worst.value, bound);  // the unit's value, before any rounding, inside the proven excess
     EXPECT_GT(worst.value, 0);      // and measured, not vacuous
