@@ -31,6 +31,12 @@ class Program {
 public:
     void step(const std::string& body) { steps_.push_back(body + " pc <= " + std::to_string(steps_.size() + 1) + ";"); }
     void raw(const std::string& body) { steps_.push_back(body); }
+    // A step written later, when the step it jumps forward to is known.
+    int reserve() {
+        steps_.emplace_back();
+        return static_cast<int>(steps_.size()) - 1;
+    }
+    void set(int step, const std::string& body) { steps_.at(step) = body; }
     // start a block; the next step waits for `done` and then runs `then`.
     void call(const std::string& go, const std::string& start, const std::string& done, const std::string& then) {
         step(go + " <= 1; " + start);
@@ -119,8 +125,7 @@ std::string setup_unit_verilog(const ref::SetupUnitWidths& w) {
     for (int j = 0; j < 3; ++j)
         p.call("dgo", "dn <= mag(s[" + std::to_string(j) + "]) << " + std::to_string(f) + "; dd <= qs;", "ddone",
                "sdir[" + std::to_string(j) + "] <= s[" + std::to_string(j) + "][" + std::to_string(wd - 1) + "] ? -dq : dq;");
-    const int check_parallel = p.next();
-    p.raw("");  // placeholder: parallel check
+    const int check_parallel = p.reserve();
     // Block normalisation: D' = D 2^e, one bit a clock, while every |D_i| < 2^(F-1).
     const int normalise = p.next();
     p.raw("if (mag(d[0]) < HALF && mag(d[1]) < HALF && mag(d[2]) < HALF) begin "
@@ -147,13 +152,11 @@ std::string setup_unit_verilog(const ref::SetupUnitWidths& w) {
         p.call("cgo", rot("sdir[" + std::to_string(j) + "]", "-ddir[" + std::to_string(j) + "]", "theta"), "cdone",
                "nv[" + std::to_string(j) + "] <= parallel ? a[" + std::to_string(j) + "] : cx;");
     p.raw("done <= 1; pc <= 0;");
-    // The parallel check (D quantised to zero: psi = 0, N(t) = N_A) jumps forward to the trigonometry.
-    std::string text = p.text();
-    const std::string placeholder = "      " + std::to_string(check_parallel) + ": begin  end\n";
-    const std::string check = "      " + std::to_string(check_parallel) + ": begin if (d[0] == 0 && d[1] == 0 && d[2] == 0) "
-                              "begin parallel <= 1; half_psi <= 0; phi_fine <= 0; pc <= " + std::to_string(trig) +
-                              "; end else begin parallel <= 0; pc <= " + std::to_string(normalise) + "; end end\n";
-    text.replace(text.find(placeholder), placeholder.size(), check);
+    // D quantised to zero: psi = 0, N(t) = N_A; straight to the trigonometry.
+    p.set(check_parallel, "if (d[0] == 0 && d[1] == 0 && d[2] == 0) begin parallel <= 1; half_psi <= 0; phi_fine <= 0; pc <= " +
+                              std::to_string(trig) + "; end else begin parallel <= 0; pc <= " + std::to_string(normalise) +
+                              "; end");
+    const std::string text = p.text();
 
     v << "module setup_unit(input clk, input rst, input start,\n"
       << "                  input signed [" << wd - 1 << ":0] a0, a1, a2, b0, b1, b2,  // N_A, N_B: F fraction bits\n"

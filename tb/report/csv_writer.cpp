@@ -15,6 +15,7 @@ void write_line_csv(std::ostream& out, const LineRecord& rec,
         << "# na=" << s.na.x << ',' << s.na.y << ',' << s.na.z << "\n# nb=" << s.nb.x << ',' << s.nb.y << ','
         << s.nb.z << "\n# psi_rad=" << s.psi << "\n# phi_rad=" << s.phi << '\n'
         << "# code_encoding=twos_complement_raw_unsigned\n";
+    if (s.device_guard_bits >= 0) out << "# setup=device\n# setup_guard_bits=" << s.device_guard_bits << '\n';
     for (const auto& [key, value] : extra_keys) out << "# " << key << '=' << value << '\n';
     // Columns are only ever appended (the contract of docs/csv-format.md).
     out << "t,x_code,y_code,z_code,x,y,z,ideal_x,ideal_y,ideal_z,angle_err_deg,max_err_lsb,norm_err,overflow,in_line,"

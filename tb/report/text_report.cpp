@@ -29,6 +29,9 @@ void print_setup(std::ostream& out, const LineRecord& rec) {
                   s.psi * 180 / M_PI, s.phi * 180 / M_PI, static_cast<long long>(s.cos_code), s.counter,
                   s.parallel ? "  (parallel: N(t) = N_A)" : "", s.na_was_normalised ? "  (N_A normalised)" : "",
                   s.nb_was_normalised ? "  (N_B normalised)" : "");
+    if (s.device_guard_bits >= 0)
+        out << "set-up: the set-up unit of docs/setup-unit.md, F=" << s.device_frac_bits << " (" << s.device_guard_bits
+            << " guard bits)\n";
 }
 
 void print_normals(std::ostream& out, const LineRecord& rec, std::size_t max_rows) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "run_binary.hpp"
@@ -57,7 +58,18 @@ TEST(SetupCli, DeviceRunsPassTheScoreboardWithTheUnitsCodes) {
     }
     const auto fine = run_normgen("run" + line + " --rows 0 --setup device");
     ASSERT_EQ(fine.exit_code, 0) << fine.err;
+    EXPECT_NE(fine.out.find("set-up: the set-up unit of docs/setup-unit.md, F=40 (21 guard bits)"), std::string::npos) << fine.out;
+    EXPECT_EQ(exact.out.find("set-up:"), std::string::npos);
     EXPECT_EQ(field(fine.out, "cos_code="), field(exact.out, "cos_code="));  // 1/32 LSB: the nearest code here
+}
+
+TEST(SetupCli, PerPixelCsvNamesTheSetUp) {
+    const std::string path = normgen::test::temp_path("device.csv");
+    const auto r = run_normgen("ref" + line + " --rows 0 --setup device --setup-guard-bits 5 --csv " + path);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string csv = normgen::test::read_file(path);
+    EXPECT_NE(csv.find("# code_encoding=twos_complement_raw_unsigned\n# setup=device\n# setup_guard_bits=5\n"), std::string::npos) << csv;
+    std::remove(path.c_str());
 }
 
 TEST(SetupCli, SweepThroughTheUnitSaysSoAndDiffersAtCoarseGuardBits) {
