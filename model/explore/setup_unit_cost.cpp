@@ -163,17 +163,19 @@ SetupUnitPrice price_setup_unit(const SetupNeeds& needs) {
         break;
     }
     if (price.guard_bits < 0) throw std::invalid_argument("price_setup_unit: no guard bits up to F = 200 meet the error");
-    price.clocks = setup_unit_clocks(price.frac_bits, price.iterations, l, needs.coef_is_k, needs.normals_per_line);
     // One unit does the line's set-up (psi, phi, the directions, N(0), N(1), the coefficient);
     // further exact normals (restart's reloads, slerp's pixels) go to rotation engines.
     const long long base_clocks = setup_unit_clocks(price.frac_bits, price.iterations, l, needs.coef_is_k, 2);
+    price.clocks = base_clocks;
+    price.reload_clocks =
+        setup_unit_clocks(price.frac_bits, price.iterations, l, needs.coef_is_k, needs.normals_per_line) - base_clocks;
     price.units = ceil_div(base_clocks, needs.pixels);
     const SetupUnitItems items = setup_unit_items(price.frac_bits, price.iterations, l, needs.state_bits,
                                                   needs.coef_bits + needs.coef_exp_bits);
     price.cost_ge = static_cast<double>(price.units) * items.ge();
     const long long extra = std::max<long long>(needs.normals_per_line - 2, 0);
     if (extra > 0) {
-        const long long per_normal = (price.clocks - base_clocks) / extra;
+        const long long per_normal = price.reload_clocks / extra;
         // Iterative engines (the calibrated core and multiplier, the normal's three words), or
         // unrolled N-stage rotators at one rotation a clock, whichever is cheaper.
         const long long iterative = ceil_div(extra * per_normal, needs.pixels);

@@ -37,13 +37,14 @@ struct SetupUnitPrice {
     int guard_bits = 0;          // internal width = state_bits + guard_bits (F = max(W-2, C-1) + guard_bits fraction bits)
     double error_lsb = 0.5;      // the proven total error per code that the unit at these widths achieves
     double cost_ge = 0;          // gate equivalents, priced with gate_cost.hpp's GatePrices
-    long long clocks = 0;        // clocks per line set-up on one unit (overlapping the previous line)
+    long long clocks = 0;        // clocks per line set-up on one unit (overlapping the previous line; the latency)
     // Added:
     int frac_bits = 0;           // F
     int iterations = 0;          // N = F + 1
     long long units = 1;         // set-up units (for N(0), N(1), psi, phi, the coefficient) so that each has `pixels` clocks
     long long reload_engines = 0;  // for normals beyond N(0), N(1): rotation engines sharing the unit's directions
     bool reload_unrolled = false;  // the engines are unrolled N-stage rotators (else iterative cores)
+    long long reload_clocks = 0;   // the further normals' work in clocks of one iterative engine, per line
     double k_phi_min_rad = 0;    // coef_is_k: error_lsb holds for phi >= this (0 otherwise)
 };
 SetupUnitPrice price_setup_unit(const SetupNeeds& needs);

@@ -51,7 +51,13 @@ TEST(SetupPrice, CostGrowsWithWidthAndReplicatesForShortLines) {
     // Restart's reloads: two exact normals a segment cost clocks.
     SetupNeeds restart = needs(19, 6, 1024);
     restart.normals_per_line = 2 * (1024 / 16);
-    EXPECT_GT(price_setup_unit(restart).clocks, long_lines.clocks);
+    const SetupUnitPrice reloads = price_setup_unit(restart);
+    EXPECT_GT(reloads.reload_clocks, 0);
+    EXPECT_GT(reloads.reload_engines, 0);
+    SetupNeeds once = restart;
+    once.normals_per_line = 2;
+    EXPECT_GT(reloads.cost_ge, price_setup_unit(once).cost_ge);
+    EXPECT_EQ(reloads.clocks, price_setup_unit(once).clocks);
 }
 
 TEST(SetupPrice, TheCoefficientKHasAStatedDomain) {
