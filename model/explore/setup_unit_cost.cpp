@@ -183,8 +183,11 @@ SetupUnitPrice price_setup_unit(const SetupNeeds& needs) {
             static_cast<double>(iterative) * (cordic_core_items(price.frac_bits, price.iterations).ge() +
                                               multiplier_items(price.frac_bits, l).ge() + 3 * 8.0 * (price.frac_bits + 4));
         const long long unrolled = ceil_div(3 * extra, needs.pixels);
-        const double unrolled_ge = static_cast<double>(unrolled) * unrolled_rotator_items(price.frac_bits, price.iterations).ge() +
-                                   multiplier_items(price.frac_bits, l).ge();
+        // t phi by accumulation (exactly the product: t phi_fine held with F + 2L + 2 bits), one adder.
+        const GatePrices prices;
+        const double accumulator_ge = (prices.adder_bit + prices.register_bit) * (price.frac_bits + 2 * l + 2);
+        const double unrolled_ge =
+            static_cast<double>(unrolled) * unrolled_rotator_items(price.frac_bits, price.iterations).ge() + accumulator_ge;
         price.reload_engines = unrolled_ge < iterative_ge ? unrolled : iterative;
         price.reload_unrolled = unrolled_ge < iterative_ge;
         price.cost_ge += std::min(iterative_ge, unrolled_ge);
