@@ -147,22 +147,34 @@ SetupUnitPrice price_setup_unit(const SetupNeeds& needs) {
     // The unit's F covers both registers; for k, its cos phi is internal and the bound only conservative.
     const int cos_width = needs.coef_bits;
     const int register_frac = std::max(needs.state_bits - 2, cos_width - 1);
-    SetupUnitPrice price;
-    price.guard_bits = -1;
-    for (int g = 0; register_frac + g <= 200; ++g) {
-        const ref::SetupUnitWidths w = ref::setup_unit_widths(register_frac, g, l);
-        if (ref::setup_unit_excess_lsb(w, needs.state_bits, cos_width, needs.psi_max_rad) > excess) continue;
-        if (needs.coef_is_k && needs.k_phi_min_rad > 0 &&
-            ref::setup_unit_k_phi_min(w, needs.coef_bits, needs.psi_max_rad, excess) > needs.k_phi_min_rad)
-            continue;
-        price.guard_bits = g;
-        price.frac_bits = w.frac_bits;
-        price.iterations = w.iterations;
-        price.error_lsb = 0.5 + ref::setup_unit_excess_lsb(w, needs.state_bits, cos_width, needs.psi_max_rad);
-        if (needs.coef_is_k) price.k_phi_min_rad = ref::setup_unit_k_phi_min(w, needs.coef_bits, needs.psi_max_rad, excess);
-        break;
+    const auto excess_at = [&](int g) {
+        return ref::setup_unit_excess_lsb(ref::setup_unit_widths(register_frac, g, l), needs.state_bits, cos_width,
+                                          needs.psi_max_rad);
+    };
+    const auto meets = [&](int g) {
+        if (excess_at(g) > excess) return false;
+        return !(needs.coef_is_k && needs.k_phi_min_rad > 0 &&
+                 ref::setup_unit_k_phi_min(ref::setup_unit_widths(register_frac, g, l), needs.coef_bits, needs.psi_max_rad,
+                                           excess) > needs.k_phi_min_rad);
+    };
+    constexpr int max_frac = 200;
+    int g = 0;
+    while (register_frac + g < max_frac && !meets(g)) ++g;
+    if (!meets(g)) {
+        // The double inputs' own error (2^-51) is the floor: near psi = 180 degrees at W above
+        // about 34 no guard bits reach the request. The fewest within 1 % of that floor, and the
+        // error it proves, above the request.
+        const double floor = excess_at(max_frac - register_frac);
+        g = 0;
+        while (register_frac + g < max_frac && excess_at(g) > 1.01 * floor) ++g;
     }
-    if (price.guard_bits < 0) throw std::invalid_argument("price_setup_unit: no guard bits up to F = 200 meet the error");
+    const ref::SetupUnitWidths w = ref::setup_unit_widths(register_frac, g, l);
+    SetupUnitPrice price;
+    price.guard_bits = g;
+    price.frac_bits = w.frac_bits;
+    price.iterations = w.iterations;
+    price.error_lsb = 0.5 + excess_at(g);
+    if (needs.coef_is_k) price.k_phi_min_rad = ref::setup_unit_k_phi_min(w, needs.coef_bits, needs.psi_max_rad, excess);
     // One unit does the line's set-up (psi, phi, the directions, N(0), N(1), the coefficient);
     // further exact normals (restart's reloads, slerp's pixels) go to rotation engines.
     const long long base_clocks = setup_unit_clocks(price.frac_bits, price.iterations, l, needs.coef_is_k, 2);

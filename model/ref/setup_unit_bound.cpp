@@ -56,21 +56,24 @@ double norm3_error(const Core& c, double v_max) {
 SetupUnitErrors setup_unit_errors(const SetupUnitWidths& w, double psi_max_rad) {
     const Core c = core(w);
     const double u = c.u, K = c.gain, root3 = std::sqrt(3.0);
-    // Quantised inputs: |a_q - a|, |b_q - b| <= sqrt3 u / 2, so |S_q - S|, |D_q - D| <= sqrt3 u.
+    // Each input vector within `in` of its unit direction: rounding to F bits (sqrt3 u / 2) and
+    // the double normalisation of ref::setup_line (its length within 3 ulps, each component
+    // rounded once more: below 4 2^-53 = 2^-51).
+    const double in = up(root3 * u / 2 + 0x1p-51);
     const double s_exact_min = 2 * std::cos(psi_max_rad / 2);
-    const double s_min = s_exact_min - root3 * u;
-    const double e_s = norm3_error(c, 2 + root3 * u);
+    const double s_min = s_exact_min - 2 * in;
+    const double e_s = norm3_error(c, 2 + 2 * in);
     const double e_d = norm3_error(c, root3);  // D' has components below 1
     SetupUnitErrors e;
-    // Angle pass on (q_S, q_D >> e), target (K|S_q|, K|D_q|) of length >= 2K (1 - sqrt3 u / 2).
-    const double target_min = 2 * K * (1 - root3 * u / 2);
+    // Angle pass on (q_S, q_D >> e), target (K|S_q|, K|D_q|) of length >= 2K (1 - in).
+    const double target_min = 2 * K * (1 - in);
     const double input_error = std::hypot(e_s, e_d + u);
     const double length_min = target_min - input_error;
-    const double x_max = K * (2 * K * (1 + root3 * u / 2) + input_error) + c.rounding;
+    const double x_max = K * (2 * K * (1 + in) + input_error) + c.rounding;
     const double y_residual = c.residual(x_max);
     const double x_final_min = K * length_min - c.rounding - y_residual;
     e.half_psi = up(half_pi * input_error / target_min       // the pass's input errors
-                    + half_pi * std::sqrt(6.0) * u / 2       // the quantised inputs
+                    + half_pi * std::sqrt(2.0) * in          // the inputs: (|S|, |D|) moves by sqrt2 2 in
                     + c.table + y_residual / x_final_min     // the pass itself
                     + half_pi * c.rounding / (K * length_min));
     const double theta = up(e.half_psi + 1.5 * u);  // t phi - psi/2, n >= 3
@@ -80,17 +83,17 @@ SetupUnitErrors setup_unit_errors(const SetupUnitWidths& w, double psi_max_rad) 
     e.cos_phi = up(unit_vector + e.phi);
     e.sin_half_phi = up(unit_vector + half_phi);
     // N(t)_i: rotation of (S_i / K|S|, -D'_i / K|D'|) by theta.
-    const double ex = up(u + e_s / (K * s_min - e_s) + 2 * root3 * u / (K * s_exact_min));
+    const double ex = up(u + e_s / (K * s_min - e_s) + 4 * in / (K * s_exact_min));
     const double ey = up(u + e_d / (K / 2 - e_d));
     const double v0 = 1 / K + ex + ey;
-    e.normal = up(c.rounding + K * v0 * c.rotation_angle + K * ex + K * ey + root3 * u + 3 * theta);
+    e.normal = up(c.rounding + K * v0 * c.rotation_angle + K * ex + K * ey + 2 * in + 3 * theta);
     return e;
 }
 
 double setup_unit_excess_lsb(const SetupUnitWidths& w, int width, int cos_width, double psi_max_rad) {
     const SetupUnitErrors e = setup_unit_errors(w, psi_max_rad);
     const double normal_lsb = std::ldexp(1.0, -(width - 2)), cos_lsb = std::ldexp(1.0, -(cos_width - 1));
-    const double input = std::ldexp(1.0, -w.frac_bits) / 2;  // N(0): the quantised input
+    const double input = up(std::ldexp(1.0, -w.frac_bits) / 2 + 0x1p-51);  // N(0): the quantised input
     return up(std::max({e.normal / normal_lsb, input / normal_lsb, e.cos_phi / cos_lsb}));
 }
 

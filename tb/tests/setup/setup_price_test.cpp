@@ -72,6 +72,18 @@ TEST(SetupPrice, TheCoefficientKHasAStatedDomain) {
     EXPECT_GT(tight.guard_bits, loose.guard_bits);
 }
 
+// Near 180 degrees at W = 44 the double inputs' own error is the floor: the price says so
+// through error_lsb rather than promising the request.
+TEST(SetupPrice, AnUnreachableRequestReturnsTheProvenFloor) {
+    const SetupUnitPrice p = price_setup_unit(needs(44, 44, 4096));
+    EXPECT_GT(p.error_lsb, 0.5 + 1.0 / 32);
+    EXPECT_DOUBLE_EQ(p.error_lsb, 0.5 + ref::setup_unit_excess_lsb(ref::setup_unit_widths(43, p.guard_bits, 12), 44, 44,
+                                                                    ref::default_psi_max_rad));
+    SetupNeeds narrow = needs(44, 44, 4096);
+    narrow.psi_max_rad = 1.5;  // away from antiparallel it is reachable
+    EXPECT_LE(price_setup_unit(narrow).error_lsb, 0.5 + 1.0 / 32);
+}
+
 TEST(SetupPrice, BadNeedsAreRefused) {
     EXPECT_THROW(price_setup_unit(needs(0, 16, 64)), std::invalid_argument);
     EXPECT_THROW(price_setup_unit(needs(16, 16, 64, 0.4)), std::invalid_argument);

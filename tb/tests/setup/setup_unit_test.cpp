@@ -94,7 +94,7 @@ void check_line(Vec3 na, Vec3 nb, long long n, const Config& c, const SetupUnitW
     }
 }
 
-std::vector<Config> configs() { return {{16, 16, 16}, {20, 24, 16}, {28, 28, 16}}; }
+std::vector<Config> configs() { return {{16, 16, 16}, {20, 24, 16}, {28, 28, 16}, {32, 34, 16}}; }
 
 void run_lines(const Config& c, long long random_lines, unsigned seed) {
     const double psi_max = default_psi_max_rad;
