@@ -37,7 +37,7 @@ struct SetupUnitPrice {
     int guard_bits = 0;          // internal width = state_bits + guard_bits (F = max(W-2, C-1) + guard_bits fraction bits)
     double error_lsb = 0.5;      // the proven total error per code that the unit at these widths achieves
                                  // (above the request only where the double inputs' 2^-51 is the floor:
-                                 // W above about 34 near psi = 180 degrees, 40 elsewhere)
+                                 // W above about 36 with psi_max = 179.9 degrees, about 44 with 1.5 rad)
     double cost_ge = 0;          // gate equivalents, priced with gate_cost.hpp's GatePrices
     long long clocks = 0;        // clocks per line set-up on one unit (overlapping the previous line; the latency)
     // Added:
