@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "fixed_cut.hpp"
+#include "setup_unit.hpp"
 
 namespace normgen::explore {
 
@@ -26,6 +27,12 @@ ScaledCoefficient scale_coefficient(double k, int cos_width) {
 }
 
 ScaledCoefficient line_coefficient(const ref::LineSetup& setup, int cos_width) {
+    if (setup.device_guard_bits >= 0) {  // the set-up unit's k, at the F that loaded N(0), N(1) (docs/setup-unit.md)
+        const ref::SetupUnit unit(setup.na, setup.nb, setup.pixels,
+                                  ref::setup_unit_widths(setup.device_frac_bits, 0, ref::max_counter_width));
+        const ref::UnitCoefficient k = unit.coefficient_k(cos_width, (1 << reinsch_exponent_bits) - 8);
+        return {k.mantissa, k.frac_bits};
+    }
     const double half_phi_sin = std::sin(setup.phi / 2);
     return scale_coefficient(4 * half_phi_sin * half_phi_sin, cos_width);
 }
