@@ -90,10 +90,10 @@ ErrorBound combine(const ChebyshevSums& u, const RecurrenceErrorModel& m) {
 
 std::shared_ptr<const std::vector<IntervalTerms>> interval_terms(const std::string& key, const BoundDomain& d,
                                                                  long long segment, const CoefficientModel& model) {
-    using Key = std::tuple<std::string, long long, long long, double, double, double, long long>;
+    using Key = std::tuple<std::string, long long, long long, double, double, double, double, double, long long>;
     static std::mutex mutex;
     static std::map<Key, std::shared_ptr<const std::vector<IntervalTerms>>> cache;
-    const Key k{key, d.min_pixels, d.pixels, d.psi.lo_deg, d.psi.hi_deg, d.setup_error_lsb, segment};
+    const Key k{key, d.min_pixels, d.pixels, d.psi.lo_deg, d.psi.hi_deg, d.setup_error_lsb, d.k_phi_min_rad, d.k_abs_error, segment};
     {
         const std::lock_guard<std::mutex> lock(mutex);
         if (const auto it = cache.find(k); it != cache.end()) return it->second;

@@ -33,10 +33,14 @@ struct BoundDomain {
     long long pixels = 0;
     PsiRange psi;
     double setup_error_lsb = 0.5;
+    // Reinsch's k from a fixed-point unit is relative (setup_error_lsb) only for phi >= k_phi_min_rad;
+    // below, within k_abs_error of 4 sin^2(phi/2) before its register's rounding (docs/setup-unit.md).
+    double k_phi_min_rad = 0;
+    double k_abs_error = 0;
 };
 
 // The domain of lines of exactly `pixels` pixels with correctly rounded set-up.
-inline BoundDomain exact_length(long long pixels, PsiRange psi) { return {pixels, pixels, psi, 0.5}; }
+inline BoundDomain exact_length(long long pixels, PsiRange psi) { return {pixels, pixels, psi, 0.5, 0, 0}; }
 
 // sup over t < n and over the lines of a range of |N(t) - ideal(t)|, in normal units, and its
 // terms. `normal` is infinite where the analysis does not hold (a register could wrap).

@@ -10,6 +10,7 @@
 #include "ideal_line.hpp"
 #include "line_metrics.hpp"
 #include "line_setup.hpp"
+#include "setup_needs.hpp"
 
 namespace normgen::explore {
 
@@ -48,6 +49,9 @@ public:
         (void)arith, (void)domain;
         return std::nullopt;
     }
+    // What its external unit must deliver for a device drawing the domain's spans; nullopt where
+    // the unit only passes N_A and N_B through (the forms that interpolate linearly).
+    virtual std::optional<SetupNeeds> setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const;
     // Every pixel t = 0 .. n-1 of the line into `metrics`, in order.
     virtual void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const = 0;
 };

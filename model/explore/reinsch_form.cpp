@@ -74,30 +74,46 @@ void ReinschForm::run(const LineInput& line, const ref::ArithConfig& arith, Line
 }
 
 RecurrenceErrorModel reinsch_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi,
-                                               double setup_error_lsb) {
-    // k_q within setup_error_lsb of its C-bit significand's LSB, <= 2 k 2^-C; + the double k.
-    const double relative = 2 * setup_error_lsb * std::ldexp(1.0, -arith.cos_width) + std::ldexp(1.0, -48);
+                                               const BoundDomain& domain) {
+    // k_q within setup_error_lsb of its C-bit significand's LSB, <= 2 E k 2^-C; + the double k.
+    const double relative = 2 * domain.setup_error_lsb * std::ldexp(1.0, -arith.cos_width) + std::ldexp(1.0, -48);
     // Below this k the exponent register overflows and the form holds k = 0 (scale_coefficient).
     const double k_floor = std::ldexp(1.0, arith.cos_width - ((1 << reinsch_exponent_bits) - 8));
     const double s_lo = std::sin(phi_lo / 2), s_hi = std::sin(phi_hi / 2);
     const double k_lo = round_down(4 * s_lo * s_lo), k_hi = round_up(4 * s_hi * s_hi);
+    // |k - k_q| while k_q is not flushed to 0: relative, or below k_phi_min the unit's absolute
+    // error and then the rounding to C significant bits.
+    double k_error = round_up(k_hi * relative);
+    if (phi_lo < domain.k_phi_min_rad)
+        k_error = std::max(k_error, round_up(domain.k_abs_error + (k_hi + domain.k_abs_error) * relative));
     RecurrenceErrorModel m;
-    m.coefficient_error = round_up(k_hi * relative / 2);  // |c - c_q| = |k - k_q| / 2
-    double kq_lo = round_down(k_lo * (1 - relative));
-    if (k_lo < round_up(k_floor)) {
-        m.coefficient_error = std::max(m.coefficient_error, round_up(std::min(k_hi, k_floor) / 2));
+    m.coefficient_error = round_up(k_error / 2);  // |c - c_q| = |k - k_q| / 2
+    double kq_lo = std::max(0.0, round_down(k_lo - k_error));
+    const double kq_hi = round_up(k_hi + k_error);
+    if (k_lo < round_up(k_floor + k_error)) {  // the unit's k may fall below the exponent's range: k_q = 0
+        m.coefficient_error = std::max(m.coefficient_error, round_up(std::min(k_hi, k_floor + k_error) / 2));
         kq_lo = 0;
     }
-    const double kq_hi = round_up(k_hi * (1 + relative));
     // c_q = 1 - k_q / 2 = cos theta: theta = 2 asin(sqrt(k_q) / 2).
     m.theta_lo = kq_lo > 0 ? round_down(2 * std::asin(round_down(std::sqrt(kq_lo) / 2))) : 0;
     m.theta_hi = round_up(2 * std::asin(std::min(1.0, round_up(std::sqrt(kq_hi) / 2))));
     return m;
 }
 
+std::optional<SetupNeeds> reinsch_setup_needs(const Form& form, const ref::ArithConfig& arith, const BoundDomain& domain) {
+    auto needs = form.Form::setup_needs(arith, domain);
+    needs->coef_is_k = true;
+    needs->coef_exp_bits = reinsch_exponent_bits;
+    return needs;
+}
+
+std::optional<SetupNeeds> ReinschForm::setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const {
+    return reinsch_setup_needs(*this, arith, domain);
+}
+
 std::shared_ptr<const std::vector<IntervalTerms>> reinsch_terms(const ref::ArithConfig& arith, const BoundDomain& domain) {
     return interval_terms("k C=" + std::to_string(arith.cos_width), domain, domain.pixels, [&](const PhiInterval& phi) {
-        return reinsch_coefficient_model(arith, phi.lo, phi.hi, domain.setup_error_lsb);
+        return reinsch_coefficient_model(arith, phi.lo, phi.hi, domain);
     });
 }
 

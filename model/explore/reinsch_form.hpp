@@ -24,12 +24,15 @@ public:
     Cost cost(const ref::ArithConfig& arith, long long pixels) const override;
     void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const override;
     std::optional<ErrorBound> error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const override;
+    std::optional<SetupNeeds> setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const override;
 };
 
 // The coefficient part of the bound of both Reinsch forms on one phi interval: |c - c_q| with
 // c_q = 1 - k_q/2, and the interval of acos(c_q) (docs/error-bound.md).
 RecurrenceErrorModel reinsch_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi,
-                                               double setup_error_lsb);
+                                               const BoundDomain& domain);
+// k on C significant bits and its exponent, N(0), N(1) on W: both Reinsch forms' external unit.
+std::optional<SetupNeeds> reinsch_setup_needs(const Form& form, const ref::ArithConfig& arith, const BoundDomain& domain);
 // Its per-interval terms over a domain (k's code for C and the set-up error).
 std::shared_ptr<const std::vector<IntervalTerms>> reinsch_terms(const ref::ArithConfig& arith, const BoundDomain& domain);
 

@@ -44,6 +44,10 @@ void ReinschScaledForm::run(const LineInput& line, const ref::ArithConfig& arith
     }
 }
 
+std::optional<SetupNeeds> ReinschScaledForm::setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const {
+    return reinsch_setup_needs(*this, arith, domain);
+}
+
 std::optional<ErrorBound> ReinschScaledForm::error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const {
     const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
     const double cut = arith.rounding == ref::Rounding::nearest ? 0.5 : 1.0;

@@ -1,18 +1,20 @@
 #include "restart_form.hpp"
 
-#include "gate_cost.hpp"
 #include "patent_form.hpp"
-#include "setup_unit_cost.hpp"
 
 namespace normgen::explore {
 
+// The datapath is the patent's; its reloads are the external unit's (setup_needs).
 Cost RestartForm::cost(const ref::ArithConfig& arith, long long pixels) const {
     Cost c = PatentForm().cost(arith, pixels);
     c.setup_normals = 2 * ((pixels + period_ - 1) / period_);
-    // Two exact normals every K pixels instead of every n: what that adds to the external unit.
-    if (period_ < pixels)
-        c.setup_extra_ge = cost_ge(setup_unit_cost(arith.width, 2, period_)) - cost_ge(setup_unit_cost(arith.width, 2, pixels));
     return c;
+}
+
+std::optional<SetupNeeds> RestartForm::setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const {
+    auto needs = Form::setup_needs(arith, domain);
+    needs->normals_per_line = 2 * ((domain.pixels + period_ - 1) / period_);
+    return needs;
 }
 
 void RestartForm::run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const {

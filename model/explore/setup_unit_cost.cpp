@@ -141,7 +141,7 @@ long long setup_unit_clocks(int frac_bits, int iterations, int counter_bits, boo
 SetupUnitPrice price_setup_unit(const SetupNeeds& needs) {
     if (needs.state_bits < 2 || needs.coef_bits < 2 || needs.pixels < 2 || !(needs.error_lsb >= 0.5))
         throw std::invalid_argument("price_setup_unit: state_bits, coef_bits >= 2, pixels >= 2, error_lsb >= 0.5");
-    const int l = needs.counter_bits > 0 ? needs.counter_bits : bits_for(needs.pixels - 1);
+    const int l = needs.counter_bits > 0 ? needs.counter_bits : counter_bits_for(needs.pixels);
     // error_lsb = 0.5 asks for correct rounding, which no finite unit promises: 1/32 LSB beyond.
     const double excess = needs.error_lsb > 0.5 ? needs.error_lsb - 0.5 : 1.0 / 32;
     // The unit's F covers both registers; for k, its cos phi is internal and the bound only conservative.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -9,6 +10,8 @@
 #include "gate_cost.hpp"
 #include "sweep_grid.hpp"
 #include "worker_pool.hpp"
+#include "setup_unit_bound.hpp"
+#include "setup_unit_cost.hpp"
 
 namespace normgen::explore {
 
@@ -22,6 +25,29 @@ SearchTarget WidthTarget::search_target() const {
 bool WidthTarget::met_by(const ErrorBound& b) const {
     return b.shade8() <= shade8 && (!degrees || b.degrees() <= *degrees);
 }
+
+namespace {
+// x rounded up to a multiple of 2^-5, or a power of two: the candidates of one C then share the
+// bound's interval terms whatever their W's unit proves, and the bound stays above it.
+double up_to_thirty_seconds(double x) { return std::ceil(x * 32) / 32; }
+double up_to_power_of_two(double x) { return x > 0 ? std::exp2(std::ceil(std::log2(x))) : 0; }
+
+// The unit that delivers `needs` and the domain the bound then covers: the unit's proven error per
+// code, and for k where it is relative and how far off it is below.
+std::pair<std::optional<SetupUnitPrice>, BoundDomain> priced_domain(const std::optional<SetupNeeds>& needs,
+                                                                    const BoundDomain& domain) {
+    if (!needs) return {std::nullopt, domain};
+    const SetupUnitPrice price = price_setup_unit(*needs);
+    BoundDomain d = domain;
+    d.setup_error_lsb = up_to_thirty_seconds(price.error_lsb);
+    if (needs->coef_is_k) {
+        d.k_phi_min_rad = up_to_power_of_two(price.k_phi_min_rad);
+        const ref::SetupUnitWidths widths{price.frac_bits, price.iterations, needs->counter_bits > 0 ? needs->counter_bits : counter_bits_for(needs->pixels)};
+        d.k_abs_error = up_to_power_of_two(ref::setup_unit_k_abs_error(widths, needs->psi_max_rad, d.k_phi_min_rad));
+    }
+    return {price, d};
+}
+}  // namespace
 
 std::vector<Candidate> candidates(const Form& form, const BoundDomain& domain, bool with_bounds, int threads) {
     std::vector<Candidate> all;
@@ -50,15 +76,24 @@ std::vector<Candidate> candidates(const Form& form, const BoundDomain& domain, b
                     k.total_cost_ge = k.cost_ge;
                     all.push_back(k);
                 }
-    if (with_bounds) {
-        // One C at a time per thread: the candidates of one C share the bound's interval terms.
-        std::atomic<std::size_t> next{0};
-        run_workers(threads, [&] {
-            for (std::size_t i; (i = next++) < cos_widths.size();)
-                for (Candidate& k : all)
-                    if (k.arith.cos_width == cos_widths[i]) k.bound = form.error_bound(k.arith, domain);
-        });
-    }
+    // One C at a time per thread: the candidates of one C share the unit's price per W and the
+    // bound's interval terms.
+    std::atomic<std::size_t> next{0};
+    run_workers(threads, [&] {
+        for (std::size_t i; (i = next++) < cos_widths.size();) {
+            std::map<int, std::pair<std::optional<SetupUnitPrice>, BoundDomain>> by_width;
+            for (Candidate& k : all) {
+                if (k.arith.cos_width != cos_widths[i]) continue;
+                k.setup_needs = form.setup_needs(k.arith, domain);
+                auto it = by_width.find(k.arith.width);
+                if (it == by_width.end()) it = by_width.emplace(k.arith.width, priced_domain(k.setup_needs, domain)).first;
+                k.setup = it->second.first;
+                k.domain = it->second.second;
+                if (k.setup) k.total_cost_ge += k.setup->cost_ge;
+                if (with_bounds) k.bound = form.error_bound(k.arith, k.domain);
+            }
+        }
+    });
     auto key = [](const Candidate& k) {
         return std::make_tuple(k.total_cost_ge, k.cost.register_bits, k.arith.width, k.arith.cos_width,
                                static_cast<int>(k.arith.rounding), -k.arith.carry_in);

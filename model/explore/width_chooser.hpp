@@ -10,6 +10,7 @@
 
 #include "adversarial_search.hpp"
 #include "form.hpp"
+#include "setup_needs.hpp"
 
 namespace normgen::explore {
 
@@ -25,6 +26,9 @@ struct Candidate {
     Cost cost;
     double cost_ge = 0;        // the datapath
     double total_cost_ge = 0;  // the datapath and its external unit: what "cheapest" ranks by
+    std::optional<SetupNeeds> setup_needs;  // what the unit delivers (none: N_A, N_B passed through)
+    std::optional<SetupUnitPrice> setup;    // the unit that delivers it
+    BoundDomain domain;                     // the bound's domain, with the unit's proven errors
     std::optional<ErrorBound> bound;
 };
 
@@ -43,8 +47,10 @@ struct WidthQuery {
     std::function<void(const std::string&)> progress;
 };
 
-// Every configuration over the form's axes (unused axes hold the sweep's placeholders), in
-// order of total_cost_ge, then register bits, W, C, rounding, carry-in; bounds on `threads` threads.
+// Every configuration over the form's axes (unused axes hold the sweep's placeholders), each with
+// the external unit that delivers its set-up within domain.setup_error_lsb (price_setup_unit) and
+// its bound over the domain at the error that unit proves, in order of total_cost_ge, then
+// register bits, W, C, rounding, carry-in; on `threads` threads.
 std::vector<Candidate> candidates(const Form& form, const BoundDomain& domain, bool with_bounds, int threads = 1);
 
 // The cheapest candidate whose bound meets the target (a pure scan over `all`).

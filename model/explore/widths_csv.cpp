@@ -10,7 +10,8 @@ const std::vector<std::string> widths_columns = {
     "worst_found_shade8_lsb", "worst_psi_deg", "worst_na", "worst_nb", "cost_ge", "multipliers", "adders",
     "register_bits", "table_bits", "target_deg", "bound_deg", "worst_found_deg", "bound_setup_shade8_lsb",
     "bound_rounding_shade8_lsb", "bound_coefficient_shade8_lsb", "lines_searched", "note", "min_pixels", "worst_pixels",
-    "bound_pixels", "total_cost_ge", "patent_share"};
+    "bound_pixels", "total_cost_ge", "patent_share", "setup_error_lsb", "setup_state_bits", "setup_coef_bits",
+    "setup_coef_exp_bits", "setup_guard_bits", "setup_units", "setup_cost_ge", "setup_clocks"};
 
 namespace {
 // A note may hold a comma: quote it as RFC 4180 does.
@@ -91,6 +92,17 @@ void write_widths_row(std::ostream& out, const WidthsRow& row) {
     if (chosen) out << a.choice->total_cost_ge;
     out << ',';
     if (chosen && row.patent_total_cost_ge) out << a.choice->total_cost_ge / *row.patent_total_cost_ge;
+    out << ',';
+    if (chosen) out << a.choice->domain.setup_error_lsb;
+    out << ',';
+    if (chosen && a.choice->setup) {
+        const SetupNeeds& needs = *a.choice->setup_needs;
+        const SetupUnitPrice& unit = *a.choice->setup;
+        out << needs.state_bits << ',' << needs.coef_bits << ',' << needs.coef_exp_bits << ',' << unit.guard_bits << ','
+            << unit.units << ',' << unit.cost_ge << ',' << unit.clocks;
+    } else {
+        out << ",,,,,,";
+    }
     out << '\n';
 }
 

@@ -23,6 +23,20 @@ std::string configuration(const WidthsRow& row) {
     return text;
 }
 
+// What the external unit delivers and costs: "N 19 b, cos 21 b within 0.531 LSB: 1 unit, 24817 GE".
+std::string setup(const Candidate& k) {
+    if (!k.setup) return "N_A, N_B passed through";
+    const SetupNeeds& needs = *k.setup_needs;
+    std::string coefficient = needs.coef_is_k ? "k " : "cos ";
+    coefficient += std::to_string(needs.coef_bits) + " b";
+    if (needs.coef_exp_bits > 0) coefficient += " + " + std::to_string(needs.coef_exp_bits) + " b exp";
+    std::string text = "N " + std::to_string(needs.state_bits) + " b, " + coefficient + " within " +
+                       fixed(k.domain.setup_error_lsb, 3) + " LSB: " + std::to_string(k.setup->units) +
+                       (k.setup->units == 1 ? " unit, " : " units, ") + fixed(k.setup->cost_ge, 0) + " GE";
+    if (needs.normals_per_line > 2) text += ", " + std::to_string(needs.normals_per_line) + " normals a line";
+    return text;
+}
+
 void cells(std::ostream& out, const std::vector<std::string>& items, const std::vector<int>& widths) {
     std::string line;
     for (std::size_t i = 0; i < items.size(); ++i) {
@@ -38,9 +52,11 @@ void cells(std::ostream& out, const std::vector<std::string>& items, const std::
 void write_widths_table(std::ostream& out, const WidthsTable& t) {
     out << "Lines of " << t.domain.min_pixels << "..n pixels, psi " << fixed(t.domain.psi.lo_deg, 1) << ".."
         << fixed(t.domain.psi.hi_deg, 1) << " deg, set-up codes within " << fixed(t.domain.setup_error_lsb, 3)
-        << " LSB; errors in 8-bit shade LSB (255 |N - ideal|). certified: proven bound; unbroken: no line found above the target.\n";
-    const std::vector<int> widths = {18, 5, 6, 9, 28, 7, 7, 6, 10, 7};
-    cells(out, {"form", "n", "target", "kind", "configuration", "bound", "worst", "at m", "total GE", "patent"}, widths);
+        << " LSB (requested; each row's unit proves its own); errors in 8-bit shade LSB (255 |N - ideal|).\n"
+        << "certified: proven bound; unbroken: no line found above the target; total GE: datapath and set-up unit.\n";
+    const std::vector<int> widths = {18, 5, 6, 9, 28, 7, 7, 6, 10, 7, 10};
+    cells(out, {"form", "n", "target", "kind", "configuration", "bound", "worst", "at m", "total GE", "patent", "set-up"},
+          widths);
     for (const WidthsRow& row : t.rows) {
         const WidthAnswer& a = row.answer;
         std::vector<std::string> items = {row.form, std::to_string(row.pixels), fixed(row.target.shade8, 2), a.kind};
@@ -56,6 +72,7 @@ void write_widths_table(std::ostream& out, const WidthsTable& t) {
         items.push_back(a.search.lines_tried > 0 ? std::to_string(a.search.worst.line.pixels) : "-");
         items.push_back(fixed(a.choice->total_cost_ge, 0));
         items.push_back(row.patent_total_cost_ge ? fixed(100 * a.choice->total_cost_ge / *row.patent_total_cost_ge, 0) + " %" : "-");
+        items.push_back(setup(*a.choice));
         cells(out, items, widths);
     }
 }

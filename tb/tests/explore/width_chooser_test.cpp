@@ -3,10 +3,12 @@
 // of lines does not break.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "form_registry.hpp"
 #include "gate_cost.hpp"
+#include "setup_unit_cost.hpp"
 #include "width_chooser.hpp"
 
 using namespace normgen;
@@ -22,9 +24,14 @@ SearchOptions fixed_lines() {
     return o;
 }
 
+// The scan prices each grid point itself: the datapath, its external unit (price_setup_unit of
+// the form's set-up needs), and the bound at the error that unit proves (the candidate's domain).
 TEST(WidthChooser, CertifiedIsTheCheapestBoundWithinTargetOfTheWholeGrid) {
     for (const char* name : {"patent", "reinsch", "restart:16"}) {
         const auto form = make_form(name);
+        const BoundDomain domain = exact_length(200, {0, 179.9});
+        const auto all = candidates(*form, domain, true);
+        EXPECT_EQ(all.size(), 43u * 43u * (form->uses_carry_in() ? 4u : 2u)) << name;
         for (const double target : {0.5, 2.0}) {
             double best = INFINITY;
             for (int w = ref::min_width; w <= ref::max_width; ++w)
@@ -33,12 +40,19 @@ TEST(WidthChooser, CertifiedIsTheCheapestBoundWithinTargetOfTheWholeGrid) {
                         for (const int cin : {0, 1}) {
                             ref::ArithConfig a;
                             a.width = w, a.cos_width = c, a.rounding = r, a.carry_in = cin;
-                            const auto b = form->error_bound(a, exact_length(200, {0, 179.9}));
-                            if (b && b->shade8() <= target) best = std::min(best, cost_ge(form->cost(a, 200)));
+                            const auto k = std::find_if(all.begin(), all.end(), [&](const Candidate& x) {
+                                return x.arith.width == w && x.arith.cos_width == c && x.arith.rounding == r &&
+                                       (!form->uses_carry_in() || x.arith.carry_in == cin);
+                            });
+                            ASSERT_NE(k, all.end()) << name << " W " << w << " C " << c;
+                            const SetupUnitPrice unit = price_setup_unit(*form->setup_needs(a, domain));
+                            ASSERT_GE(k->domain.setup_error_lsb, unit.error_lsb);  // the bound covers the unit
+                            const auto b = form->error_bound(a, k->domain);
+                            if (b && b->shade8() <= target) best = std::min(best, cost_ge(form->cost(a, 200)) + unit.cost_ge);
                         }
-            const auto chosen = cheapest_certified(candidates(*form, exact_length(200, {0, 179.9}), true), {target, std::nullopt});
+            const auto chosen = cheapest_certified(all, {target, std::nullopt});
             ASSERT_TRUE(chosen.has_value()) << name;
-            EXPECT_EQ(chosen->cost_ge, best) << name << " target " << target;
+            EXPECT_DOUBLE_EQ(chosen->total_cost_ge, best) << name << " target " << target;
             EXPECT_LE(chosen->bound->shade8(), target);
         }
     }
@@ -51,7 +65,7 @@ TEST(WidthChooser, AnAngleTargetIsMetToo) {
     ASSERT_TRUE(chosen.has_value());
     EXPECT_LE(chosen->bound->degrees(), 0.01);
     const auto looser = cheapest_certified(all, {255.0, 0.1});
-    EXPECT_LT(looser->cost_ge, chosen->cost_ge);
+    EXPECT_LT(looser->total_cost_ge, chosen->total_cost_ge);
 }
 
 TEST(WidthChooser, UnbrokenIsTheFirstCandidateTheLinesDoNotBreak) {
