@@ -20,11 +20,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import style  # noqa: E402
 import sweep_csv  # noqa: E402
 
-# (label, form, W, C): the certified answers of `normgen widths --pixels 1024` for lines of exactly
-# 1024 pixels (--min-pixels 1024) and for every span 3..1024 (the default).
-CONFIGS = [("restart:16 W 19 C 6 (lines of 1024 only)", "restart:16", 19, 6, ":"),
-           ("restart:16 W 19 C 18 (every span 3..1024)", "restart:16", 19, 18, "-"),
-           ("patent W 31 C 30 (both)", "patent", 31, 30, "-")]
+# (label, form, W, C, line style): certified answers of `normgen widths --pixels 1024` at 0.5 shade
+# LSB, before the domain (lines of exactly 1024 pixels, correctly rounded set-up) and now (every
+# span 3..1024, the set-up unit's proven error).
+CONFIGS = [("restart:16 W 19 C 6 (before: lines of 1024 only)", "restart:16", 19, 6, ":"),
+           ("restart:16 W 18 C 21 (now: every span, set-up unit)", "restart:16", 18, 21, "-"),
+           ("patent W 31 C 30 (before)", "patent", 31, 30, ":"),
+           ("patent W 30 C 32 (now)", "patent", 30, 32, "-")]
 ISSUE_LINE = "0.0,0.0,1.0 0.06293439140386105,0.0,-0.9980176663659945\n"
 
 

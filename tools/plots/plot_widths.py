@@ -3,7 +3,9 @@
 
 BOUND.png: each form's certified configuration drawn twice against n, its proven bound (solid)
 and the worst error the adversarial search found on it (dashed); the gap is how tight the bound
-is. COST.png: cost_ge of each form's certified configuration against n.
+is. COST.png: the cost of each form's certified configuration against n: the datapath and its
+set-up unit (total_cost_ge, solid) and the datapath alone (cost_ge, dotted); CSVs without
+total_cost_ge give cost_ge alone.
 """
 import argparse
 import os
@@ -30,13 +32,19 @@ def by_form(rows):
 
 def plot_cost(rows, path):
     fig, ax = plt.subplots(figsize=(7, 4.2))
+    total = "total_cost_ge" in rows.columns
     for form, mine in by_form(rows):
-        ax.plot(mine["pixels"], mine["cost_ge"], marker="o", color=style.form_colour(form), label=form)
+        colour = style.form_colour(form)
+        if total:
+            ax.plot(mine["pixels"], mine["total_cost_ge"], marker="o", color=colour, label=f"{form}: with set-up unit")
+        ax.plot(mine["pixels"], mine["cost_ge"], marker="x", linestyle=":" if total else "-", color=colour,
+                label=f"{form}: datapath" if total else form)
     ax.set_xscale("log", base=2)
+    ax.set_yscale("log")
     ax.set_xlabel("pixels per line n")
-    ax.set_ylabel("cost_ge of the certified configuration (GE)")
+    ax.set_ylabel("GE of the certified configuration")
     ax.set_title(f"Cheapest certified device for {rows['target_shade8_lsb'].iloc[0]} shade LSB")
-    ax.legend()
+    ax.legend(fontsize=6, ncol=2)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
