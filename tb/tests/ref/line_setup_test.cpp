@@ -91,14 +91,45 @@ TEST(LineSetup, PixelCountLimits) {
     expect_error({0, 0, 1}, {0, 1, 0}, 18, "at most 17", literal);
 }
 
+// The loads are nearest codes: within half an LSB of the value (the nearest code, ties away
+// from zero), and the exact code where the value is representable.
 TEST(LineSetup, QuantisesLoadsAndCounter) {
     const DeviceConfig c = cfg();
     const LineSetup s = setup_line({1, 0, 0}, {0, 1, 0}, 11, c);
     EXPECT_EQ(s.counter, 8);                          // corrected loads n - 3
     EXPECT_EQ(DeviceConfig::preset("patent").variant.counter_value(11), 9);
-    EXPECT_EQ(s.n0[0], code_t{1} << c.arith.frac_bits());
-    EXPECT_NEAR(ldexp(static_cast<double>(s.cos_code), -c.arith.cos_frac_bits()), std::cos(M_PI / 20), c.arith.cos_lsb());
-    EXPECT_NEAR(ldexp(static_cast<double>(s.n1[1]), -c.arith.frac_bits()), std::sin(M_PI / 20), c.arith.lsb());
+    const int f = c.arith.frac_bits(), fc = c.arith.cos_frac_bits();
+    const code_t one = code_t{1} << f;
+    EXPECT_EQ(s.n0, (std::array<code_t, 3>{one, 0, 0}));  // exact: 1, 0, 0
+    EXPECT_EQ(s.n1[2], 0);
+    const double cos_phi = std::cos(M_PI / 20), sin_phi = std::sin(M_PI / 20);
+    EXPECT_LE(std::fabs(ldexp(static_cast<double>(s.cos_code), -fc) - cos_phi), 0.5 * c.arith.cos_lsb());
+    EXPECT_LE(std::fabs(ldexp(static_cast<double>(s.n1[0]), -f) - cos_phi), 0.5 * c.arith.lsb());
+    EXPECT_LE(std::fabs(ldexp(static_cast<double>(s.n1[1]), -f) - sin_phi), 0.5 * c.arith.lsb());
+    EXPECT_EQ(s.cos_code, std::llround(ldexp(cos_phi, fc)));
+    EXPECT_EQ(s.n1[0], std::llround(ldexp(cos_phi, f)));
+    EXPECT_EQ(s.n1[1], std::llround(ldexp(sin_phi, f)));
+}
+
+// Representable values load exactly: phi = 60 degrees (cos 0.5, N(1) = (0.5, sqrt(3)/2, 0) for
+// psi = 120 and n = 3), and psi = 0 (cos 1.0, N(1) = N(0)), at W = C = 6, 24 and 48.
+TEST(LineSetup, RepresentableValuesLoadExactCodes) {
+    for (int w : {6, 24, 48}) {
+        DeviceConfig c = cfg();
+        c.arith.width = c.arith.cos_width = w;
+        const int f = c.arith.frac_bits(), fc = c.arith.cos_frac_bits();
+        const LineSetup s = setup_line({1, 0, 0}, {-0.5, std::sqrt(3.0) / 2, 0}, 3, c);
+        EXPECT_EQ(s.cos_code, code_t{1} << (fc - 1)) << "W=" << w;  // 0.5
+        EXPECT_EQ(s.n1[0], code_t{1} << (f - 1)) << "W=" << w;      // 0.5
+        EXPECT_EQ(s.n1[2], 0) << "W=" << w;
+        EXPECT_LE(std::fabs(ldexp(static_cast<double>(s.n1[1]), -f) - std::sqrt(3.0) / 2), 0.5 * c.arith.lsb());
+        const LineSetup p = setup_line({0, 0.6, 0.8}, {0, 0.6, 0.8}, 40, c);
+        EXPECT_EQ(p.cos_code, code_t{1} << fc) << "W=" << w;  // 1.0
+        EXPECT_EQ(p.n1, p.n0) << "W=" << w;
+        EXPECT_EQ(p.n0[0], 0);
+        EXPECT_EQ(p.n0[1], std::llround(ldexp(0.6, f))) << "W=" << w;
+        EXPECT_EQ(p.n0[2], std::llround(ldexp(0.8, f))) << "W=" << w;
+    }
 }
 
 TEST(LineSetup, WidthsAtBothEndsOfTheRange) {

@@ -63,26 +63,36 @@ add_test(NAME prior_art_rtl_depth
           --csv ${CMAKE_CURRENT_BINARY_DIR}/prior_art_depth.csv)
 set_tests_properties(prior_art_rtl_depth PROPERTIES LABELS "regression" TIMEOUT 3600)
 
-# --model rtl (docs/rtl.md). The fixtures build the cache entries of the configurations the tests
-# use (W = 16/24 x both roundings, W = 24 nearest the default) in build/rtl_cache, so the
-# tests themselves only load them.
+# --model rtl (docs/rtl.md). The rtl_model_cache_* tests build the cache entries of the
+# configurations the tests use (W = 16/24 x both roundings, W = 24 nearest the default) in
+# build/rtl_cache, and the tests that load them run after them (DEPENDS, through
+# rtl_model_cache_ready). Not a fixture: a fixture whose set-up failed would turn every dependent
+# into "Not Run" and report the cause once; with DEPENDS each dependent still runs, finds its
+# entry missing, builds it and fails with the cause itself.
 set(rtl_cache ${PROJECT_BINARY_DIR}/rtl_cache)
+set(rtl_cache_tests "")
 foreach(width 16 24)
   foreach(rounding truncate nearest)
     add_test(NAME rtl_model_cache_w${width}_${rounding}
       COMMAND $<TARGET_FILE:normgen> run --model rtl --pixels 3 --rows 0 --width ${width} --cos-width ${width}
               --rounding ${rounding})
     set_tests_properties(rtl_model_cache_w${width}_${rounding} PROPERTIES LABELS "integration"
-      ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache} FIXTURES_SETUP rtl_cache TIMEOUT 300)
+      ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache} TIMEOUT 300)
+    list(APPEND rtl_cache_tests rtl_model_cache_w${width}_${rounding})
   endforeach()
 endforeach()
 
+# The tests that load the entries depend on this one (gtest_discover_tests passes one name, not
+# a list, through PROPERTIES); it runs after the builds and fails if an entry is missing.
+add_test(NAME rtl_model_cache_ready
+  COMMAND ${CMAKE_COMMAND} -DCACHE=${rtl_cache} -DENTRIES=4 -P ${CMAKE_CURRENT_SOURCE_DIR}/cache_ready.cmake)
+set_tests_properties(rtl_model_cache_ready PROPERTIES LABELS "integration" DEPENDS "${rtl_cache_tests}")
 add_executable(rtl_model_tests rtl_model_test.cpp lock_step.cpp)
 target_link_libraries(rtl_model_tests PRIVATE normgen_test_support normgen_sc_gtest_main normgen_rtl)
 gtest_discover_tests(rtl_model_tests TEST_FILTER "-*Regression*" PROPERTIES LABELS "integration"
-  ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache} FIXTURES_REQUIRED rtl_cache)
+  ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache} DEPENDS rtl_model_cache_ready)
 gtest_discover_tests(rtl_model_tests TEST_FILTER "*Regression*" PROPERTIES LABELS "regression"
-  ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache} FIXTURES_REQUIRED rtl_cache)
+  ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache} DEPENDS rtl_model_cache_ready)
 
 set(cache_test ${CMAKE_CURRENT_SOURCE_DIR}/model_cache_test.sh)
 add_test(NAME rtl_model_without_verilator
@@ -106,4 +116,4 @@ set_tests_properties(rtl_model_cache_concurrent PROPERTIES LABELS "regression" T
 add_test(NAME rtl_model_run_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.sh $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/run_cli)
 set_tests_properties(rtl_model_run_cli PROPERTIES LABELS "integration" ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache}
-  FIXTURES_REQUIRED rtl_cache)
+  DEPENDS rtl_model_cache_ready)
