@@ -10,3 +10,14 @@ add_test(NAME tools.cluster_sweep_robustness
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(tools.cluster_sweep_robustness PROPERTIES LABELS "integration" TIMEOUT 300
   ENVIRONMENT "NORMGEN_TOOLS=${PROJECT_SOURCE_DIR}/tools;NORMGEN_BINARY=$<TARGET_FILE:normgen>;PYTHONDONTWRITEBYTECODE=1")
+
+# The mutation catalogue (tb/tests/mutants/, docs/testing.md): the tool's checks in the default
+# suite; the full run (a build and the covering tests per mutant: CPU-heavy) only on request.
+add_test(NAME tools.mutation_tool
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python -m unittest -v test_mutation_tool
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(tools.mutation_tool PROPERTIES LABELS "unit"
+  ENVIRONMENT "NORMGEN_TOOLS=${PROJECT_SOURCE_DIR}/tools;NORMGEN_MUTANTS=${PROJECT_SOURCE_DIR}/tb/tests/mutants")
+add_test(NAME mutation
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/mutation.py --jobs 2 --fast)
+set_tests_properties(mutation PROPERTIES LABELS "regression;mutation" TIMEOUT 14400)
