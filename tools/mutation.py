@@ -36,18 +36,18 @@ REPO = Path(__file__).resolve().parent.parent
 CATALOGUE = REPO / "tb" / "tests" / "mutants"
 
 # Path prefix of a patched file -> (the test executables that cover that layer, the names of
-# other tests that do). A mutant runs every default-suite test (labels other than regression
-# and mutation) whose command is one of those executables or whose name matches the regex, and
-# builds only those targets and normgen (which most tests run). Documented in docs/testing.md; a patch's "Tests:" header (a ctest
-# -R regex) replaces its selection.
-SELECTIONS: list[tuple[str, list[str], str]] = [
-    ("model/ref/", ["ref_tests", "judge_tests", "pin_block_tests"], r""),
-    ("model/pin/", ["pin_block_tests", "pin_tests", "timing_tests", "judge_device_tests"], r""),
-    ("model/tlm/", ["tlm_tests"], r""),
-    ("model/rtl/", [], r"^(rtl_lint_corrected|rtl_equivalence_icarus_w16_(truncate|nearest))$"),
-    ("tb/sim/", ["judge_tests", "judge_device_tests", "timing_tests", "pin_tests"], r""),
-    ("tb/cli/", ["cli_tests"], r"^normgen_(compare|run)_"),
-    ("tb/run/", ["cli_tests"], r"^normgen_(compare|run)_"),
+# other tests that do, the further targets those need). A mutant runs every default-suite test
+# (labels other than regression and mutation) whose command is one of those executables or whose
+# name matches the regex, and builds only those targets. Documented in docs/testing.md; a patch's
+# "Tests:" header (a ctest -R regex) replaces its selection (and builds everything).
+SELECTIONS: list[tuple[str, list[str], str, list[str]]] = [
+    ("model/ref/", ["ref_tests", "judge_tests", "pin_block_tests"], r"", []),
+    ("model/pin/", ["pin_block_tests", "pin_tests", "timing_tests", "judge_device_tests"], r"", []),
+    ("model/tlm/", ["tlm_tests"], r"", []),
+    ("model/rtl/", [], r"^(rtl_lint_corrected|rtl_equivalence_icarus_w16_(truncate|nearest))$", ["normgen"]),
+    ("tb/sim/", ["judge_tests", "judge_device_tests", "timing_tests", "pin_tests"], r"", []),
+    ("tb/cli/", ["cli_tests"], r"^normgen_(compare|run)_", ["normgen"]),
+    ("tb/run/", ["cli_tests"], r"^normgen_(compare|run)_", ["normgen"]),
 ]
 EXCLUDED_LABELS = {"regression", "mutation"}
 
@@ -61,6 +61,12 @@ class Mutant:
     tests: str = ""
     equivalent: str = ""
     files: list[str] = field(default_factory=list)
+
+    def build_targets(self) -> list[str]:
+        if self.tests:
+            return ["all"]
+        layers = [s for s in SELECTIONS if any(f.startswith(s[0]) for f in self.files)]
+        return sorted({t for s in layers for t in s[1] + s[3]})
 
     def selection(self) -> tuple[list[str], str]:
         """(the executables whose tests run, a regex of further test names) of the patched layers."""
@@ -270,8 +276,8 @@ def run_catalogue(mutants: list[Mutant], src: Path, build_dir: Path, log: Path, 
     killed, survived, equivalent, broken = [], [], [], []
     for i, m in enumerate(mutants, 1):
         targets, regex = m.selection()
-        key = (tuple(targets), regex)
-        build_targets = sorted(set(targets) | {"normgen"}) if not m.tests else ["all"]
+        key = (tuple(targets), regex, tuple(m.build_targets()))
+        build_targets = m.build_targets()
         if key not in baseline:
             if not build(build_dir, build_targets, a.jobs, log):
                 print(f"mutation.py: the unmutated tree does not build {build_targets} (log {log})", file=sys.stderr)

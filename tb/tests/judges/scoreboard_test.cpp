@@ -110,7 +110,8 @@ TEST_F(ScoreboardFault, FaultsInEveryComponentOfOneLineAreEachCounted) {
     const auto found = mismatches();
     ASSERT_EQ(found.size(), 4u);
     const char* pixels_named[] = {"pixel t=2 ", "pixel t=6 ", "pixel t=8 ", "pixel t=11 "};
-    for (int i = 0; i < 4; ++i) EXPECT_EQ(found[i].message.find(pixels_named[i]), 0u + 10) << found[i].message;
+    for (int i = 0; i < 4; ++i)
+        EXPECT_EQ(found[i].message.rfind(std::string("mismatch: ") + pixels_named[i], 0), 0u) << found[i].message;
 }
 
 // The pins carry W bits: bits above W are not part of the code and are no mismatch.

@@ -182,18 +182,35 @@ TEST(TimingFindings, LateBusyIsStartLate) {
     ASSERT_EQ(test::findings_of("normgen/timing", "start-late").size(), 1u);
 }
 
-// 35 falls two clock periods after the falling edge that ends the last strobe.
+// 35 falls one clock period after the falling edge that ends the last strobe: 150 ns after its
+// rising edge, between the limit (one period) and twice it.
 TEST(TimingFindings, LateIdleIsEndLate) {
-    const auto bench = test::run_script(ttl(), [](PinScript& s) {
-        line_with(s, 99, {}, [](PinScript& p) {
-            p.wait_fall();
-            p.wait_fall();
-        });
-    });
+    const auto bench = test::run_script(ttl(), [](PinScript& s) { line_with(s, 99, {}, [](PinScript& p) { p.wait_fall(); }); });
     EXPECT_EQ(timing_kinds(*bench), (Kinds{{"end-late", 1}}));
     const auto found = test::findings_of("normgen/timing", "end-late");
     ASSERT_EQ(found.size(), 1u);
-    EXPECT_NE(found[0].message.find("last strobe -> 35 falls took 250 ns"), std::string::npos) << found[0].message;
+    EXPECT_NE(found[0].message.find("last strobe -> 35 falls took 150 ns"), std::string::npos) << found[0].message;
+}
+
+// At the limits exactly: 35 rises two clock periods after Start begins and falls one period after
+// the last strobe rose. Neither is late.
+TEST(TimingFindings, BusyAndIdleAtTheirLimitsAreOnTime) {
+    const auto bench = test::run_script(ttl(), [](PinScript& s) {
+        const tb::LineJob job = s.job({0.2, -0.3, 0.9}, {0.8, 0.5, -0.1}, 12);
+        s.load(job.setup);
+        s.begin(job);
+        s.wait_fall();
+        s.start();                                     // 30 ns of the period after a falling edge
+        sc_core::wait(2 * s.options.period - sc_time(30, SC_NS));
+        s.busy(true);                                  // 200 ns after Start began
+        for (const auto& c : s.reference_codes(job)) s.strobe(c);
+        sc_core::wait(sc_time(50, SC_NS));
+        s.busy(false);                                 // 100 ns after the last strobe rose
+        s.end();
+    });
+    EXPECT_EQ(timing_kinds(*bench), Kinds{});
+    EXPECT_EQ(*bench->handshake.figures().start_to_busy.max, sc_time(200, SC_NS));
+    EXPECT_EQ(*bench->handshake.figures().last_strobe_to_idle.max, sc_time(100, SC_NS));
 }
 
 // The static path check: typical 74LS delays do not fit a 100 ns clock; they fit 1000 ns.

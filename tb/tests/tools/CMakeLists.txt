@@ -20,4 +20,7 @@ set_tests_properties(tools.mutation_tool PROPERTIES LABELS "unit"
   ENVIRONMENT "NORMGEN_TOOLS=${PROJECT_SOURCE_DIR}/tools;NORMGEN_MUTANTS=${PROJECT_SOURCE_DIR}/tb/tests/mutants")
 add_test(NAME mutation
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/mutation.py --jobs 2 --fast)
-set_tests_properties(mutation PROPERTIES LABELS "regression;mutation" TIMEOUT 14400)
+# Its scratch worktree in this build tree: under ccache's base_dir when the build is, so the
+# unmutated objects come from the cache.
+set_tests_properties(mutation PROPERTIES LABELS "regression;mutation" TIMEOUT 14400
+  ENVIRONMENT TMPDIR=${CMAKE_CURRENT_BINARY_DIR})
