@@ -102,11 +102,11 @@ add_test(NAME rtl_model_build_failure
 add_test(NAME rtl_model_build_signal
   COMMAND ${cache_test} $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/build_signal signal)
 set_tests_properties(rtl_model_without_verilator rtl_model_build_failure rtl_model_build_signal PROPERTIES LABELS "integration")
-# A damaged entry and a read-only cache, on copies of the populated fixture cache.
+# A damaged entry and a read-only cache, on copies of the populated cache (after rtl_model_cache_ready).
 foreach(mode damaged read-only)
   add_test(NAME rtl_model_cache_${mode}
     COMMAND ${cache_test} $<TARGET_FILE:normgen> ${CMAKE_CURRENT_BINARY_DIR}/cache_${mode} ${mode} ${rtl_cache})
-  set_tests_properties(rtl_model_cache_${mode} PROPERTIES LABELS "integration" FIXTURES_REQUIRED rtl_cache TIMEOUT 300)
+  set_tests_properties(rtl_model_cache_${mode} PROPERTIES LABELS "integration" DEPENDS rtl_model_cache_ready TIMEOUT 300)
 endforeach()
 # Two builds of one entry at once (two compilations, ~25 s of both cores).
 add_test(NAME rtl_model_cache_concurrent
