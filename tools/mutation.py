@@ -48,6 +48,7 @@ SELECTIONS: list[tuple[str, list[str], str, list[str]]] = [
     ("tb/sim/", ["judge_tests", "judge_device_tests", "timing_tests", "pin_tests"], r"", []),
     ("tb/cli/", ["cli_tests"], r"^normgen_(compare|run)_", ["normgen"]),
     ("tb/run/", ["cli_tests"], r"^normgen_(compare|run)_", ["normgen"]),
+    ("model/explore/", ["bound_tests", "explore_tests"], r"", ["normgen"]),
 ]
 EXCLUDED_LABELS = {"regression", "mutation"}
 
