@@ -1,9 +1,6 @@
 #pragma once
 // The external unit's cost (docs/setup-unit.md, "Cost model").
 //
-// setup_unit_cost: the earlier rough model (one CORDIC rotation and six products per exact
-// normal), still what RestartForm::cost and SlerpForm::cost charge.
-//
 // price_setup_unit: the model of the bit-accurate unit ref::SetupUnit, one sequential unit (a
 // CORDIC core with barrel shifters and an arctangent ROM, a restoring divider, a shift-add
 // multiplier, the per-line registers), priced item by item with GatePrices and replicated when
@@ -14,8 +11,6 @@
 #include "setup_needs.hpp"
 
 namespace normgen::explore {
-
-Cost setup_unit_cost(int width, long long normals, long long period);
 
 SetupUnitPrice price_setup_unit(const SetupNeeds& needs);
 

@@ -2,17 +2,22 @@
 
 #include <cmath>
 
-#include "setup_unit_cost.hpp"
 
 namespace normgen::explore {
 
-// The form is an exact-normal unit at one normal per clock: priced as the external unit of
-// setup_unit_cost (CORDIC sin/cos, six products), so its trigonometry is counted too.
-Cost SlerpForm::cost(const ref::ArithConfig& arith, long long) const {
-    Cost c = setup_unit_cost(arith.width, 1, 1);
-    c.pipeline_stages = 3;  // sin/cos, multiply, add
-    c.setup_normals = 2;    // N_A, N_K
+// The normals are the external unit's, one a clock (setup_needs): the datapath holds the output.
+Cost SlerpForm::cost(const ref::ArithConfig& arith, long long pixels) const {
+    Cost c;
+    c.register_bits = 3LL * arith.width;
+    c.pipeline_stages = 1;
+    c.setup_normals = pixels;
     return c;
+}
+
+std::optional<SetupNeeds> SlerpForm::setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const {
+    auto needs = Form::setup_needs(arith, domain);
+    needs->normals_per_line = domain.pixels;
+    return needs;
 }
 
 void SlerpForm::run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const {

@@ -1,7 +1,8 @@
 #pragma once
 // Exact slerp in double, rounded to the nearest W-bit code: the accuracy floor of a W-bit
-// output register, against which every other form is measured. Its cost assumes N_A, N_K and
-// a phase accumulator in registers and a sin/cos unit (not counted) feeding 6 multipliers.
+// output register, against which every other form is measured. Every normal comes from the
+// external unit (its rotation engines, one normal a clock, price_setup_unit); the datapath is
+// the output register.
 #include "form.hpp"
 
 namespace normgen::explore {
@@ -14,6 +15,7 @@ public:
     Cost cost(const ref::ArithConfig& arith, long long pixels) const override;
     void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const override;
     std::optional<ErrorBound> error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const override;
+    std::optional<SetupNeeds> setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const override;
 };
 
 }  // namespace normgen::explore

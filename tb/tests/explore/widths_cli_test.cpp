@@ -116,8 +116,8 @@ TEST(WidthsCli, StandardOutputIsATableUnlessTheCsvGoesThere) {
     ASSERT_EQ(table.exit_code, 0) << table.err;
     EXPECT_EQ(table.out.rfind("Lines of 3..n pixels, psi 0.0..30.0 deg", 0), 0u) << table.out;
     EXPECT_EQ(table.out.find("# normgen widths csv"), std::string::npos);
-    // One line per (form, n, target, kind) below the two heading lines.
-    EXPECT_EQ(std::count(table.out.begin(), table.out.end(), '\n'), 2 + 2 * 2 * 2) << table.out;
+    // One line per (form, n, target, kind) below the three heading lines.
+    EXPECT_EQ(std::count(table.out.begin(), table.out.end(), '\n'), 3 + 2 * 2 * 2) << table.out;
     EXPECT_NE(table.out.find("none: no proven bound for this form"), std::string::npos);
 
     const std::string csv = temp_path("widths_table.csv");
