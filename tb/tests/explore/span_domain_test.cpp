@@ -183,6 +183,36 @@ TEST(SetupError, FaithfulLoadsStayWithinTheirBound) {
     RecordProperty("worst_ratio_to_bound", std::to_string(worst / bound));
 }
 
+// The set-up term is E times the correctly rounded one; loads pushed apart (N(0) the floor, N(1)
+// the ceiling of their exact values) on the shortest spans, where that term dominates, stay within
+// the bound for E = 1.
+TEST(SetupError, OppositeFaithfulLoadsOnShortSpansStayWithinTheirBound) {
+    const ref::ArithConfig a = arith(20, 30);
+    const auto half = PatentForm().error_bound(a, BoundDomain{3, 6, whole, 0.5});
+    const auto faithful = PatentForm().error_bound(a, BoundDomain{3, 6, whole, 1.0});
+    EXPECT_NEAR(faithful->setup, 2 * half->setup, 1e-9 * faithful->setup);
+    double worst = 0;
+    for (int k = 0; k < 3000; ++k) {
+        const auto lines = random_small_psi_lines(1, 5000 + static_cast<std::uint64_t>(k), whole, 0);
+        const long long m = 3 + k % 4;
+        const ref::LineSetup s = patent_setup(lines[0].na, lines[0].nb, m, a);
+        const IdealLine ideal(s);
+        std::array<ref::code_t, 3> n0{}, n1{};
+        for (int i = 0; i < 3; ++i) {
+            n0[i] = static_cast<ref::code_t>(std::floor(std::ldexp(ref::component(ideal.vec(0), i), a.frac_bits())));
+            n1[i] = static_cast<ref::code_t>(std::ceil(std::ldexp(ref::component(ideal.vec(1), i), a.frac_bits())));
+        }
+        LineMetrics metrics(ideal, a.frac_bits(), 0.5);
+        metrics.add(0, n0, false);
+        metrics.add(1, n1, false);
+        run_recurrence(n0, n1, s.cos_code, 1, m, a, metrics);
+        const double e = metrics.summary().max_err_shade8_lsb;
+        worst = std::max(worst, e);
+        ASSERT_LE(e, faithful->shade8()) << "m " << m;
+    }
+    RecordProperty("worst_over_half_lsb_bound", std::to_string(worst / half->shade8()));
+}
+
 // The dense band the patent's error peaks in: every 0.01 degree from 0 to 3 in each plane.
 TEST(AdversarialSearch, DenseBandHoldsEveryHundredthDegreeBelowThree) {
     const std::vector<TestLine> lines = dense_lines(whole, 64, 1);
@@ -196,13 +226,18 @@ TEST(AdversarialSearch, DenseBandHoldsEveryHundredthDegreeBelowThree) {
         }
 }
 
-// Over a domain the search tries every span to 8 pixels and the longest, in every plane.
+// Over a domain the search tries every span to 8 pixels, then doubling, each at an eighth of the
+// dense angles in every plane, and the longest.
 TEST(AdversarialSearch, TriesTheShortSpans) {
+    EXPECT_EQ(short_spans(3, 200), (std::vector<long long>{3, 4, 5, 6, 7, 8, 16, 32, 64, 128}));
     SearchOptions o;
     o.min_pixels = 3;
     const std::vector<TestLine> lines = search_lines(arith(20, 20), 200, o);
-    for (long long m = 3; m <= 8; ++m)
-        EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [&](const TestLine& l) { return l.pixels == m; })) << m;
+    for (const long long m : short_spans(3, 200)) {
+        const auto dense = dense_lines(o.psi, m, o.density / 8);
+        const auto count = std::count_if(lines.begin(), lines.end(), [&](const TestLine& l) { return l.pixels == m; });
+        EXPECT_GE(count, static_cast<long>(dense.size())) << m;
+    }
     EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [&](const TestLine& l) { return l.pixels == 200; }));
     EXPECT_TRUE(std::all_of(lines.begin(), lines.end(), [&](const TestLine& l) { return l.pixels >= 3 && l.pixels <= 200; }));
 }
