@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "run_binary.hpp"
+
 namespace {
 struct Outcome {
     int exit_code;
@@ -19,7 +21,7 @@ struct Outcome {
 
 Outcome run_sweep(const std::string& args) {
     // One file per process: ctest runs the tests of this binary in parallel.
-    const std::string err_path = testing::TempDir() + "sweep_cli_stderr_" + std::to_string(getpid()) + ".txt";
+    const std::string err_path = normgen::test::temp_path("sweep_cli_stderr.txt");
     const std::string command = std::string(NORMGEN_BINARY) + " sweep --no-progress " + args + " 2>" + err_path;
     Outcome o{-1, "", ""};
     FILE* pipe = popen(command.c_str(), "r");
@@ -86,7 +88,7 @@ TEST(SweepCli, EveryInvalidOptionExitsTwoWithOneLineNamingIt) {
 }
 
 TEST(SweepCli, WritesTheCsvAndNoPartialFile) {
-    const std::string path = testing::TempDir() + "sweep_cli.csv";
+    const std::string path = normgen::test::temp_path("sweep_cli.csv");
     std::remove(path.c_str());
     const Outcome o = run_sweep("--forms patent,reinsch --widths 10,12 --carry-in 0,1 --pixels 20 --psi-deg 30 --threads 2 --csv " + path);
     EXPECT_EQ(o.exit_code, 0) << o.stderr_text;
