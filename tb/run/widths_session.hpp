@@ -35,7 +35,7 @@ struct WidthsJob {
 // Every form the sweep has, with the sweep's documented example parameters.
 const char* const default_forms =
     "patent,feedback,reinsch,reinsch-scaled:12,restart:16,lyon,deering:256,linear-renorm,slerp";
-// The search tries about 1.4e4 lines of n pixels per configuration it searches in full.
+// The search tries about 3e4 lines of up to n pixels per configuration it searches in full.
 constexpr long long max_widths_pixels = 16384;
 // The work cap, like sweep's grid cap: the sum of n over --pixels times the forms (every form at
 // n = 16384 four times over, or 3..16384 refused at once rather than run for days).
