@@ -47,6 +47,7 @@ void query(const char* name, tb::WidthsRequest request) {
 
 // libsystemc (which the session library pulls in) provides main and calls sc_main.
 int sc_main(int argc, char** argv) {
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each query's line as it ends
     const int threads = argc > 1 ? std::atoi(argv[1]) : tb::all_cores();
     std::printf("widths_bench: default forms, %d threads\n", threads);
     tb::WidthsRequest r;
