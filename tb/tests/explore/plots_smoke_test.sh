@@ -22,5 +22,5 @@ for png in widths_bound_vs_n widths_cost_vs_n; do
   [[ $(head -c 8 "$work/figures/$png.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] || { echo "$png.png is not a PNG"; exit 1; }
 done
 table=$("$python" "$plots/widths_table.py" "$work/widths.csv")
-grep -q "^| reinsch | 32 | certified | " <<<"$table" || { echo "widths table lacks the certified reinsch row:"; echo "$table"; exit 1; }
+grep -q "^| reinsch | 32 | 0.5 | certified | " <<<"$table" || { echo "widths table lacks the certified reinsch row:"; echo "$table"; exit 1; }
 echo "plots smoke test: 7 figures and the widths table"

@@ -8,5 +8,7 @@ rm -rf "$out"
 cd "$out"
 test "$(tail -n 1 files.f)" = ua18419_device.v
 verilator --lint-only -Wall --top-module ua18419_device $(cat files.f)
-log=$(iverilog -g2005 -Wall -o /dev/null $(cat files.f) 2>&1)
+# The compiled image goes beside the sources: iverilog makes its output executable, and as root
+# "-o /dev/null" would chmod the system's /dev/null to 0755.
+log=$(iverilog -g2005 -Wall -o lint.vvp $(cat files.f) 2>&1)
 test -z "$log" || { echo "$log"; exit 1; }
