@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <thread>
-#include <time.h>
 
+#include "cpu_seconds.hpp"
 #include "form_registry.hpp"
 #include "lane_engine.hpp"
 #include "reference_line.hpp"
@@ -34,11 +34,7 @@ SweepGrid patent_grid() {
     return g;
 }
 
-double cpu_seconds() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+using bench::cpu_seconds;
 
 // normals/s of wall-clock time, and of the process's CPU time (steadier on a shared machine:
 // it leaves out the time the process waited for a core).

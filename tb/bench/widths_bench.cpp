@@ -6,18 +6,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
-#include <time.h>
 
+#include "cpu_seconds.hpp"
 #include "widths_session.hpp"
 
 using namespace normgen;
 
 namespace {
-double cpu_seconds() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+using bench::cpu_seconds;
 
 struct Seconds {
     double wall, cpu;

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "adversarial_search.hpp"
+#include "bound_case.hpp"
 #include "error_bound.hpp"
 #include "form_registry.hpp"
 #include "sweep_grid.hpp"
@@ -17,22 +18,8 @@ using namespace normgen;
 using namespace normgen::explore;
 
 namespace {
-struct BoundCase {
-    const char* form;
-    int width, cos_width;
-    ref::Rounding rounding;
-    int carry_in;
-    long long pixels;
-};
-
-std::string case_name(const testing::TestParamInfo<BoundCase>& info) {
-    std::string name = info.param.form;
-    for (char& c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    return name + "_W" + std::to_string(info.param.width) + "_C" + std::to_string(info.param.cos_width) + "_" +
-           ref::to_string(info.param.rounding) + "_cin" + std::to_string(info.param.carry_in) + "_n" +
-           std::to_string(info.param.pixels);
-}
+using test::BoundCase;
+using test::case_name;
 
 const BoundCase bound_cases[] = {
     {"patent", 20, 22, ref::Rounding::nearest, 1, 64},   {"patent", 20, 22, ref::Rounding::truncate, 1, 64},
@@ -45,14 +32,6 @@ const BoundCase bound_cases[] = {
     {"reinsch-scaled:8", 18, 10, ref::Rounding::nearest, 1, 256}, {"reinsch-scaled:3", 18, 9, ref::Rounding::truncate, 1, 128},
 };
 
-ref::ArithConfig arith_of(const BoundCase& c) {
-    ref::ArithConfig a;
-    a.width = c.width;
-    a.cos_width = c.cos_width;
-    a.rounding = c.rounding;
-    a.carry_in = c.carry_in;
-    return a;
-}
 
 std::vector<TestLine> random_lines(std::size_t count, std::uint64_t seed) {
     std::vector<TestLine> lines;
@@ -71,7 +50,7 @@ protected:
     void check_lines(const std::vector<TestLine>& lines) {
         const BoundCase& c = GetParam();
         const auto form = make_form(c.form);
-        const ref::ArithConfig a = arith_of(c);
+        const ref::ArithConfig a = c.arith();
         const auto whole = form->error_bound(a, exact_length(c.pixels, {0, 179.9}));
         ASSERT_TRUE(whole && std::isfinite(whole->normal)) << "the case must have a finite bound";
         double worst_ratio = 0;
@@ -99,7 +78,7 @@ TEST_P(BoundHolds, OnTheAdversarialSearchsWorstLine) {
     o.density = 0.5;
     o.random_pairs = 500;
     o.local_evaluations = 150;
-    const SearchResult r = adversarial_search(*form, arith_of(c), c.pixels, o);
+    const SearchResult r = adversarial_search(*form, c.arith(), c.pixels, o);
     check_lines({r.worst.line});
 }
 
@@ -116,8 +95,8 @@ TEST(BoundTightness, SearchReachesMostOfThePatentBound) {
     const BoundCase c = bound_cases[4];
     SearchOptions o;
     o.threads = 2;
-    const SearchResult r = adversarial_search(*form, arith_of(c), c.pixels, o);
-    const double bound = form->error_bound(arith_of(c), exact_length(c.pixels, {0, 179.9}))->shade8();
+    const SearchResult r = adversarial_search(*form, c.arith(), c.pixels, o);
+    const double bound = form->error_bound(c.arith(), exact_length(c.pixels, {0, 179.9}))->shade8();
     EXPECT_GT(r.worst.shade8, 0.75 * bound);
     EXPECT_LE(r.worst.shade8, bound);
 }

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "adversarial_search.hpp"
+#include "bound_case.hpp"
 #include "error_bound.hpp"
 #include "form_registry.hpp"
 #include "patent_form.hpp"
@@ -61,22 +62,8 @@ TEST(SpanDomain, ShortSpanOfACoarseCoefficientIsBounded) {
         EXPECT_LE(measure_line(*form, chosen->arith, {line.na, line.nb, m}).shade8, 0.5) << m;
 }
 
-struct DomainCase {
-    const char* form;
-    int width, cos_width;
-    ref::Rounding rounding;
-    int carry_in;
-    long long pixels;
-};
-
-std::string case_name(const testing::TestParamInfo<DomainCase>& info) {
-    std::string name = info.param.form;
-    for (char& c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    return name + "_W" + std::to_string(info.param.width) + "_C" + std::to_string(info.param.cos_width) + "_" +
-           ref::to_string(info.param.rounding) + "_cin" + std::to_string(info.param.carry_in) + "_n" +
-           std::to_string(info.param.pixels);
-}
+using DomainCase = test::BoundCase;
+using test::case_name;
 
 // Coarse coefficients on purpose: their error lives on the short spans.
 const DomainCase domain_cases[] = {
@@ -93,7 +80,7 @@ protected:
     void check(long long count, std::uint64_t seed) {
         const DomainCase& c = GetParam();
         const auto form = make_form(c.form);
-        const ref::ArithConfig a = arith(c.width, c.cos_width, c.rounding, c.carry_in);
+        const ref::ArithConfig a = c.arith();
         const auto whole_domain = form->error_bound(a, BoundDomain{3, c.pixels, whole, 0.5});
         ASSERT_TRUE(whole_domain && std::isfinite(whole_domain->normal)) << "the case must have a finite bound";
         std::mt19937_64 rng(seed);
@@ -123,7 +110,7 @@ TEST_P(SpanBoundHolds, OnLinesOfRandomLengths) { check(400, 21); }
 TEST_P(SpanBoundHolds, OnTheSearchsWorstLine) {
     const DomainCase& c = GetParam();
     const auto form = make_form(c.form);
-    const ref::ArithConfig a = arith(c.width, c.cos_width, c.rounding, c.carry_in);
+    const ref::ArithConfig a = c.arith();
     const BoundDomain d{3, c.pixels, whole, 0.5};
     const auto bound = form->error_bound(a, d);
     SearchOptions o;
