@@ -41,7 +41,9 @@ std::pair<std::optional<SetupUnitPrice>, BoundDomain> priced_domain(const std::o
     BoundDomain d = domain;
     d.setup_error_lsb = up_to_thirty_seconds(price.error_lsb);
     if (needs->coef_is_k) {
-        d.k_phi_min_rad = up_to_power_of_two(price.k_phi_min_rad);
+        // Every phi of a line is below pi: a unit that never reaches relative k is bounded absolutely there.
+        d.k_phi_min_rad = std::min(up_to_power_of_two(price.k_phi_min_rad), 3.14159265358979323846);
+        if (!(d.k_phi_min_rad >= 0)) d.k_phi_min_rad = 3.14159265358979323846;
         const ref::SetupUnitWidths widths{price.frac_bits, price.iterations, needs->counter_bits > 0 ? needs->counter_bits : counter_bits_for(needs->pixels)};
         d.k_abs_error = up_to_power_of_two(ref::setup_unit_k_abs_error(widths, needs->psi_max_rad, d.k_phi_min_rad));
     }
