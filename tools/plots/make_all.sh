@@ -29,9 +29,11 @@ forms=patent,reinsch,restart:16,restart:64,lyon,deering:256,deering:4096,linear-
 "$python" tools/plots/make_figures.py --main "$data/main.csv" --heatmap "$data/heatmap.csv" \
   --line-pixels "$data/line.pixels.csv" --lengths "$data/lengths.csv" --out docs/figures
 # Which widths: certified by the bound, unbroken by the adversarial search (docs/error-bound.md).
-"$normgen" widths --pixels 64,256,512,1024,4096 --csv docs/figures/widths.csv
+"$normgen" widths --pixels 64,256,1024,4096 --csv docs/figures/widths.csv
 "$python" tools/plots/plot_widths.py docs/figures/widths.csv docs/figures/widths_bound_vs_n.png docs/figures/widths_cost_vs_n.png
 # Small angles, where interpolate-and-normalise prior art is meant to work.
 "$normgen" widths --pixels 64,256,1024 --forms patent,reinsch-scaled:12,lyon,deering:256,linear-renorm --psi-max-deg 10 \
   --csv docs/figures/widths_small_angles.csv
+# A certified answer for n on every shorter span, before and after the span domain.
+"$python" tools/plots/plot_span_error.py "$normgen" docs/figures/span_error.png
 echo "make_all: data in $data, figures and tables in docs/figures"
