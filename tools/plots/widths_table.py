@@ -45,11 +45,21 @@ def answers_table(rows):
     return lines
 
 
+def setup_text(r):
+    """What the row's external unit delivers and costs, from the setup_* columns (empty in CSVs without them)."""
+    if not r.get("setup_cost_ge"):
+        return "N_A, N_B passed through" if "setup_cost_ge" in r else ""
+    coefficient = f"{r['setup_coef_bits']} b" + (f" + {r['setup_coef_exp_bits']} b exp" if r["setup_coef_exp_bits"] != "0" else "")
+    return (f"N {r['setup_state_bits']} b, coefficient {coefficient} within {float(r['setup_error_lsb']):.3f} LSB; "
+            f"{r['setup_guard_bits']} guard bits, {r['setup_units']} unit(s), {float(r['setup_cost_ge']):.0f} GE, "
+            f"{r['setup_clocks']} clocks")
+
+
 def versus_table(rows, versus, pixels):
     certified = {(r["form"], int(r["pixels"]), r["target_shade8_lsb"]): r for r in rows
                  if r["kind"] == "certified" and r["cost_ge"]}
-    lines = ["| n | target | form | W | C | rounding | carry-in | bound | total GE | of " + versus + "'s |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| n | target | form | W | C | rounding | carry-in | bound | total GE | of " + versus + "'s | set-up it needs |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     forms = list(dict.fromkeys(r["form"] for r in rows))
     targets = list(dict.fromkeys(r["target_shade8_lsb"] for r in rows))
     for n in pixels or list(dict.fromkeys(int(r["pixels"]) for r in rows)):
@@ -60,7 +70,7 @@ def versus_table(rows, versus, pixels):
                 if r:
                     share = f"{100 * total_cost(r) / total_cost(base):.0f} %" if base else "-"
                     lines.append(f"| {n} | {target} | {form} | {r['width']} | {r['cos_width']} | {r['rounding']} | {r['carry_in']} "
-                                 f"| {number(r['bound_shade8_lsb'])} | {total_cost(r):.0f} | {share} |")
+                                 f"| {number(r['bound_shade8_lsb'])} | {total_cost(r):.0f} | {share} | {setup_text(r)} |")
     return lines
 
 
