@@ -152,13 +152,9 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Ca
     full.stop_at_break = false;
     SearchOptions breaking = full;
     breaking.stop_at_break = true;
-    auto say = [&](const std::string& m) {
-        if (q.progress) q.progress(form.name() + " n=" + std::to_string(pixels) + ": " + m);
-    };
 
     WidthAnswer certified{"certified", cheapest_certified(all, q.target), {}, ""};
     if (certified.choice) {
-        say("certified " + describe(*certified.choice) + ", searching it");
         SearchOptions own = full;
         own.probes = {*certified.choice->bound};
         certified.search = adversarial_search(form, certified.choice->arith, pixels, own);
@@ -178,7 +174,6 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Ca
     WidthAnswer unbroken{"unbroken", std::nullopt, {}, ""};
     BreakerPool pool;
     const SearchTarget target = q.target.search_target();
-    long long full_searches = 0;
     for (const Candidate& k : all) {
         if (certified.choice && k.total_cost_ge > certified.choice->total_cost_ge) break;
         if (pool.breaks(form, k, target)) continue;
@@ -189,8 +184,6 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Ca
             unbroken.search = certified.search;
             break;
         }
-        ++full_searches;
-        say("trying " + describe(k));
         SearchOptions own = breaking;
         if (k.bound && std::isfinite(k.bound->normal)) own.probes = {*k.bound};
         const SearchResult r = adversarial_search(form, k.arith, pixels, own);
@@ -206,7 +199,6 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Ca
         unbroken.note = "every configuration up to W=C=48 is broken; worst line shown for the richest one";
         unbroken.search = adversarial_search(form, all.back().arith, pixels, full);
     }
-    say("done after " + std::to_string(full_searches) + " full searches");
     return {certified, unbroken};
 }
 

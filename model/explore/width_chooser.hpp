@@ -3,7 +3,6 @@
 // proven bound meets a target (certified) and the cheapest that the adversarial search cannot
 // break (unbroken). Configurations span the form's own axes of the sweep: W and C in 6..48,
 // both roundings, both carry-ins.
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,7 +43,6 @@ struct WidthQuery {
     BoundDomain domain;  // every span of min_pixels .. pixels, psi, the set-up's error
     WidthTarget target;
     SearchOptions search;  // threads, seed, effort; psi and target are the query's
-    std::function<void(const std::string&)> progress;
 };
 
 // Every configuration over the form's axes (unused axes hold the sweep's placeholders), each with
