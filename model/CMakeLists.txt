@@ -1,3 +1,4 @@
+add_subdirectory(system)
 add_subdirectory(ref)
 add_subdirectory(pin)
 add_subdirectory(explore)
