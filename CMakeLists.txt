@@ -20,5 +20,12 @@ find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # Debian nlohmann-json3-dev: the benchmark JSON
 include(GoogleTest)
 
+# Model headers are included as <normgen/<layer>/x.hpp>, inside the project as after `cmake --install`:
+# the build tree's include root holds normgen -> model/.
+include(GNUInstallDirs)
+set(NORMGEN_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${NORMGEN_INCLUDE_ROOT})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/model ${NORMGEN_INCLUDE_ROOT}/normgen SYMBOLIC)
+
 add_subdirectory(model)
 add_subdirectory(tb)

@@ -35,6 +35,6 @@ add_library(normgen_explore STATIC
 # as LineMetrics does.
 set_source_files_properties(lane_engine.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno;-ffp-contract=off")
 set_source_files_properties(line_metrics.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")  # its atan2, as the lanes'
-target_include_directories(normgen_explore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(normgen_explore PUBLIC $<BUILD_INTERFACE:${NORMGEN_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(Threads REQUIRED)
 target_link_libraries(normgen_explore PUBLIC normgen_ref Threads::Threads)

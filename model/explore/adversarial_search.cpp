@@ -1,12 +1,12 @@
-#include "adversarial_search.hpp"
+#include <normgen/explore/adversarial_search.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <random>
 
-#include "sweep_grid.hpp"
-#include "worker_pool.hpp"
+#include <normgen/explore/sweep_grid.hpp>
+#include <normgen/explore/worker_pool.hpp>
 
 namespace normgen::explore {
 

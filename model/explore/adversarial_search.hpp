@@ -11,7 +11,7 @@
 #include <limits>
 #include <vector>
 
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
 namespace normgen::explore {
 

@@ -1,10 +1,10 @@
-#include "deering_form.hpp"
+#include <normgen/explore/deering_form.hpp>
 
 #include <cmath>
 
-#include "fixed_cut.hpp"
-#include "linear_interpolator.hpp"
-#include "lyon_form.hpp"
+#include <normgen/explore/fixed_cut.hpp>
+#include <normgen/explore/linear_interpolator.hpp>
+#include <normgen/explore/lyon_form.hpp>
 
 namespace normgen::explore {
 

@@ -8,7 +8,7 @@
 #include <mutex>
 #include <vector>
 
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
 namespace normgen::explore {
 

@@ -1,4 +1,4 @@
-#include "error_bound.hpp"
+#include <normgen/explore/error_bound.hpp>
 
 #include <cmath>
 #include <limits>
@@ -6,7 +6,7 @@
 #include <mutex>
 #include <tuple>
 
-#include "sweep_grid.hpp"
+#include <normgen/explore/sweep_grid.hpp>
 
 namespace normgen::explore {
 

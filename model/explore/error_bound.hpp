@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "line_metrics.hpp"
+#include <normgen/explore/line_metrics.hpp>
 
 namespace normgen::explore {
 

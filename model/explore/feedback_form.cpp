@@ -1,9 +1,9 @@
-#include "feedback_form.hpp"
+#include <normgen/explore/feedback_form.hpp>
 
 #include <cmath>
 #include <limits>
 
-#include "patent_form.hpp"
+#include <normgen/explore/patent_form.hpp>
 
 namespace normgen::explore {
 

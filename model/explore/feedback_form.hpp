@@ -6,7 +6,7 @@
 // The step error becomes r(t-1) - r(t): a first difference, i.e. the noise transfer gains a zero
 // (1 - z^-1) at z = 1 against the recurrence's double pole there, and the rounding grows as t
 // instead of t^2 (docs/error-bound.md). The quantisation of cos phi still grows as t^2.
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
 namespace normgen::explore {
 

@@ -2,7 +2,7 @@
 // Dropping the low bits of a product, as a multiplier's output wiring does. The same two modes
 // as ref::multiplier_product: truncate keeps the floor, nearest adds half an LSB first
 // (round half up).
-#include "fixed_point.hpp"
+#include <normgen/ref/fixed_point.hpp>
 
 namespace normgen::explore {
 

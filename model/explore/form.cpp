@@ -1,6 +1,6 @@
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
-#include "setup_unit.hpp"
+#include <normgen/ref/setup_unit.hpp>
 
 namespace normgen::explore {
 

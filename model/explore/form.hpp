@@ -5,12 +5,12 @@
 #include <optional>
 #include <string>
 
-#include "device_config.hpp"
-#include "error_bound.hpp"
-#include "ideal_line.hpp"
-#include "line_metrics.hpp"
-#include "line_setup.hpp"
-#include "setup_needs.hpp"
+#include <normgen/ref/device_config.hpp>
+#include <normgen/explore/error_bound.hpp>
+#include <normgen/explore/ideal_line.hpp>
+#include <normgen/explore/line_metrics.hpp>
+#include <normgen/ref/line_setup.hpp>
+#include <normgen/explore/setup_needs.hpp>
 
 namespace normgen::explore {
 

@@ -1,16 +1,16 @@
-#include "form_registry.hpp"
+#include <normgen/explore/form_registry.hpp>
 
-#include "deering_form.hpp"
-#include "feedback_form.hpp"
-#include "input_error.hpp"
-#include "linear_renorm_form.hpp"
-#include "list_parse.hpp"
-#include "lyon_form.hpp"
-#include "patent_form.hpp"
-#include "reinsch_form.hpp"
-#include "reinsch_scaled_form.hpp"
-#include "restart_form.hpp"
-#include "slerp_form.hpp"
+#include <normgen/explore/deering_form.hpp>
+#include <normgen/explore/feedback_form.hpp>
+#include <normgen/ref/input_error.hpp>
+#include <normgen/explore/linear_renorm_form.hpp>
+#include <normgen/explore/list_parse.hpp>
+#include <normgen/explore/lyon_form.hpp>
+#include <normgen/explore/patent_form.hpp>
+#include <normgen/explore/reinsch_form.hpp>
+#include <normgen/explore/reinsch_scaled_form.hpp>
+#include <normgen/explore/restart_form.hpp>
+#include <normgen/explore/slerp_form.hpp>
 
 namespace normgen::explore {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
 namespace normgen::explore {
 

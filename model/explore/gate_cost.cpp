@@ -1,4 +1,4 @@
-#include "gate_cost.hpp"
+#include <normgen/explore/gate_cost.hpp>
 
 namespace normgen::explore {
 

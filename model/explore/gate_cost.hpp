@@ -2,7 +2,7 @@
 // A configuration's datapath in gate equivalents (GE, one 2-input NAND), for "cheapest"
 // (docs/exploration.md, "Cost model"). Algorithm-level: array multipliers, ripple adders,
 // registers, tables and shifters by their bit counts; the pixel counter, common to all, is left out.
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
 namespace normgen::explore {
 

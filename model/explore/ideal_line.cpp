@@ -1,4 +1,4 @@
-#include "ideal_line.hpp"
+#include <normgen/explore/ideal_line.hpp>
 
 namespace normgen::explore {
 

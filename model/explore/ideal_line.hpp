@@ -4,7 +4,7 @@
 // no trigonometry.
 #include <vector>
 
-#include "line_setup.hpp"
+#include <normgen/ref/line_setup.hpp>
 
 namespace normgen::explore {
 

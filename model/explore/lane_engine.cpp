@@ -1,12 +1,12 @@
-#include "lane_engine.hpp"
+#include <normgen/explore/lane_engine.hpp>
 
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <typeinfo>
 
-#include "datapath.hpp"
-#include "patent_form.hpp"
+#include <normgen/ref/datapath.hpp>
+#include <normgen/explore/patent_form.hpp>
 
 namespace normgen::explore {
 

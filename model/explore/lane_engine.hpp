@@ -4,7 +4,7 @@
 // compiler vectorises the metrics across them. Bit-exact to PatentForm::run into LineMetrics
 // (test LaneEngine.*): the same 64-bit step as ref::CodeStep, the same floating-point
 // expressions in the same order per lane, the angle from the same angle_squared.hpp.
-#include "sweep_grid.hpp"
+#include <normgen/explore/sweep_grid.hpp>
 
 namespace normgen::explore {
 

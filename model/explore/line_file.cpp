@@ -1,11 +1,11 @@
-#include "line_file.hpp"
+#include <normgen/explore/line_file.hpp>
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "input_error.hpp"
-#include "sweep_grid.hpp"
+#include <normgen/ref/input_error.hpp>
+#include <normgen/explore/sweep_grid.hpp>
 
 namespace normgen::explore {
 

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "vec3.hpp"
+#include <normgen/ref/vec3.hpp>
 
 namespace normgen::explore {
 

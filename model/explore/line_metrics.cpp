@@ -1,4 +1,4 @@
-#include "line_metrics.hpp"
+#include <normgen/explore/line_metrics.hpp>
 
 namespace normgen::explore {
 

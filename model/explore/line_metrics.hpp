@@ -9,9 +9,9 @@
 #include <limits>
 #include <vector>
 
-#include "angle_squared.hpp"
-#include "fixed_point.hpp"
-#include "ideal_line.hpp"
+#include <normgen/explore/angle_squared.hpp>
+#include <normgen/ref/fixed_point.hpp>
+#include <normgen/explore/ideal_line.hpp>
 
 namespace normgen::explore {
 

@@ -1,8 +1,8 @@
-#include "linear_interpolator.hpp"
+#include <normgen/explore/linear_interpolator.hpp>
 
 #include <cmath>
 
-#include "fixed_cut.hpp"
+#include <normgen/explore/fixed_cut.hpp>
 
 namespace normgen::explore {
 

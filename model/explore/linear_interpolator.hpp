@@ -6,8 +6,8 @@
 // cheap interpolator.
 #include <array>
 
-#include "fixed_point.hpp"
-#include "line_setup.hpp"
+#include <normgen/ref/fixed_point.hpp>
+#include <normgen/ref/line_setup.hpp>
 
 namespace normgen::explore {
 

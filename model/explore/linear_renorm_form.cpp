@@ -1,7 +1,7 @@
-#include "linear_renorm_form.hpp"
+#include <normgen/explore/linear_renorm_form.hpp>
 
-#include "linear_interpolator.hpp"
-#include "reference_line.hpp"
+#include <normgen/explore/linear_interpolator.hpp>
+#include <normgen/ref/reference_line.hpp>
 
 namespace normgen::explore {
 

@@ -3,7 +3,7 @@
 // length, in double) and rounding to W bits: the best any interpolate-then-normalise design can
 // do (it is "nlerp": its direction still differs from slerp by the interpolation's non-uniform
 // angular speed).
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
 namespace normgen::explore {
 

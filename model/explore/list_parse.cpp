@@ -1,4 +1,4 @@
-#include "list_parse.hpp"
+#include <normgen/explore/list_parse.hpp>
 
 #include <algorithm>
 #include <cerrno>
@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "input_error.hpp"
+#include <normgen/ref/input_error.hpp>
 
 namespace normgen::explore {
 

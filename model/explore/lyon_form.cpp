@@ -1,7 +1,7 @@
-#include "lyon_form.hpp"
+#include <normgen/explore/lyon_form.hpp>
 
-#include "fixed_cut.hpp"
-#include "linear_interpolator.hpp"
+#include <normgen/explore/fixed_cut.hpp>
+#include <normgen/explore/linear_interpolator.hpp>
 
 namespace normgen::explore {
 

@@ -2,7 +2,7 @@
 // Lyon (Apple TR #43, 1993), as the patent cites it: linear interpolation of the normal, then
 // one first-order Taylor step of the normalisation, N' = N (3 - N.N) / 2, in W-bit fixed point.
 // Exact only where |N| = 1; the residual grows as (1 - |N|^2)^2 towards the middle of the line.
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
 namespace normgen::explore {
 

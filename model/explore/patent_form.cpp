@@ -1,9 +1,9 @@
-#include "patent_form.hpp"
+#include <normgen/explore/patent_form.hpp>
 
 #include <cmath>
 #include <limits>
 
-#include "datapath.hpp"
+#include <normgen/ref/datapath.hpp>
 
 namespace normgen::explore {
 

@@ -2,7 +2,7 @@
 // The patent's direct recurrence N(t+1) = 2 cos(phi) N(t) - N(t-1) (equation 7), through the
 // reference block functions (ref::slice_step), so it is bit-exact with ref::reference_line.
 // Carry-in 0 is the literal adder (open point 1), carry-in 1 the corrected one.
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
 namespace normgen::explore {
 

@@ -1,10 +1,10 @@
-#include "reinsch_form.hpp"
+#include <normgen/explore/reinsch_form.hpp>
 
 #include <cmath>
 #include <limits>
 
-#include "fixed_cut.hpp"
-#include "setup_unit.hpp"
+#include <normgen/explore/fixed_cut.hpp>
+#include <normgen/ref/setup_unit.hpp>
 
 namespace normgen::explore {
 

@@ -4,7 +4,7 @@
 // Equivalent to equation (7) in exact arithmetic, but k ~ phi^2 is stored in a C-bit register
 // with its own per-line exponent, so it keeps C significant bits where cos(phi) -> 1 loses them.
 // Three multipliers (k N), six adders, D registers in N's format instead of the N(t-1) registers.
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
 namespace normgen::explore {
 

@@ -1,10 +1,10 @@
-#include "reinsch_scaled_form.hpp"
+#include <normgen/explore/reinsch_scaled_form.hpp>
 
 #include <cmath>
 #include <limits>
 
-#include "fixed_cut.hpp"
-#include "reinsch_form.hpp"
+#include <normgen/explore/fixed_cut.hpp>
+#include <normgen/explore/reinsch_form.hpp>
 
 namespace normgen::explore {
 

@@ -6,7 +6,7 @@
 // rounding of D into N is taken back by the next step's D (its residual stays in D), so it
 // reaches pixel t only through differences U_j - U_{j-1}, which stay below 1/cos(theta/2):
 // linear growth (docs/error-bound.md).
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
 namespace normgen::explore {
 

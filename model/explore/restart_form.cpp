@@ -1,6 +1,6 @@
-#include "restart_form.hpp"
+#include <normgen/explore/restart_form.hpp>
 
-#include "patent_form.hpp"
+#include <normgen/explore/patent_form.hpp>
 
 namespace normgen::explore {
 

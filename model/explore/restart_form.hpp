@@ -2,7 +2,7 @@
 // The patent's datapath restarted every K pixels: the external unit reloads N(t), N(t+1) with
 // exactly quantised slerp values, which bounds how far rounding errors can grow, at the price
 // of 2 set-up normals per K pixels.
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
 namespace normgen::explore {
 

@@ -1,10 +1,10 @@
-#include "setup_unit_cost.hpp"
+#include <normgen/explore/setup_unit_cost.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "setup_unit_bound.hpp"
+#include <normgen/ref/setup_unit_bound.hpp>
 
 namespace normgen::explore {
 

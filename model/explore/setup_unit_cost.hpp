@@ -6,9 +6,9 @@
 // multiplier, the per-line registers), priced item by item with GatePrices and replicated when
 // one unit needs more clocks than a line of `pixels` gives it; exact normals beyond N(0), N(1)
 // on rotation engines (iterative cores or unrolled rotators, the cheaper).
-#include "form.hpp"
-#include "gate_cost.hpp"
-#include "setup_needs.hpp"
+#include <normgen/explore/form.hpp>
+#include <normgen/explore/gate_cost.hpp>
+#include <normgen/explore/setup_needs.hpp>
 
 namespace normgen::explore {
 

@@ -1,4 +1,4 @@
-#include "slerp_form.hpp"
+#include <normgen/explore/slerp_form.hpp>
 
 #include <cmath>
 

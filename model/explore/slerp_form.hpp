@@ -3,7 +3,7 @@
 // output register, against which every other form is measured. Every normal comes from the
 // external unit (its rotation engines, one normal a clock, price_setup_unit); the datapath is
 // the output register.
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
 namespace normgen::explore {
 

@@ -1,4 +1,4 @@
-#include "sweep.hpp"
+#include <normgen/explore/sweep.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -9,7 +9,7 @@
 #include <mutex>
 #include <thread>
 
-#include "lane_engine.hpp"
+#include <normgen/explore/lane_engine.hpp>
 
 namespace normgen::explore {
 

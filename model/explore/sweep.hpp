@@ -5,7 +5,7 @@
 #include <functional>
 #include <vector>
 
-#include "sweep_grid.hpp"
+#include <normgen/explore/sweep_grid.hpp>
 
 namespace normgen::explore {
 

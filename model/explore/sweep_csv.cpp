@@ -1,8 +1,8 @@
-#include "sweep_csv.hpp"
+#include <normgen/explore/sweep_csv.hpp>
 
 #include <iomanip>
 
-#include "gate_cost.hpp"
+#include <normgen/explore/gate_cost.hpp>
 
 namespace normgen::explore {
 

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "sweep.hpp"
+#include <normgen/explore/sweep.hpp>
 
 namespace normgen::explore {
 

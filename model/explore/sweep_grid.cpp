@@ -1,8 +1,8 @@
-#include "sweep_grid.hpp"
+#include <normgen/explore/sweep_grid.hpp>
 
 #include <random>
 
-#include "input_error.hpp"
+#include <normgen/ref/input_error.hpp>
 
 namespace normgen::explore {
 

@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
-#include "form.hpp"
-#include "line_file.hpp"
+#include <normgen/explore/form.hpp>
+#include <normgen/explore/line_file.hpp>
 
 namespace normgen::explore {
 

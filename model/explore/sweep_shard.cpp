@@ -1,10 +1,10 @@
-#include "sweep_shard.hpp"
+#include <normgen/explore/sweep_shard.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <iterator>
 
-#include "input_error.hpp"
+#include <normgen/ref/input_error.hpp>
 
 namespace normgen::explore {
 

@@ -1,4 +1,4 @@
-#include "width_chooser.hpp"
+#include <normgen/explore/width_chooser.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -7,11 +7,11 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "gate_cost.hpp"
-#include "sweep_grid.hpp"
-#include "worker_pool.hpp"
-#include "setup_unit_bound.hpp"
-#include "setup_unit_cost.hpp"
+#include <normgen/explore/gate_cost.hpp>
+#include <normgen/explore/sweep_grid.hpp>
+#include <normgen/explore/worker_pool.hpp>
+#include <normgen/ref/setup_unit_bound.hpp>
+#include <normgen/explore/setup_unit_cost.hpp>
 
 namespace normgen::explore {
 

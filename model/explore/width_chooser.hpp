@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "adversarial_search.hpp"
-#include "form.hpp"
-#include "setup_needs.hpp"
+#include <normgen/explore/adversarial_search.hpp>
+#include <normgen/explore/form.hpp>
+#include <normgen/explore/setup_needs.hpp>
 
 namespace normgen::explore {
 

@@ -1,4 +1,4 @@
-#include "widths_csv.hpp"
+#include <normgen/explore/widths_csv.hpp>
 
 #include <iomanip>
 #include <limits>

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "sweep_csv.hpp"
-#include "width_chooser.hpp"
+#include <normgen/explore/sweep_csv.hpp>
+#include <normgen/explore/width_chooser.hpp>
 
 namespace normgen::explore {
 

@@ -1,4 +1,4 @@
-#include "widths_table.hpp"
+#include <normgen/explore/widths_table.hpp>
 
 #include <cstdio>
 #include <limits>

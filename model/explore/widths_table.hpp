@@ -5,7 +5,7 @@
 #include <ostream>
 #include <vector>
 
-#include "widths_csv.hpp"
+#include <normgen/explore/widths_csv.hpp>
 
 namespace normgen::explore {
 

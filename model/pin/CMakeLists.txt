@@ -15,5 +15,5 @@ add_library(normgen_pin STATIC
   shift_wiring.cpp
   slice.cpp
   two_input_register.cpp)
-target_include_directories(normgen_pin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(normgen_pin PUBLIC $<BUILD_INTERFACE:${NORMGEN_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(normgen_pin PUBLIC normgen_ref normgen::systemc)

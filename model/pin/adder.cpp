@@ -1,7 +1,7 @@
-#include "adder.hpp"
+#include <normgen/pin/adder.hpp>
 
-#include "datapath.hpp"
-#include "process.hpp"
+#include <normgen/ref/datapath.hpp>
+#include <normgen/pin/process.hpp>
 
 namespace normgen::pin {
 

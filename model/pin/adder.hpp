@@ -1,8 +1,8 @@
 #pragma once
 // Adder 1, 5, 9: A (inverted N(t-1) from register 3/7/11) + B (product) + carry-in, W bits.
-#include "delay_profile.hpp"
-#include "output_driver.hpp"
-#include "types.hpp"
+#include <normgen/pin/delay_profile.hpp>
+#include <normgen/pin/output_driver.hpp>
+#include <normgen/pin/types.hpp>
 
 namespace normgen::pin {
 

@@ -1,6 +1,6 @@
-#include "and_gate.hpp"
+#include <normgen/pin/and_gate.hpp>
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::pin {
 

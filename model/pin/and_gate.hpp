@@ -1,8 +1,8 @@
 #pragma once
 // Two-input AND gate (elements "I" 38, 42, 45, 48).
-#include "delay_profile.hpp"
-#include "output_driver.hpp"
-#include "types.hpp"
+#include <normgen/pin/delay_profile.hpp>
+#include <normgen/pin/output_driver.hpp>
+#include <normgen/pin/types.hpp>
 
 namespace normgen::pin {
 

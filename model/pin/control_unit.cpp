@@ -1,4 +1,4 @@
-#include "control_unit.hpp"
+#include <normgen/pin/control_unit.hpp>
 
 namespace normgen::pin {
 

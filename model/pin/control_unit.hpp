@@ -2,10 +2,10 @@
 // Control unit 15 (Fig. 2): AND 38, D flip-flop 39, inverter 40, D flip-flop 41, AND 42,
 // inverter 43. Input 1 = net 37 (borrow), 2 = pin 31 (Start), 3 = pin 32 (clock),
 // 4 = pin 33 (reset); output 1 = net 36, 2 = pin 35 (End/busy), 3 = pin 34 (data valid).
-#include "and_gate.hpp"
-#include "d_flip_flop.hpp"
-#include "inverter.hpp"
-#include "variant.hpp"
+#include <normgen/pin/and_gate.hpp>
+#include <normgen/pin/d_flip_flop.hpp>
+#include <normgen/pin/inverter.hpp>
+#include <normgen/ref/variant.hpp>
 
 namespace normgen::pin {
 

@@ -1,6 +1,6 @@
-#include "d_flip_flop.hpp"
+#include <normgen/pin/d_flip_flop.hpp>
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::pin {
 

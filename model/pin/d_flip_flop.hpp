@@ -2,9 +2,9 @@
 // D flip-flop with active-low asynchronous set and reset (one half of a 7474 / K155TM2):
 // S = R = 0 drives both Q and /Q high. The clock edge is rising (7474) unless the variant asks
 // for the falling edge (open point 6, flip-flop 39 only).
-#include "delay_profile.hpp"
-#include "output_driver.hpp"
-#include "types.hpp"
+#include <normgen/pin/delay_profile.hpp>
+#include <normgen/pin/output_driver.hpp>
+#include <normgen/pin/types.hpp>
 
 namespace normgen::pin {
 

@@ -1,7 +1,7 @@
-#include "data_register.hpp"
+#include <normgen/pin/data_register.hpp>
 
-#include "datapath.hpp"
-#include "process.hpp"
+#include <normgen/ref/datapath.hpp>
+#include <normgen/pin/process.hpp>
 
 namespace normgen::pin {
 

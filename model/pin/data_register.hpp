@@ -1,9 +1,9 @@
 #pragma once
 // Edge-triggered parallel register (46, 49, 13): the rising edge of `write` stores `data`.
 // Register 46 drives its inverted output (Fig. 3); 49 and 13 their direct output.
-#include "delay_profile.hpp"
-#include "output_driver.hpp"
-#include "types.hpp"
+#include <normgen/pin/delay_profile.hpp>
+#include <normgen/pin/output_driver.hpp>
+#include <normgen/pin/types.hpp>
 
 namespace normgen::pin {
 

@@ -1,4 +1,4 @@
-#include "device.hpp"
+#include <normgen/pin/device.hpp>
 
 namespace normgen::pin {
 

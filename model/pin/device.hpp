@@ -3,11 +3,11 @@
 // register 13, counter 14 and control unit 15.
 #include <memory>
 
-#include "control_unit.hpp"
-#include "data_register.hpp"
-#include "down_counter.hpp"
-#include "pin_bundle.hpp"
-#include "slice.hpp"
+#include <normgen/pin/control_unit.hpp>
+#include <normgen/pin/data_register.hpp>
+#include <normgen/pin/down_counter.hpp>
+#include <normgen/pin/pin_bundle.hpp>
+#include <normgen/pin/slice.hpp>
 
 namespace normgen::pin {
 

@@ -1,4 +1,4 @@
-#include "device_trace.hpp"
+#include <normgen/pin/device_trace.hpp>
 
 #include <string>
 

@@ -1,7 +1,7 @@
 #pragma once
 // VCD tracing of every pin, net and block output under the patent's names. Dotted names become
 // VCD scopes: device.slice_x.register_3.register_46.out_n, device.control_unit_15.net_dff_39_q, ...
-#include "device.hpp"
+#include <normgen/pin/device.hpp>
 
 namespace normgen::pin {
 

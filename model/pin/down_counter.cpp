@@ -1,7 +1,7 @@
-#include "down_counter.hpp"
+#include <normgen/pin/down_counter.hpp>
 
-#include "fixed_point.hpp"
-#include "process.hpp"
+#include <normgen/ref/fixed_point.hpp>
+#include <normgen/pin/process.hpp>
 
 namespace normgen::pin {
 

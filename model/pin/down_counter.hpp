@@ -5,9 +5,9 @@
 // and the count-down input is low. The count-up input of the 74193 is unused (tied high).
 #include <cstdint>
 
-#include "delay_profile.hpp"
-#include "output_driver.hpp"
-#include "types.hpp"
+#include <normgen/pin/delay_profile.hpp>
+#include <normgen/pin/output_driver.hpp>
+#include <normgen/pin/types.hpp>
 
 namespace normgen::pin {
 

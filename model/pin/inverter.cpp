@@ -1,6 +1,6 @@
-#include "inverter.hpp"
+#include <normgen/pin/inverter.hpp>
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::pin {
 

@@ -1,8 +1,8 @@
 #pragma once
 // Inverter (40, 43).
-#include "delay_profile.hpp"
-#include "output_driver.hpp"
-#include "types.hpp"
+#include <normgen/pin/delay_profile.hpp>
+#include <normgen/pin/output_driver.hpp>
+#include <normgen/pin/types.hpp>
 
 namespace normgen::pin {
 

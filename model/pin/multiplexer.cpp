@@ -1,6 +1,6 @@
-#include "multiplexer.hpp"
+#include <normgen/pin/multiplexer.hpp>
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::pin {
 

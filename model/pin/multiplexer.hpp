@@ -1,10 +1,10 @@
 #pragma once
 // Two-input bus multiplexer (44, 47), select = control 3 = pin 35. Which input a 0 selects is
 // open point 5: the text says input 2 (the feedback); a working device needs input 1 (the pins).
-#include "delay_profile.hpp"
-#include "output_driver.hpp"
-#include "types.hpp"
-#include "variant.hpp"
+#include <normgen/pin/delay_profile.hpp>
+#include <normgen/pin/output_driver.hpp>
+#include <normgen/pin/types.hpp>
+#include <normgen/ref/variant.hpp>
 
 namespace normgen::pin {
 

@@ -1,7 +1,7 @@
-#include "multiplier.hpp"
+#include <normgen/pin/multiplier.hpp>
 
-#include "datapath.hpp"
-#include "process.hpp"
+#include <normgen/ref/datapath.hpp>
+#include <normgen/pin/process.hpp>
 
 namespace normgen::pin {
 

@@ -1,10 +1,10 @@
 #pragma once
 // Multiplier 2, 6, 10: input 1 = register 13 (cos phi), input 2 = the (W+1)-bit shifted N(t)
 // from the x2 wiring. The output port carries the W product bits that reach the adder.
-#include "delay_profile.hpp"
-#include "fixed_point.hpp"
-#include "output_driver.hpp"
-#include "types.hpp"
+#include <normgen/pin/delay_profile.hpp>
+#include <normgen/ref/fixed_point.hpp>
+#include <normgen/pin/output_driver.hpp>
+#include <normgen/pin/types.hpp>
 
 namespace normgen::pin {
 

@@ -1,4 +1,4 @@
-#include "pin_bundle.hpp"
+#include <normgen/pin/pin_bundle.hpp>
 
 #include <stdexcept>
 #include <string>

@@ -6,7 +6,7 @@
 // PinBundle: the 20 nets a testbench owns, with bind() for the device and every port view.
 #include <string>
 
-#include "pin_list.hpp"
+#include <normgen/pin/pin_list.hpp>
 
 namespace normgen::pin {
 

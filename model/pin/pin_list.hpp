@@ -10,7 +10,7 @@
 //   idle       the level its net starts at: 1 for the active-low controls, which rest high
 #include <type_traits>
 
-#include "types.hpp"
+#include <normgen/pin/types.hpp>
 
 // clang-format off
 #define NORMGEN_PINS(X)                               \

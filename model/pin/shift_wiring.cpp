@@ -1,6 +1,6 @@
-#include "shift_wiring.hpp"
+#include <normgen/pin/shift_wiring.hpp>
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::pin {
 

@@ -2,7 +2,7 @@
 // The x2 "wiring shift" in front of multipliers 2, 6, 10: bit i of the register goes to bit i+1
 // of the multiplier's input 2, and bit 0 is grounded. No logic, only wires; a module here so
 // that the grounded bit is a visible connection in the netlist and the shifted bus in the VCD.
-#include "types.hpp"
+#include <normgen/pin/types.hpp>
 
 namespace normgen::pin {
 

@@ -1,4 +1,4 @@
-#include "slice.hpp"
+#include <normgen/pin/slice.hpp>
 
 namespace normgen::pin {
 

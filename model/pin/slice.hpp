@@ -3,11 +3,11 @@
 // Z: 9, 10, 11, 12), instantiated three times by the device.
 #include <string>
 
-#include "adder.hpp"
-#include "device_config.hpp"
-#include "multiplier.hpp"
-#include "shift_wiring.hpp"
-#include "two_input_register.hpp"
+#include <normgen/pin/adder.hpp>
+#include <normgen/ref/device_config.hpp>
+#include <normgen/pin/multiplier.hpp>
+#include <normgen/pin/shift_wiring.hpp>
+#include <normgen/pin/two_input_register.hpp>
 
 namespace normgen::pin {
 

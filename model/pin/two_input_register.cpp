@@ -1,4 +1,4 @@
-#include "two_input_register.hpp"
+#include <normgen/pin/two_input_register.hpp>
 
 namespace normgen::pin {
 

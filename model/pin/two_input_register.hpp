@@ -3,9 +3,9 @@
 // register 46 with inverted output. Fig. 4 (registers 4, 8, 12): multiplexer 47, AND 48,
 // register 49 with direct output. Control 1 (pin 27/28) AND control 2 (net 36) is the write
 // strobe; control 3 (pin 35) selects the multiplexer input.
-#include "and_gate.hpp"
-#include "data_register.hpp"
-#include "multiplexer.hpp"
+#include <normgen/pin/and_gate.hpp>
+#include <normgen/pin/data_register.hpp>
+#include <normgen/pin/multiplexer.hpp>
 
 namespace normgen::pin {
 

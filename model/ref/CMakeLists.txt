@@ -9,5 +9,5 @@ add_library(normgen_ref STATIC
   setup_unit_bound.cpp
   variant.cpp
   vec3.cpp)
-target_include_directories(normgen_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(normgen_ref PUBLIC $<BUILD_INTERFACE:${NORMGEN_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(normgen_ref PUBLIC quadmath)

@@ -1,4 +1,4 @@
-#include "cordic.hpp"
+#include <normgen/ref/cordic.hpp>
 
 #include <quadmath.h>
 

@@ -4,7 +4,7 @@
 // (floor), a fixed iteration count N and an arctangent table rounded to nearest.
 #include <vector>
 
-#include "fixed_point.hpp"
+#include <normgen/ref/fixed_point.hpp>
 
 namespace normgen::ref {
 __extension__ typedef unsigned __int128 uwide_t;  // bit patterns of wide_t

@@ -2,7 +2,7 @@
 // The arithmetic of one slice, block by block, exactly as the patent wires it
 // (adder 1 / multiplier 2 for X; 5/6 for Y; 9/10 for Z). Header-only so the sweep's
 // inner loop inlines it; the SystemC blocks call the same functions.
-#include "fixed_point.hpp"
+#include <normgen/ref/fixed_point.hpp>
 
 namespace normgen::ref {
 

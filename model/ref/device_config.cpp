@@ -1,6 +1,6 @@
-#include "device_config.hpp"
+#include <normgen/ref/device_config.hpp>
 
-#include "input_error.hpp"
+#include <normgen/ref/input_error.hpp>
 
 namespace normgen {
 

@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
-#include "fixed_point.hpp"
-#include "variant.hpp"
+#include <normgen/ref/fixed_point.hpp>
+#include <normgen/ref/variant.hpp>
 
 namespace normgen {
 

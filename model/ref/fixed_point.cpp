@@ -1,8 +1,8 @@
-#include "fixed_point.hpp"
+#include <normgen/ref/fixed_point.hpp>
 
 #include <cmath>
 
-#include "input_error.hpp"
+#include <normgen/ref/input_error.hpp>
 
 namespace normgen::ref {
 

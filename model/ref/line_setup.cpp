@@ -1,9 +1,9 @@
-#include "line_setup.hpp"
+#include <normgen/ref/line_setup.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-#include "input_error.hpp"
+#include <normgen/ref/input_error.hpp>
 
 namespace normgen::ref {
 

@@ -4,8 +4,8 @@
 // slerp (closed form (6)) that the fixed-point result is measured against.
 #include <array>
 
-#include "device_config.hpp"
-#include "vec3.hpp"
+#include <normgen/ref/device_config.hpp>
+#include <normgen/ref/vec3.hpp>
 
 namespace normgen::ref {
 

@@ -1,4 +1,4 @@
-#include "reference_line.hpp"
+#include <normgen/ref/reference_line.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -4,8 +4,8 @@
 #include <array>
 #include <vector>
 
-#include "datapath.hpp"
-#include "line_setup.hpp"
+#include <normgen/ref/datapath.hpp>
+#include <normgen/ref/line_setup.hpp>
 
 namespace normgen::ref {
 

@@ -1,4 +1,4 @@
-#include "setup_unit.hpp"
+#include <normgen/ref/setup_unit.hpp>
 
 #include <quadmath.h>
 
@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "input_error.hpp"
-#include "setup_unit_bound.hpp"
+#include <normgen/ref/input_error.hpp>
+#include <normgen/ref/setup_unit_bound.hpp>
 
 namespace normgen::ref {
 

@@ -10,10 +10,10 @@
 // Every code is the unit's F-bit value rounded to nearest into its register.
 #include <array>
 
-#include "cordic.hpp"
-#include "device_config.hpp"
-#include "line_setup.hpp"
-#include "vec3.hpp"
+#include <normgen/ref/cordic.hpp>
+#include <normgen/ref/device_config.hpp>
+#include <normgen/ref/line_setup.hpp>
+#include <normgen/ref/vec3.hpp>
 
 namespace normgen::ref {
 

@@ -1,4 +1,4 @@
-#include "setup_unit_bound.hpp"
+#include <normgen/ref/setup_unit_bound.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // The proven error of the external set-up unit (docs/setup-unit.md, "Error analysis"): absolute
 // errors of its F-bit values against the exact slerp of the unit inputs, before the register
 // rounding, for every line with n >= 3 pixels and psi <= psi_max.
-#include "setup_unit.hpp"
+#include <normgen/ref/setup_unit.hpp>
 
 namespace normgen::ref {
 

@@ -1,6 +1,6 @@
-#include "variant.hpp"
+#include <normgen/ref/variant.hpp>
 
-#include "input_error.hpp"
+#include <normgen/ref/input_error.hpp>
 
 namespace normgen {
 

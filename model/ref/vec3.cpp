@@ -1,9 +1,9 @@
-#include "vec3.hpp"
+#include <normgen/ref/vec3.hpp>
 
 #include <cstdlib>
 #include <vector>
 
-#include "input_error.hpp"
+#include <normgen/ref/input_error.hpp>
 
 namespace normgen::ref {
 

@@ -12,5 +12,5 @@ add_library(normgen_render STATIC
   span_device.cpp
   surface.cpp
   view.cpp)
-target_include_directories(normgen_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(normgen_render PUBLIC $<BUILD_INTERFACE:${NORMGEN_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(normgen_render PUBLIC normgen_explore)

@@ -1,4 +1,4 @@
-#include "icosphere.hpp"
+#include <normgen/render/icosphere.hpp>
 
 #include <cmath>
 #include <map>

@@ -1,4 +1,4 @@
-#include "mesh.hpp"
+#include <normgen/render/mesh.hpp>
 
 #include <cmath>
 

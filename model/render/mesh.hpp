@@ -5,7 +5,7 @@
 #include <array>
 #include <vector>
 
-#include "surface.hpp"
+#include <normgen/render/surface.hpp>
 
 namespace normgen::render {
 

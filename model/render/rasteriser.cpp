@@ -1,11 +1,11 @@
-#include "rasteriser.hpp"
+#include <normgen/render/rasteriser.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-#include "slerp.hpp"
-#include "view.hpp"
+#include <normgen/render/slerp.hpp>
+#include <normgen/render/view.hpp>
 
 namespace normgen::render {
 

@@ -2,10 +2,10 @@
 // Scanline rasterisation of a mesh with its vertex normals (docs/render.md): back faces culled,
 // a depth buffer, pixel centres sampled (top-left rule). Along each triangle edge the normal is
 // exact slerp; along each span between two edges the device computes it.
-#include "render_image.hpp"
-#include "scene.hpp"
-#include "shading.hpp"
-#include "span_device.hpp"
+#include <normgen/render/render_image.hpp>
+#include <normgen/render/scene.hpp>
+#include <normgen/render/shading.hpp>
+#include <normgen/render/span_device.hpp>
 
 namespace normgen::render {
 

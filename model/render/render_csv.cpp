@@ -1,4 +1,4 @@
-#include "render_csv.hpp"
+#include <normgen/render/render_csv.hpp>
 
 #include <cmath>
 #include <cstdio>

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "render_image.hpp"
+#include <normgen/render/render_image.hpp>
 
 namespace normgen::render {
 

@@ -1,4 +1,4 @@
-#include "render_summary.hpp"
+#include <normgen/render/render_summary.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 // The image's errors in one place: every method against the two references (docs/render.md).
-#include "render_image.hpp"
+#include <normgen/render/render_image.hpp>
 
 namespace normgen::render {
 

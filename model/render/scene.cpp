@@ -1,7 +1,7 @@
-#include "scene.hpp"
+#include <normgen/render/scene.hpp>
 
-#include "icosphere.hpp"
-#include "input_error.hpp"
+#include <normgen/render/icosphere.hpp>
+#include <normgen/ref/input_error.hpp>
 
 namespace normgen::render {
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "mesh.hpp"
+#include <normgen/render/mesh.hpp>
 
 namespace normgen::render {
 

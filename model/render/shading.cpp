@@ -1,9 +1,9 @@
-#include "shading.hpp"
+#include <normgen/render/shading.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-#include "slerp.hpp"
+#include <normgen/render/slerp.hpp>
 
 namespace normgen::render {
 

@@ -2,7 +2,7 @@
 // Phong's reflection model with one directional light and a viewer at infinity, in 8-bit shade
 // units (0..255 as reals). The normal is used as given, not renormalised: that is what the device
 // is for, so its length error shows in the shade.
-#include "vec3.hpp"
+#include <normgen/ref/vec3.hpp>
 
 namespace normgen::render {
 

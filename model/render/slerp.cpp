@@ -1,8 +1,8 @@
-#include "slerp.hpp"
+#include <normgen/render/slerp.hpp>
 
 #include <cmath>
 
-#include "line_setup.hpp"
+#include <normgen/ref/line_setup.hpp>
 
 namespace normgen::render {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Exact spherical interpolation in double: the renderer's edges, and the reference its spans are
 // measured against.
-#include "vec3.hpp"
+#include <normgen/ref/vec3.hpp>
 
 namespace normgen::render {
 

@@ -1,8 +1,8 @@
-#include "span_device.hpp"
+#include <normgen/render/span_device.hpp>
 
 #include <stdexcept>
 
-#include "reference_line.hpp"
+#include <normgen/ref/reference_line.hpp>
 
 namespace normgen::render {
 

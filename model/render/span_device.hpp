@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "form.hpp"
+#include <normgen/explore/form.hpp>
 
 namespace normgen::render {
 

@@ -1,4 +1,4 @@
-#include "surface.hpp"
+#include <normgen/render/surface.hpp>
 
 #include <cmath>
 #include <utility>

@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "vec3.hpp"
+#include <normgen/ref/vec3.hpp>
 
 namespace normgen::render {
 

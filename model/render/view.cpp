@@ -1,4 +1,4 @@
-#include "view.hpp"
+#include <normgen/render/view.hpp>
 
 #include <algorithm>
 #include <cmath>

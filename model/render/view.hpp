@@ -2,7 +2,7 @@
 // The fixed camera: the object turned by a fixed tilt (so the torus shows its hole), then an
 // orthographic projection along -z onto a size x size image, scaled so the object fills 90 % of
 // it. The viewer looks down -z from +z: larger depth is nearer.
-#include "mesh.hpp"
+#include <normgen/render/mesh.hpp>
 
 namespace normgen::render {
 

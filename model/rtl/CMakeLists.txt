@@ -3,11 +3,11 @@
 # configuration, loaded with dlopen (verilated_library.hpp).
 add_library(normgen_rtl STATIC device_harness.cpp leaf_block.cpp verilated_device.cpp verilated_library.cpp
   verilog_blocks.cpp verilog_netlist.cpp)
-target_include_directories(normgen_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(normgen_rtl PUBLIC $<BUILD_INTERFACE:${NORMGEN_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(normgen_rtl PUBLIC normgen_pin normgen_system ${CMAKE_DL_LIBS})  # system: child processes, scratch cleanup
 # The external set-up unit's Verilog (docs/setup-unit.md): plain C++ on normgen_ref.
 add_library(normgen_setup_rtl STATIC setup_unit_verilog.cpp)
-target_include_directories(normgen_setup_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(normgen_setup_rtl PUBLIC $<BUILD_INTERFACE:${NORMGEN_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(normgen_setup_rtl PUBLIC normgen_ref)
 
 # The RTL tests, the Verilated model and synthesis need these; a missing one stops the configure

@@ -1,4 +1,4 @@
-#include "device_harness.hpp"
+#include <normgen/rtl/device_harness.hpp>
 
 namespace normgen::rtl {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The pin-level device elaborated on its own, its 20 pins bound to a pin bundle, so that its
 // hierarchy can be read (verilog_netlist.hpp) without a testbench.
-#include "device.hpp"
+#include <normgen/pin/device.hpp>
 
 namespace normgen::rtl {
 

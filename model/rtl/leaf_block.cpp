@@ -1,14 +1,14 @@
-#include "leaf_block.hpp"
+#include <normgen/rtl/leaf_block.hpp>
 
-#include "adder.hpp"
-#include "and_gate.hpp"
-#include "d_flip_flop.hpp"
-#include "data_register.hpp"
-#include "down_counter.hpp"
-#include "inverter.hpp"
-#include "multiplexer.hpp"
-#include "multiplier.hpp"
-#include "shift_wiring.hpp"
+#include <normgen/pin/adder.hpp>
+#include <normgen/pin/and_gate.hpp>
+#include <normgen/pin/d_flip_flop.hpp>
+#include <normgen/pin/data_register.hpp>
+#include <normgen/pin/down_counter.hpp>
+#include <normgen/pin/inverter.hpp>
+#include <normgen/pin/multiplexer.hpp>
+#include <normgen/pin/multiplier.hpp>
+#include <normgen/pin/shift_wiring.hpp>
 
 namespace normgen::rtl {
 

@@ -1,10 +1,10 @@
-#include "setup_unit_verilog.hpp"
+#include <normgen/rtl/setup_unit_verilog.hpp>
 
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
-#include "cordic.hpp"
+#include <normgen/ref/cordic.hpp>
 
 namespace normgen::rtl {
 

@@ -5,7 +5,7 @@
 // psi/2, phi (F + L fraction bits), cos phi, sin(phi/2) and N(t) for the requested t.
 #include <string>
 
-#include "setup_unit.hpp"
+#include <normgen/ref/setup_unit.hpp>
 
 namespace normgen::rtl {
 

@@ -1,6 +1,6 @@
-#include "verilated_device.hpp"
+#include <normgen/rtl/verilated_device.hpp>
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::rtl {
 

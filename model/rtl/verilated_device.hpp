@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "device_harness.hpp"
-#include "pin_bundle.hpp"
-#include "verilated_library.hpp"
+#include <normgen/rtl/device_harness.hpp>
+#include <normgen/pin/pin_bundle.hpp>
+#include <normgen/rtl/verilated_library.hpp>
 
 namespace normgen::rtl {
 

@@ -1,4 +1,4 @@
-#include "verilated_library.hpp"
+#include <normgen/rtl/verilated_library.hpp>
 
 #include <dlfcn.h>
 #include <unistd.h>
@@ -12,8 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "child_process.hpp"
-#include "temporaries.hpp"
+#include <normgen/system/child_process.hpp>
+#include <normgen/system/temporaries.hpp>
 
 namespace normgen::rtl {
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "device_config.hpp"
-#include "pin_list.hpp"
-#include "verilog_netlist.hpp"
+#include <normgen/ref/device_config.hpp>
+#include <normgen/pin/pin_list.hpp>
+#include <normgen/rtl/verilog_netlist.hpp>
 
 namespace normgen::rtl {
 

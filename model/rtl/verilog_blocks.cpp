@@ -1,4 +1,4 @@
-#include "verilog_blocks.hpp"
+#include <normgen/rtl/verilog_blocks.hpp>
 
 #include <map>
 

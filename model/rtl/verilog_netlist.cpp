@@ -1,12 +1,12 @@
-#include "verilog_netlist.hpp"
+#include <normgen/rtl/verilog_netlist.hpp>
 
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
-#include "leaf_block.hpp"
-#include "verilog_blocks.hpp"
+#include <normgen/rtl/leaf_block.hpp>
+#include <normgen/rtl/verilog_blocks.hpp>
 
 namespace normgen::rtl {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "device.hpp"
+#include <normgen/pin/device.hpp>
 
 namespace normgen::rtl {
 

@@ -1,4 +1,4 @@
-#include "child_process.hpp"
+#include <normgen/system/child_process.hpp>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -8,7 +8,7 @@
 
 #include <cerrno>
 
-#include "temporaries.hpp"
+#include <normgen/system/temporaries.hpp>
 
 namespace normgen::output {
 

@@ -1,4 +1,4 @@
-#include "temporaries.hpp"
+#include <normgen/system/temporaries.hpp>
 
 #include <dirent.h>
 #include <fcntl.h>

@@ -1,6 +1,6 @@
-#include "line_timing.hpp"
+#include <normgen/tlm/line_timing.hpp>
 
-#include "fixed_point.hpp"
+#include <normgen/ref/fixed_point.hpp>
 
 namespace normgen::tlm_model {
 

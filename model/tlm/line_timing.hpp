@@ -7,7 +7,7 @@
 
 #include <cstdint>
 
-#include "variant.hpp"
+#include <normgen/ref/variant.hpp>
 
 namespace normgen::tlm_model {
 

@@ -1,8 +1,8 @@
-#include "normals_tlm_model.hpp"
+#include <normgen/tlm/normals_tlm_model.hpp>
 
 #include <algorithm>
 
-#include "supported_config.hpp"
+#include <normgen/tlm/supported_config.hpp>
 
 namespace normgen::tlm_model {
 

@@ -7,9 +7,9 @@
 // annotate the delay up to the 34 or 35 edge they wait for. Works under temporal decoupling.
 #include <optional>
 
-#include "line_timing.hpp"
-#include "reference_line.hpp"
-#include "register_target.hpp"
+#include <normgen/tlm/line_timing.hpp>
+#include <normgen/ref/reference_line.hpp>
+#include <normgen/tlm/register_target.hpp>
 
 namespace normgen::tlm_model {
 

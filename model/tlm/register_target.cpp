@@ -1,10 +1,10 @@
-#include "register_target.hpp"
+#include <normgen/tlm/register_target.hpp>
 
 #include <cstddef>
 #include <cstring>
 
-#include "register_map.hpp"
-#include "supported_config.hpp"
+#include <normgen/tlm/register_map.hpp>
+#include <normgen/tlm/supported_config.hpp>
 
 namespace normgen::tlm_model {
 

@@ -13,9 +13,9 @@
 #include <vector>
 #include <string>
 
-#include "device_config.hpp"
-#include "line_setup.hpp"
-#include "register_map.hpp"
+#include <normgen/ref/device_config.hpp>
+#include <normgen/ref/line_setup.hpp>
+#include <normgen/tlm/register_map.hpp>
 
 namespace normgen::tlm_model {
 

@@ -1,6 +1,6 @@
-#include "supported_config.hpp"
+#include <normgen/tlm/supported_config.hpp>
 
-#include "register_map.hpp"
+#include <normgen/tlm/register_map.hpp>
 
 namespace normgen::tlm_model {
 

@@ -7,7 +7,7 @@
 // and the falling Start edge (OP6) work and are modelled.
 #include <string>
 
-#include "device_config.hpp"
+#include <normgen/ref/device_config.hpp>
 
 namespace normgen::tlm_model {
 

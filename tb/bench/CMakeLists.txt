@@ -2,7 +2,7 @@
 add_executable(sweep_bench sweep_bench.cpp)
 target_link_libraries(sweep_bench PRIVATE normgen_explore)
 add_library(normgen_bench_json STATIC bench_json.cpp)
-target_include_directories(normgen_bench_json PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(normgen_bench_json PUBLIC ${PROJECT_SOURCE_DIR}/tb)
 target_link_libraries(normgen_bench_json PRIVATE nlohmann_json::nlohmann_json)
 add_executable(sim_bench sim_bench.cpp sim_bench_cases.cpp bench_lines.cpp bench_report.cpp
                          child_process.cpp scalar_limit.cpp)

@@ -1,4 +1,4 @@
-#include "bench_lines.hpp"
+#include "bench/bench_lines.hpp"
 
 #include <random>
 

@@ -4,7 +4,7 @@
 // configuration, so the native, TLM and pin-level cases compute exactly the same normals.
 #include <vector>
 
-#include "line_setup.hpp"
+#include <normgen/ref/line_setup.hpp>
 
 namespace normgen::bench {
 

@@ -1,4 +1,4 @@
-#include "bench_report.hpp"
+#include "bench/bench_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim_bench_cases.hpp"
+#include "bench/sim_bench_cases.hpp"
 
 namespace normgen::bench {
 

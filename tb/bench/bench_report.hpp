@@ -5,7 +5,7 @@
 #include <iosfwd>
 #include <vector>
 
-#include "bench_json.hpp"
+#include "bench/bench_json.hpp"
 
 namespace normgen::bench {
 

@@ -1,4 +1,4 @@
-#include "child_process.hpp"
+#include "bench/child_process.hpp"
 
 #include <spawn.h>
 #include <sys/resource.h>

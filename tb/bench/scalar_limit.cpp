@@ -1,4 +1,4 @@
-#include "scalar_limit.hpp"
+#include "bench/scalar_limit.hpp"
 
 namespace normgen::bench {
 

@@ -15,11 +15,11 @@
 #include <set>
 #include <systemc>
 
-#include "bench_report.hpp"
-#include "child_process.hpp"
-#include "input_error.hpp"
-#include "command_line.hpp"
-#include "sim_bench_cases.hpp"
+#include "bench/bench_report.hpp"
+#include "bench/child_process.hpp"
+#include <normgen/ref/input_error.hpp>
+#include "cli/command_line.hpp"
+#include "bench/sim_bench_cases.hpp"
 
 using namespace normgen;
 using namespace normgen::bench;

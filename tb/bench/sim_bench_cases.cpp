@@ -1,4 +1,4 @@
-#include "sim_bench_cases.hpp"
+#include "bench/sim_bench_cases.hpp"
 
 #include <chrono>
 #include <ctime>
@@ -7,11 +7,11 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "bench_lines.hpp"
-#include "reference_line.hpp"
-#include "scalar_limit.hpp"
-#include "testbench.hpp"
-#include "tlm_bench.hpp"
+#include "bench/bench_lines.hpp"
+#include <normgen/ref/reference_line.hpp>
+#include "bench/scalar_limit.hpp"
+#include "sim/testbench.hpp"
+#include "tlm/tlm_bench.hpp"
 
 namespace normgen::bench {
 

@@ -8,11 +8,11 @@
 #include <cstdlib>
 #include <thread>
 
-#include "cpu_seconds.hpp"
-#include "form_registry.hpp"
-#include "lane_engine.hpp"
-#include "reference_line.hpp"
-#include "sweep.hpp"
+#include "bench/cpu_seconds.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/explore/lane_engine.hpp>
+#include <normgen/ref/reference_line.hpp>
+#include <normgen/explore/sweep.hpp>
 
 using namespace normgen;
 using namespace normgen::explore;

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "cpu_seconds.hpp"
-#include "widths_session.hpp"
+#include "bench/cpu_seconds.hpp"
+#include "run/widths_session.hpp"
 
 using namespace normgen;
 

@@ -1,5 +1,5 @@
 add_library(normgen_cli STATIC command_line.cpp device_options.cpp error_line.cpp)
-target_include_directories(normgen_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(normgen_cli PUBLIC ${PROJECT_SOURCE_DIR}/tb)
 target_link_libraries(normgen_cli PUBLIC normgen_ref normgen_explore normgen_output normgen_run)
 
 add_executable(normgen main.cpp command_compare.cpp command_netlist.cpp command_ref.cpp command_render.cpp command_run.cpp command_sweep.cpp command_verilog.cpp command_widths.cpp)

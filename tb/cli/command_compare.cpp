@@ -1,9 +1,9 @@
 // `normgen compare`: the same seeded random lines through the TLM model and, behind the
 // transactor, the pin-level model, in one simulation; any difference in a normal, a strobe time,
 // 35's fall or STATUS is reported. Exit 0 identical, 1 a difference, 2 bad input.
-#include "compare_session.hpp"
-#include "device_options.hpp"
-#include "standard_output.hpp"
+#include "run/compare_session.hpp"
+#include "cli/device_options.hpp"
+#include "output/standard_output.hpp"
 
 namespace normgen::cli {
 

@@ -1,10 +1,10 @@
-#include "command_line.hpp"
+#include "cli/command_line.hpp"
 
 #include <iostream>
 
-#include "field_text.hpp"
-#include "input_error.hpp"
-#include "standard_output.hpp"
+#include "run/field_text.hpp"
+#include <normgen/ref/input_error.hpp>
+#include "output/standard_output.hpp"
 
 namespace normgen::cli {
 

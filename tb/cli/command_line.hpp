@@ -8,8 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "commands.hpp"
-#include "option_values.hpp"
+#include "cli/commands.hpp"
+#include "run/option_values.hpp"
 
 namespace normgen::cli {
 

@@ -2,9 +2,9 @@
 // leaf module of the device, the full name of the signal it is bound to ("port signal").
 #include <iostream>
 
-#include "device_options.hpp"
-#include "device_request.hpp"
-#include "netlist_session.hpp"
+#include "cli/device_options.hpp"
+#include "run/device_request.hpp"
+#include "run/netlist_session.hpp"
 
 namespace normgen::cli {
 

@@ -1,7 +1,7 @@
 // `normgen ref`: the reference arithmetic on one line, no simulation kernel.
-#include "device_options.hpp"
-#include "ref_session.hpp"
-#include "standard_output.hpp"
+#include "cli/device_options.hpp"
+#include "run/ref_session.hpp"
+#include "output/standard_output.hpp"
 
 namespace normgen::cli {
 

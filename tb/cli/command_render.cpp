@@ -1,11 +1,11 @@
 // `normgen render`: shaded surfaces through the device (issue 13, docs/render.md). A scanline
 // renderer draws a procedural surface with Phong shading; every span's normals come from the
 // chosen form and widths, and every pixel is compared with exact slerp and the analytic normal.
-#include "command_line.hpp"
-#include "form_registry.hpp"
-#include "render_request.hpp"
-#include "scene.hpp"
-#include "standard_output.hpp"
+#include "cli/command_line.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include "run/render_request.hpp"
+#include <normgen/render/scene.hpp>
+#include "output/standard_output.hpp"
 
 namespace normgen::cli {
 

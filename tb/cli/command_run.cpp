@@ -1,9 +1,9 @@
 // `normgen run`: one line (or several back to back) through the pin-level model (or the Verilated
 // device in its slot) with the Fig. 5 driver and every checker, or through the TLM model
 // (tb::run_session).
-#include "device_options.hpp"
-#include "run_command.hpp"
-#include "standard_output.hpp"
+#include "cli/device_options.hpp"
+#include "run/run_command.hpp"
+#include "output/standard_output.hpp"
 
 namespace normgen::cli {
 

@@ -2,9 +2,9 @@
 // forms x widths x lines through the reference arithmetic, no simulation kernel, on all cores.
 #include <iostream>
 
-#include "command_line.hpp"
-#include "device_options.hpp"
-#include "sweep_session.hpp"
+#include "cli/command_line.hpp"
+#include "cli/device_options.hpp"
+#include "run/sweep_session.hpp"
 
 namespace normgen::cli {
 

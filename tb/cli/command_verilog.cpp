@@ -1,10 +1,10 @@
 // `normgen verilog`: synthesizable Verilog-2005 of the device in one configuration, read from
 // the elaborated pin-level model (model/rtl, docs/rtl.md). Its device options are run's.
-#include "device_options.hpp"
-#include "device_request.hpp"
-#include "input_error.hpp"
-#include "standard_output.hpp"
-#include "verilog_session.hpp"
+#include "cli/device_options.hpp"
+#include "run/device_request.hpp"
+#include <normgen/ref/input_error.hpp>
+#include "output/standard_output.hpp"
+#include "run/verilog_session.hpp"
 
 namespace normgen::cli {
 

@@ -5,8 +5,8 @@
 // them to a tb::WidthsRequest.
 #include <iostream>
 
-#include "command_line.hpp"
-#include "widths_session.hpp"
+#include "cli/command_line.hpp"
+#include "run/widths_session.hpp"
 
 namespace normgen::cli {
 

@@ -1,4 +1,4 @@
-#include "device_options.hpp"
+#include "cli/device_options.hpp"
 
 namespace normgen::cli {
 

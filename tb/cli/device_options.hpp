@@ -1,7 +1,7 @@
 #pragma once
 // The options every command shares (tb/run/device_request reads them): device configuration (widths, rounding, variant and its
 // per-open-point switches) and the line (N_A, N_B, pixel count).
-#include "command_line.hpp"
+#include "cli/command_line.hpp"
 
 namespace normgen::cli {
 

@@ -1,4 +1,4 @@
-#include "error_line.hpp"
+#include "cli/error_line.hpp"
 
 #include <map>
 #include <regex>

@@ -4,8 +4,8 @@
 // model's FieldError is told in the options that set its fields.
 #include <string>
 
-#include "input_error.hpp"
-#include "one_line.hpp"
+#include <normgen/ref/input_error.hpp>
+#include "output/one_line.hpp"
 
 namespace normgen::cli {
 

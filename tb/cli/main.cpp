@@ -7,11 +7,11 @@
 #include <iostream>
 #include <string>
 
-#include "commands.hpp"
-#include "error_line.hpp"
-#include "output_set.hpp"
-#include "report_handler.hpp"
-#include "standard_output.hpp"
+#include "cli/commands.hpp"
+#include "cli/error_line.hpp"
+#include "output/output_set.hpp"
+#include "run/report_handler.hpp"
+#include "output/standard_output.hpp"
 
 namespace {
 using namespace normgen;

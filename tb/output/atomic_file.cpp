@@ -1,4 +1,4 @@
-#include "atomic_file.hpp"
+#include "output/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -10,8 +10,8 @@
 #include <iostream>
 #include <random>
 
-#include "input_error.hpp"
-#include "temporaries.hpp"
+#include <normgen/ref/input_error.hpp>
+#include <normgen/system/temporaries.hpp>
 
 namespace normgen::output {
 

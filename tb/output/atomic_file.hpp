@@ -11,8 +11,8 @@
 #include <ostream>
 #include <string>
 
-#include "fd_streambuf.hpp"
-#include "output_target.hpp"
+#include "output/fd_streambuf.hpp"
+#include "output/output_target.hpp"
 
 namespace normgen::output {
 

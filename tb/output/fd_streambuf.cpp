@@ -1,4 +1,4 @@
-#include "fd_streambuf.hpp"
+#include "output/fd_streambuf.hpp"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "fst_convert.hpp"
+#include "output/fst_convert.hpp"
 
 #include <unistd.h>
 
@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "child_process.hpp"
-#include "input_error.hpp"
-#include "temporaries.hpp"
+#include <normgen/system/child_process.hpp>
+#include <normgen/ref/input_error.hpp>
+#include <normgen/system/temporaries.hpp>
 
 namespace normgen::output {
 

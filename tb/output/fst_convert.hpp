@@ -4,7 +4,7 @@
 // own temporary, which is published with the other outputs (docs/timing.md).
 #include <string>
 
-#include "atomic_file.hpp"
+#include "output/atomic_file.hpp"
 
 namespace normgen::output {
 

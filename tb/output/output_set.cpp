@@ -1,9 +1,9 @@
-#include "output_set.hpp"
+#include "output/output_set.hpp"
 
 #include <iostream>
 
-#include "input_error.hpp"
-#include "standard_output.hpp"
+#include <normgen/ref/input_error.hpp>
+#include "output/standard_output.hpp"
 
 namespace normgen::output {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
+#include "output/atomic_file.hpp"
 
 namespace normgen::output {
 

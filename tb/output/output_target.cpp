@@ -1,4 +1,4 @@
-#include "output_target.hpp"
+#include "output/output_target.hpp"
 
 #include <limits.h>
 #include <sys/stat.h>
@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "input_error.hpp"
+#include <normgen/ref/input_error.hpp>
 
 namespace normgen::output {
 

@@ -1,4 +1,4 @@
-#include "standard_output.hpp"
+#include "output/standard_output.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -6,8 +6,8 @@
 #include <iostream>
 #include <string>
 
-#include "input_error.hpp"
-#include "output_set.hpp"
+#include <normgen/ref/input_error.hpp>
+#include "output/output_set.hpp"
 
 namespace normgen::output {
 

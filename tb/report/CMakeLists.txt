@@ -1,5 +1,5 @@
 add_library(normgen_report STATIC csv_writer.cpp gtkw_writer.cpp line_record.cpp literal_notes.cpp text_report.cpp)
-target_include_directories(normgen_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(normgen_report PUBLIC ${PROJECT_SOURCE_DIR}/tb)
 target_link_libraries(normgen_report PUBLIC normgen_ref)
 
 # The report of a simulated run: it prints the testbench's figures, so it stands on normgen_tb.

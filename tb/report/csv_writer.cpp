@@ -1,4 +1,4 @@
-#include "csv_writer.hpp"
+#include "report/csv_writer.hpp"
 
 #include <iomanip>
 

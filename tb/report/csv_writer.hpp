@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "line_record.hpp"
+#include "report/line_record.hpp"
 
 namespace normgen::report {
 

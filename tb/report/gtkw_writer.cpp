@@ -1,4 +1,4 @@
-#include "gtkw_writer.hpp"
+#include "report/gtkw_writer.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "device_config.hpp"
+#include <normgen/ref/device_config.hpp>
 
 namespace normgen::report {
 

@@ -1,4 +1,4 @@
-#include "line_record.hpp"
+#include "report/line_record.hpp"
 
 #include <algorithm>
 #include <cmath>

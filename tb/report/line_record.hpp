@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "device_config.hpp"
-#include "reference_line.hpp"
+#include <normgen/ref/device_config.hpp>
+#include <normgen/ref/reference_line.hpp>
 
 namespace normgen::report {
 

@@ -1,4 +1,4 @@
-#include "literal_notes.hpp"
+#include "report/literal_notes.hpp"
 
 namespace normgen::report {
 

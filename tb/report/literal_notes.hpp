@@ -3,7 +3,7 @@
 // to do, so a failing literal run reads as a finding rather than a model bug.
 #include <ostream>
 
-#include "device_config.hpp"
+#include <normgen/ref/device_config.hpp>
 
 namespace normgen::report {
 

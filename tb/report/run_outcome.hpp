@@ -7,12 +7,12 @@
 #include <optional>
 #include <vector>
 
-#include "error_log.hpp"
-#include "handshake_checker.hpp"
-#include "line_record.hpp"
-#include "scoreboard.hpp"
-#include "timing_checker.hpp"
-#include "timing_paths.hpp"
+#include "sim/error_log.hpp"
+#include "sim/handshake_checker.hpp"
+#include "report/line_record.hpp"
+#include "sim/scoreboard.hpp"
+#include "sim/timing_checker.hpp"
+#include "sim/timing_paths.hpp"
 
 namespace normgen::report {
 

@@ -1,8 +1,8 @@
-#include "run_report.hpp"
+#include "report/run_report.hpp"
 
-#include "literal_notes.hpp"
-#include "text_report.hpp"
-#include "timing_report.hpp"
+#include "report/literal_notes.hpp"
+#include "report/text_report.hpp"
+#include "report/timing_report.hpp"
 
 namespace normgen::report {
 

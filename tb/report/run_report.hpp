@@ -4,8 +4,8 @@
 // the verdict ("result: PASS (0 error(s))").
 #include <ostream>
 
-#include "device_config.hpp"
-#include "run_outcome.hpp"
+#include <normgen/ref/device_config.hpp>
+#include "report/run_outcome.hpp"
 
 namespace normgen::report {
 

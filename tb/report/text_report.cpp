@@ -1,4 +1,4 @@
-#include "text_report.hpp"
+#include "report/text_report.hpp"
 
 #include <cmath>
 #include <cstdarg>

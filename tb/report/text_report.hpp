@@ -2,7 +2,7 @@
 // The short human-readable report of one line: set-up, normals against the ideal slerp, summary.
 #include <ostream>
 
-#include "line_record.hpp"
+#include "report/line_record.hpp"
 
 namespace normgen::report {
 

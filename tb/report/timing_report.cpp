@@ -1,4 +1,4 @@
-#include "timing_report.hpp"
+#include "report/timing_report.hpp"
 
 #include <iomanip>
 #include <map>

@@ -3,7 +3,7 @@
 // ready -> load figure and the outcome of the race of open point 10.
 #include <ostream>
 
-#include "run_outcome.hpp"
+#include "report/run_outcome.hpp"
 
 namespace normgen::report {
 

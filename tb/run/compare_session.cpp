@@ -1,12 +1,12 @@
-#include "compare_session.hpp"
+#include "run/compare_session.hpp"
 
 #include <algorithm>
 
-#include "device_request.hpp"
-#include "input_error.hpp"
-#include "outcome_compare.hpp"
-#include "supported_config.hpp"
-#include "timing_request.hpp"
+#include "run/device_request.hpp"
+#include <normgen/ref/input_error.hpp>
+#include "tlm/outcome_compare.hpp"
+#include <normgen/tlm/supported_config.hpp>
+#include "run/timing_request.hpp"
 
 namespace normgen::tb {
 

@@ -4,9 +4,9 @@
 // Returns the exit code (0 identical, 1 a difference).
 #include <ostream>
 
-#include "option_values.hpp"
-#include "random_tlm_lines.hpp"
-#include "tlm_bench.hpp"
+#include "run/option_values.hpp"
+#include "tlm/random_tlm_lines.hpp"
+#include "tlm/tlm_bench.hpp"
 
 namespace normgen::tb {
 

@@ -1,10 +1,10 @@
-#include "device_request.hpp"
+#include "run/device_request.hpp"
 
 #include <algorithm>
 
-#include "input_error.hpp"
-#include "line_file.hpp"
-#include "setup_unit.hpp"
+#include <normgen/ref/input_error.hpp>
+#include <normgen/explore/line_file.hpp>
+#include <normgen/ref/setup_unit.hpp>
 
 namespace normgen::tb {
 

@@ -3,10 +3,10 @@
 // --variant, --width, ... into a DeviceConfig; --na, --nb, --pixels, --lines into line setups.
 #include <vector>
 
-#include "device_config.hpp"
-#include "line_setup.hpp"
-#include "option_values.hpp"
-#include "vec3.hpp"
+#include <normgen/ref/device_config.hpp>
+#include <normgen/ref/line_setup.hpp>
+#include "run/option_values.hpp"
+#include <normgen/ref/vec3.hpp>
 
 namespace normgen::tb {
 

@@ -1,11 +1,11 @@
-#include "field_text.hpp"
+#include "run/field_text.hpp"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
-#include "input_error.hpp"
+#include <normgen/ref/input_error.hpp>
 
 namespace normgen::tb {
 

@@ -1,9 +1,9 @@
-#include "misuse_plan.hpp"
+#include "run/misuse_plan.hpp"
 
 #include <map>
 
-#include "field_text.hpp"
-#include "input_error.hpp"
+#include "run/field_text.hpp"
+#include <normgen/ref/input_error.hpp>
 
 namespace normgen::tb {
 

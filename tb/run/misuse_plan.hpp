@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "device_config.hpp"
-#include "line_job.hpp"
+#include <normgen/ref/device_config.hpp>
+#include "sim/line_job.hpp"
 
 namespace normgen::tb {
 

@@ -1,7 +1,7 @@
-#include "netlist_session.hpp"
+#include "run/netlist_session.hpp"
 
-#include "netlist_dump.hpp"
-#include "testbench.hpp"
+#include "sim/netlist_dump.hpp"
+#include "sim/testbench.hpp"
 
 namespace normgen::tb {
 

@@ -3,7 +3,7 @@
 // "port signal" line on `out` for every port of every leaf module.
 #include <ostream>
 
-#include "device_config.hpp"
+#include <normgen/ref/device_config.hpp>
 
 namespace normgen::tb {
 

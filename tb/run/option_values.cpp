@@ -1,7 +1,7 @@
-#include "option_values.hpp"
+#include "run/option_values.hpp"
 
-#include "field_text.hpp"
-#include "input_error.hpp"
+#include "run/field_text.hpp"
+#include <normgen/ref/input_error.hpp>
 
 namespace normgen::tb {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "field_text.hpp"
+#include "run/field_text.hpp"
 
 namespace normgen::tb {
 

@@ -1,11 +1,11 @@
-#include "ref_session.hpp"
+#include "run/ref_session.hpp"
 
-#include "csv_writer.hpp"
-#include "device_request.hpp"
-#include "input_error.hpp"
-#include "output_set.hpp"
-#include "reference_line.hpp"
-#include "text_report.hpp"
+#include "report/csv_writer.hpp"
+#include "run/device_request.hpp"
+#include <normgen/ref/input_error.hpp>
+#include "output/output_set.hpp"
+#include <normgen/ref/reference_line.hpp>
+#include "report/text_report.hpp"
 
 namespace normgen::tb {
 

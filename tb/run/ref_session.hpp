@@ -5,9 +5,9 @@
 #include <ostream>
 #include <vector>
 
-#include "option_values.hpp"
-#include "run_report.hpp"
-#include "run_session.hpp"
+#include "run/option_values.hpp"
+#include "report/run_report.hpp"
+#include "run/run_session.hpp"
 
 namespace normgen::tb {
 

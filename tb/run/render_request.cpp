@@ -1,9 +1,9 @@
-#include "render_request.hpp"
+#include "run/render_request.hpp"
 
-#include "form_registry.hpp"
-#include "input_error.hpp"
-#include "render_session.hpp"
-#include "supported_config.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/ref/input_error.hpp>
+#include "run/render_session.hpp"
+#include <normgen/tlm/supported_config.hpp>
 
 namespace normgen::tb {
 

@@ -4,7 +4,7 @@
 #include <ostream>
 #include <string>
 
-#include "fixed_point.hpp"
+#include <normgen/ref/fixed_point.hpp>
 
 namespace normgen::tb {
 

@@ -1,14 +1,14 @@
-#include "render_session.hpp"
+#include "run/render_session.hpp"
 
 #include <chrono>
 #include <cstdio>
 
-#include "field_text.hpp"
-#include "output_set.hpp"
-#include "rasteriser.hpp"
-#include "render_csv.hpp"
-#include "render_summary.hpp"
-#include "simulated_spans.hpp"
+#include "run/field_text.hpp"
+#include "output/output_set.hpp"
+#include <normgen/render/rasteriser.hpp>
+#include <normgen/render/render_csv.hpp>
+#include <normgen/render/render_summary.hpp>
+#include "run/simulated_spans.hpp"
 
 namespace normgen::tb {
 

@@ -5,8 +5,8 @@
 #include <ostream>
 #include <string>
 
-#include "device_config.hpp"
-#include "span_device.hpp"
+#include <normgen/ref/device_config.hpp>
+#include <normgen/render/span_device.hpp>
 
 namespace normgen::tb {
 

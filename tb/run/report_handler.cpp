@@ -1,11 +1,11 @@
-#include "report_handler.hpp"
+#include "run/report_handler.hpp"
 
 #include <systemc>
 
 #include <iostream>
 #include <string>
 
-#include "one_line.hpp"
+#include "output/one_line.hpp"
 
 namespace normgen::tb {
 

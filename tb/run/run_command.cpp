@@ -1,11 +1,11 @@
-#include "run_command.hpp"
+#include "run/run_command.hpp"
 
 #include <algorithm>
 
-#include "device_request.hpp"
-#include "input_error.hpp"
-#include "misuse_plan.hpp"
-#include "timing_request.hpp"
+#include "run/device_request.hpp"
+#include <normgen/ref/input_error.hpp>
+#include "run/misuse_plan.hpp"
+#include "run/timing_request.hpp"
 
 namespace normgen::tb {
 

@@ -1,10 +1,10 @@
 #pragma once
 // `normgen run`'s options (tb/cli declares them) as a run: the model, the device, the lines with
 // at most one misuse, the clock and delays; the output files; the report's layout.
-#include "option_values.hpp"
-#include "run_report.hpp"
-#include "run_request.hpp"
-#include "run_session.hpp"
+#include "run/option_values.hpp"
+#include "report/run_report.hpp"
+#include "run/run_request.hpp"
+#include "run/run_session.hpp"
 
 namespace normgen::tb {
 

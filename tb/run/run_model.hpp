@@ -2,8 +2,8 @@
 // A run of `normgen run` as a library call: the request's lines through its model, every check
 // the model's bench has, and the outcome (records and figures) for report::print_run_report.
 // Elaborates a SystemC design: once per process.
-#include "run_outcome.hpp"
-#include "run_request.hpp"
+#include "report/run_outcome.hpp"
+#include "run/run_request.hpp"
 
 namespace normgen::tb {
 

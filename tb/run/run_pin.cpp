@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <memory>
 
-#include "run_model.hpp"
-#include "testbench.hpp"
+#include "run/run_model.hpp"
+#include "sim/testbench.hpp"
 
 namespace normgen::tb {
 

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "delay_profile.hpp"
-#include "device_config.hpp"
-#include "line_job.hpp"
-#include "timing_limits.hpp"
+#include <normgen/pin/delay_profile.hpp>
+#include <normgen/ref/device_config.hpp>
+#include "sim/line_job.hpp"
+#include "sim/timing_limits.hpp"
 
 namespace normgen::tb {
 

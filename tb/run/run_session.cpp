@@ -1,15 +1,15 @@
-#include "run_session.hpp"
+#include "run/run_session.hpp"
 
 #include <sys/stat.h>
 
 #include <memory>
 
-#include "csv_writer.hpp"
-#include "fst_convert.hpp"
-#include "gtkw_writer.hpp"
-#include "input_error.hpp"
-#include "output_set.hpp"
-#include "run_model.hpp"
+#include "report/csv_writer.hpp"
+#include "output/fst_convert.hpp"
+#include "report/gtkw_writer.hpp"
+#include <normgen/ref/input_error.hpp>
+#include "output/output_set.hpp"
+#include "run/run_model.hpp"
 
 namespace normgen::tb {
 

@@ -6,8 +6,8 @@
 #include <ostream>
 #include <string>
 
-#include "run_report.hpp"
-#include "run_request.hpp"
+#include "report/run_report.hpp"
+#include "run/run_request.hpp"
 
 namespace normgen::tb {
 

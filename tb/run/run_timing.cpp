@@ -1,4 +1,4 @@
-#include "run_timing.hpp"
+#include "run/run_timing.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -7,8 +7,8 @@
 #include <functional>
 #include <set>
 
-#include "input_error.hpp"
-#include "timing_paths.hpp"
+#include <normgen/ref/input_error.hpp>
+#include "sim/timing_paths.hpp"
 
 namespace normgen::tb {
 

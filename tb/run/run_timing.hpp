@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
-#include "delay_profile.hpp"
-#include "timing_checker.hpp"
+#include <normgen/pin/delay_profile.hpp>
+#include "sim/timing_checker.hpp"
 
 namespace normgen::tb {
 

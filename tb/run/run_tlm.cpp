@@ -1,9 +1,9 @@
 // The TLM run's own scoreboard: TlmBench checks the bus, this checks each line's strobed codes
 // against the reference arithmetic and counts, as the pin-level scoreboard does.
-#include "input_error.hpp"
-#include "register_map.hpp"
-#include "run_model.hpp"
-#include "tlm_bench.hpp"
+#include <normgen/ref/input_error.hpp>
+#include <normgen/tlm/register_map.hpp>
+#include "run/run_model.hpp"
+#include "tlm/tlm_bench.hpp"
 
 namespace normgen::tb {
 

@@ -1,9 +1,9 @@
-#include "simulated_spans.hpp"
+#include "run/simulated_spans.hpp"
 
 #include <stdexcept>
 
-#include "line_setup.hpp"
-#include "reference_line.hpp"
+#include <normgen/ref/line_setup.hpp>
+#include <normgen/ref/reference_line.hpp>
 
 namespace normgen::tb {
 

@@ -7,9 +7,9 @@
 #include <array>
 #include <vector>
 
-#include "device_config.hpp"
-#include "span_device.hpp"
-#include "tlm_bench.hpp"
+#include <normgen/ref/device_config.hpp>
+#include <normgen/render/span_device.hpp>
+#include "tlm/tlm_bench.hpp"
 
 namespace normgen::tb {
 

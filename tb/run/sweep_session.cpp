@@ -1,17 +1,17 @@
-#include "sweep_session.hpp"
+#include "run/sweep_session.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <sstream>
 #include <thread>
 
-#include "device_request.hpp"
-#include "form_registry.hpp"
-#include "input_error.hpp"
-#include "line_file.hpp"
-#include "list_parse.hpp"
-#include "output_set.hpp"
-#include "sweep_csv.hpp"
+#include "run/device_request.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/ref/input_error.hpp>
+#include <normgen/explore/line_file.hpp>
+#include <normgen/explore/list_parse.hpp>
+#include "output/output_set.hpp"
+#include <normgen/explore/sweep_csv.hpp>
 
 namespace normgen::tb {
 

@@ -6,10 +6,10 @@
 #include <ostream>
 #include <string>
 
-#include "option_values.hpp"
-#include "run_session.hpp"
-#include "sweep_grid.hpp"
-#include "sweep_shard.hpp"
+#include "run/option_values.hpp"
+#include "run/run_session.hpp"
+#include <normgen/explore/sweep_grid.hpp>
+#include <normgen/explore/sweep_shard.hpp>
 
 namespace normgen::tb {
 

@@ -1,9 +1,9 @@
-#include "timing_request.hpp"
+#include "run/timing_request.hpp"
 
 #include <cmath>
 
-#include "input_error.hpp"
-#include "run_timing.hpp"
+#include <normgen/ref/input_error.hpp>
+#include "run/run_timing.hpp"
 
 namespace normgen::tb {
 

@@ -3,8 +3,8 @@
 // (--clock-ns, --quantum-ns, --delays, --delay, --timing-limits; docs/timing.md).
 #include <systemc>
 
-#include "option_values.hpp"
-#include "run_request.hpp"
+#include "run/option_values.hpp"
+#include "run/run_request.hpp"
 
 namespace normgen::tb {
 

@@ -1,13 +1,13 @@
-#include "verilog_session.hpp"
+#include "run/verilog_session.hpp"
 
 #include <systemc>
 
 #include <filesystem>
 
-#include "device_harness.hpp"
-#include "input_error.hpp"
-#include "output_set.hpp"
-#include "verilog_netlist.hpp"
+#include <normgen/rtl/device_harness.hpp>
+#include <normgen/ref/input_error.hpp>
+#include "output/output_set.hpp"
+#include <normgen/rtl/verilog_netlist.hpp>
 
 namespace normgen::tb {
 

@@ -4,7 +4,7 @@
 #include <ostream>
 #include <string>
 
-#include "device_config.hpp"
+#include <normgen/ref/device_config.hpp>
 
 namespace normgen::tb {
 

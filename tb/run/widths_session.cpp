@@ -1,17 +1,17 @@
-#include "widths_session.hpp"
+#include "run/widths_session.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <map>
 #include <unistd.h>
 
-#include "field_text.hpp"
-#include "form_registry.hpp"
-#include "input_error.hpp"
-#include "list_parse.hpp"
-#include "output_set.hpp"
-#include "widths_csv.hpp"
-#include "widths_table.hpp"
+#include "run/field_text.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/ref/input_error.hpp>
+#include <normgen/explore/list_parse.hpp>
+#include "output/output_set.hpp"
+#include <normgen/explore/widths_csv.hpp>
+#include <normgen/explore/widths_table.hpp>
 
 namespace normgen::tb {
 

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "form.hpp"
-#include "sweep_grid.hpp"
-#include "run_session.hpp"
-#include "sweep_session.hpp"
-#include "width_chooser.hpp"
+#include <normgen/explore/form.hpp>
+#include <normgen/explore/sweep_grid.hpp>
+#include "run/run_session.hpp"
+#include "run/sweep_session.hpp"
+#include <normgen/explore/width_chooser.hpp>
 
 namespace normgen::tb {
 

@@ -14,5 +14,5 @@ add_library(normgen_tb STATIC
   testbench.cpp
   timing_checker.cpp
   timing_paths.cpp)
-target_include_directories(normgen_tb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(normgen_tb PUBLIC ${PROJECT_SOURCE_DIR}/tb)
 target_link_libraries(normgen_tb PUBLIC normgen_pin normgen_rtl normgen_report normgen_trace)

@@ -1,6 +1,6 @@
-#include "clock_source.hpp"
+#include "sim/clock_source.hpp"
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::tb {
 

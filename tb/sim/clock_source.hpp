@@ -1,7 +1,7 @@
 #pragma once
 // The reference clock on pin 32: low first, then a 50 % duty square wave; can be stopped
 // (clock-stopped misuse) and restarted.
-#include "types.hpp"
+#include <normgen/pin/types.hpp>
 
 namespace normgen::tb {
 

@@ -1,4 +1,4 @@
-#include "edge_checks.hpp"
+#include "sim/edge_checks.hpp"
 
 namespace normgen::tb {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "timing_limits.hpp"
+#include "sim/timing_limits.hpp"
 
 namespace normgen::tb {
 

@@ -1,4 +1,4 @@
-#include "error_log.hpp"
+#include "sim/error_log.hpp"
 
 #include <systemc>
 

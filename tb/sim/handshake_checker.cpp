@@ -1,6 +1,6 @@
-#include "handshake_checker.hpp"
+#include "sim/handshake_checker.hpp"
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::tb {
 

@@ -3,9 +3,9 @@
 // each line against what the variant's counter gives, and measures the handshake figures.
 #include <optional>
 
-#include "error_log.hpp"
-#include "line_job.hpp"
-#include "pin_bundle.hpp"
+#include "sim/error_log.hpp"
+#include "sim/line_job.hpp"
+#include <normgen/pin/pin_bundle.hpp>
 
 namespace normgen::tb {
 

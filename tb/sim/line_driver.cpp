@@ -1,6 +1,6 @@
-#include "line_driver.hpp"
+#include "sim/line_driver.hpp"
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::tb {
 

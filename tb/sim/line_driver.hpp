@@ -6,10 +6,10 @@
 #include <functional>
 #include <vector>
 
-#include "clock_source.hpp"
-#include "error_log.hpp"
-#include "line_job.hpp"
-#include "pin_sequence.hpp"
+#include "sim/clock_source.hpp"
+#include "sim/error_log.hpp"
+#include "sim/line_job.hpp"
+#include "sim/pin_sequence.hpp"
 
 namespace normgen::tb {
 

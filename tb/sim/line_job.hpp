@@ -5,8 +5,8 @@
 
 #include <array>
 
-#include "line_setup.hpp"
-#include "types.hpp"
+#include <normgen/ref/line_setup.hpp>
+#include <normgen/pin/types.hpp>
 
 namespace normgen::tb {
 

@@ -1,4 +1,4 @@
-#include "netlist_dump.hpp"
+#include "sim/netlist_dump.hpp"
 
 namespace normgen::tb {
 

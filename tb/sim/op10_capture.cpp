@@ -1,4 +1,4 @@
-#include "op10_capture.hpp"
+#include "sim/op10_capture.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "pin_sequence.hpp"
+#include "sim/pin_sequence.hpp"
 
 namespace normgen::tb {
 

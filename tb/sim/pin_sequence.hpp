@@ -2,8 +2,8 @@
 // The Fig. 5 pin steps every driver of the device performs the same way: LineDriver (one line
 // after another from its own thread) and the TLM transactor (tb/tlm, inside b_transport).
 // Both functions wait, so they run in an SC_THREAD or in a b_transport called from one.
-#include "line_setup.hpp"
-#include "pin_bundle.hpp"
+#include <normgen/ref/line_setup.hpp>
+#include <normgen/pin/pin_bundle.hpp>
 
 namespace normgen::tb {
 

@@ -1,6 +1,6 @@
-#include "protocol_checker.hpp"
+#include "sim/protocol_checker.hpp"
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::tb {
 

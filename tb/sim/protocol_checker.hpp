@@ -2,8 +2,8 @@
 // Checks how the external unit uses the device's inputs against busy (35): loads on 27-30 while
 // busy, 30 held low during a run, Start (31) with no load since the last line, the clock on 32
 // stopping mid-line, overlapping write strobes and reset (33) mid-line (docs/misuse.md).
-#include "error_log.hpp"
-#include "pin_bundle.hpp"
+#include "sim/error_log.hpp"
+#include <normgen/pin/pin_bundle.hpp>
 
 namespace normgen::tb {
 

@@ -1,4 +1,4 @@
-#include "scoreboard.hpp"
+#include "sim/scoreboard.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "error_log.hpp"
-#include "line_job.hpp"
-#include "line_record.hpp"
+#include "sim/error_log.hpp"
+#include "sim/line_job.hpp"
+#include "report/line_record.hpp"
 
 namespace normgen::tb {
 

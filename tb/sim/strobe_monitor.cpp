@@ -1,6 +1,6 @@
-#include "strobe_monitor.hpp"
+#include "sim/strobe_monitor.hpp"
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::tb {
 

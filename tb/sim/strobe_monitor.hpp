@@ -2,8 +2,8 @@
 // Samples pins 24-26 at every rising edge of pin 34 and hands the normal to its listeners.
 #include <vector>
 
-#include "line_job.hpp"
-#include "pin_bundle.hpp"
+#include "sim/line_job.hpp"
+#include <normgen/pin/pin_bundle.hpp>
 
 namespace normgen::tb {
 

@@ -1,12 +1,12 @@
-#include "testbench.hpp"
+#include "sim/testbench.hpp"
 
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
 
-#include "device_trace.hpp"
-#include "input_error.hpp"
-#include "main_stack_bounds.hpp"
+#include <normgen/pin/device_trace.hpp>
+#include <normgen/ref/input_error.hpp>
+#include "sim/main_stack_bounds.hpp"
 
 namespace normgen::tb {
 

@@ -6,16 +6,16 @@
 #include <memory>
 #include <string>
 
-#include "clock_source.hpp"
-#include "device.hpp"
-#include "handshake_checker.hpp"
-#include "line_driver.hpp"
-#include "protocol_checker.hpp"
-#include "scoreboard.hpp"
-#include "strobe_monitor.hpp"
-#include "timing_checker.hpp"
-#include "vcd_writer.hpp"
-#include "verilated_device.hpp"
+#include "sim/clock_source.hpp"
+#include <normgen/pin/device.hpp>
+#include "sim/handshake_checker.hpp"
+#include "sim/line_driver.hpp"
+#include "sim/protocol_checker.hpp"
+#include "sim/scoreboard.hpp"
+#include "sim/strobe_monitor.hpp"
+#include "sim/timing_checker.hpp"
+#include "trace/vcd_writer.hpp"
+#include <normgen/rtl/verilated_device.hpp>
 
 namespace normgen::tb {
 

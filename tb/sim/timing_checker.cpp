@@ -1,8 +1,8 @@
-#include "timing_checker.hpp"
+#include "sim/timing_checker.hpp"
 
 #include <cmath>
 
-#include "fixed_point.hpp"
+#include <normgen/ref/fixed_point.hpp>
 
 namespace normgen::tb {
 

@@ -7,14 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "device.hpp"
-#include "device_trace.hpp"
-#include "edge_checks.hpp"
-#include "error_log.hpp"
-#include "handshake_checker.hpp"
-#include "op10_capture.hpp"
-#include "timing_limits.hpp"
-#include "timing_paths.hpp"
+#include <normgen/pin/device.hpp>
+#include <normgen/pin/device_trace.hpp>
+#include "sim/edge_checks.hpp"
+#include "sim/error_log.hpp"
+#include "sim/handshake_checker.hpp"
+#include "sim/op10_capture.hpp"
+#include "sim/timing_limits.hpp"
+#include "sim/timing_paths.hpp"
 
 namespace normgen::tb {
 

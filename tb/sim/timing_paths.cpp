@@ -1,4 +1,4 @@
-#include "timing_paths.hpp"
+#include "sim/timing_paths.hpp"
 
 #include <iomanip>
 #include <sstream>

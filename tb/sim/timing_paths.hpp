@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "delay_profile.hpp"
+#include <normgen/pin/delay_profile.hpp>
 
 namespace normgen::tb {
 

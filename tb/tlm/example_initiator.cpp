@@ -11,9 +11,9 @@
 #include <iostream>
 #include <vector>
 
-#include "line_setup.hpp"
-#include "normals_tlm_model.hpp"
-#include "register_map.hpp"
+#include <normgen/ref/line_setup.hpp>
+#include <normgen/tlm/normals_tlm_model.hpp>
+#include <normgen/tlm/register_map.hpp>
 
 namespace reg = normgen::tlm_model::reg;
 namespace control = normgen::tlm_model::control_bits;

@@ -1,11 +1,11 @@
-#include "line_initiator.hpp"
+#include "tlm/line_initiator.hpp"
 
 #include <algorithm>
 #include <cstring>
 
-#include "line_timing.hpp"
-#include "process.hpp"
-#include "register_map.hpp"
+#include <normgen/tlm/line_timing.hpp>
+#include <normgen/pin/process.hpp>
+#include <normgen/tlm/register_map.hpp>
 
 namespace normgen::tb {
 

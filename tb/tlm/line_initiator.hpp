@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-#include "register_target.hpp"
+#include <normgen/tlm/register_target.hpp>
 
 namespace normgen::tb {
 

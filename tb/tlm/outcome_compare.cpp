@@ -1,4 +1,4 @@
-#include "outcome_compare.hpp"
+#include "tlm/outcome_compare.hpp"
 
 #include <algorithm>
 #include <sstream>

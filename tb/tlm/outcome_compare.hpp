@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "line_initiator.hpp"
+#include "tlm/line_initiator.hpp"
 
 namespace normgen::tb {
 

@@ -1,6 +1,6 @@
-#include "pin_transactor.hpp"
+#include "tlm/pin_transactor.hpp"
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::tb {
 

@@ -5,12 +5,12 @@
 // pulse on 33; a tb::StrobeMonitor collects every normal strobed on 34 into the result FIFO;
 // STATUS.BUSY is pin 35. b_transport synchronises (waits out the initiator's delay) before it
 // looks at the pins, and waits on the pins where the register map says an access stalls.
-#include "clock_source.hpp"
-#include "device.hpp"
-#include "line_timing.hpp"
-#include "pin_sequence.hpp"
-#include "register_target.hpp"
-#include "strobe_monitor.hpp"
+#include "sim/clock_source.hpp"
+#include <normgen/pin/device.hpp>
+#include <normgen/tlm/line_timing.hpp>
+#include "sim/pin_sequence.hpp"
+#include <normgen/tlm/register_target.hpp>
+#include "sim/strobe_monitor.hpp"
 
 namespace normgen::tb {
 

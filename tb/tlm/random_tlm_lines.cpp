@@ -1,4 +1,4 @@
-#include "random_tlm_lines.hpp"
+#include "tlm/random_tlm_lines.hpp"
 
 #include <algorithm>
 #include <cmath>

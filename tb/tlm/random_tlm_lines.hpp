@@ -5,8 +5,8 @@
 // mid-way at random or edge-aligned times.
 #include <vector>
 
-#include "line_initiator.hpp"
-#include "line_timing.hpp"
+#include "tlm/line_initiator.hpp"
+#include <normgen/tlm/line_timing.hpp>
 
 namespace normgen::tb {
 

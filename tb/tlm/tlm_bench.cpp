@@ -1,8 +1,8 @@
-#include "tlm_bench.hpp"
+#include "tlm/tlm_bench.hpp"
 
-#include "main_stack_bounds.hpp"
-#include "normals_tlm_model.hpp"
-#include "pin_transactor.hpp"
+#include "sim/main_stack_bounds.hpp"
+#include <normgen/tlm/normals_tlm_model.hpp>
+#include "tlm/pin_transactor.hpp"
 
 namespace normgen::tb {
 

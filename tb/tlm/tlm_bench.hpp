@@ -5,9 +5,9 @@
 #include <memory>
 #include <vector>
 
-#include "line_initiator.hpp"
-#include "line_timing.hpp"
-#include "register_target.hpp"
+#include "tlm/line_initiator.hpp"
+#include <normgen/tlm/line_timing.hpp>
+#include <normgen/tlm/register_target.hpp>
 
 namespace normgen::tb {
 

@@ -1,4 +1,4 @@
-#include "vcd_writer.hpp"
+#include "trace/vcd_writer.hpp"
 
 #include <array>
 #include <charconv>

@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bench_json.hpp"
+#include "bench/bench_json.hpp"
 
 using namespace normgen::bench;
 

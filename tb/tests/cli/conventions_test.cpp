@@ -1,7 +1,7 @@
 // The conventions a user expects of a command line: --version, -h, help COMMAND.
 #include <gtest/gtest.h>
 
-#include "run_binary.hpp"
+#include "tests/cli/run_binary.hpp"
 
 using normgen::test::run_normgen;
 

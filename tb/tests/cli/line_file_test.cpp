@@ -5,7 +5,7 @@
 #include <fstream>
 #include <regex>
 
-#include "run_binary.hpp"
+#include "tests/cli/run_binary.hpp"
 
 using normgen::test::run_normgen;
 using normgen::test::temp_path;

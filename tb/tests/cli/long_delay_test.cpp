@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "run_binary.hpp"
+#include "tests/cli/run_binary.hpp"
 
 using normgen::test::run_normgen;
 

@@ -2,7 +2,7 @@
 // its severity (errors 1, warnings 0), and bad misuse options exit 2 (docs/misuse.md).
 #include <gtest/gtest.h>
 
-#include "run_binary.hpp"
+#include "tests/cli/run_binary.hpp"
 
 using normgen::test::run_normgen;
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "run_binary.hpp"
+#include "tests/cli/run_binary.hpp"
 
 using normgen::test::read_file;
 using normgen::test::run_normgen;

@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "run_binary.hpp"
+#include "tests/cli/run_binary.hpp"
 
 namespace {
 using normgen::test::read_file;

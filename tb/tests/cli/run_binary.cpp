@@ -1,4 +1,4 @@
-#include "run_binary.hpp"
+#include "tests/cli/run_binary.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>

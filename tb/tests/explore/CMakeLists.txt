@@ -13,7 +13,7 @@ add_executable(explore_tests
   worker_pool_test.cpp
   ../cli/run_binary.cpp)
 target_link_libraries(explore_tests PRIVATE normgen_explore GTest::gtest_main)
-target_include_directories(explore_tests PRIVATE ../cli)
+target_include_directories(explore_tests PRIVATE ${PROJECT_SOURCE_DIR}/tb)
 target_compile_definitions(explore_tests PRIVATE
   NORMGEN_BINARY="$<TARGET_FILE:normgen>"
   NORMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,7 +8,7 @@
 #include <random>
 #include <tuple>
 
-#include "angle_squared.hpp"
+#include <normgen/explore/angle_squared.hpp>
 
 using namespace normgen::explore;
 

@@ -5,7 +5,7 @@
 #include <cctype>
 #include <string>
 
-#include "device_config.hpp"
+#include <normgen/ref/device_config.hpp>
 
 namespace normgen::explore::test {
 

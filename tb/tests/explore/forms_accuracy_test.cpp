@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "deering_form.hpp"
-#include "form_registry.hpp"
-#include "reference_line.hpp"
-#include "reinsch_form.hpp"
-#include "sweep.hpp"
+#include <normgen/explore/deering_form.hpp>
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/ref/reference_line.hpp>
+#include <normgen/explore/reinsch_form.hpp>
+#include <normgen/explore/sweep.hpp>
 
 using namespace normgen;
 using namespace normgen::explore;

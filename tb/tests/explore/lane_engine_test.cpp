@@ -4,9 +4,9 @@
 
 #include <random>
 
-#include "form_registry.hpp"
-#include "lane_engine.hpp"
-#include "sweep.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/explore/lane_engine.hpp>
+#include <normgen/explore/sweep.hpp>
 
 using namespace normgen;
 using namespace normgen::explore;

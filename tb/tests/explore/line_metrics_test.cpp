@@ -4,9 +4,9 @@
 #include <cmath>
 #include <random>
 
-#include "form.hpp"
-#include "line_metrics.hpp"
-#include "reference_line.hpp"
+#include <normgen/explore/form.hpp>
+#include <normgen/explore/line_metrics.hpp>
+#include <normgen/ref/reference_line.hpp>
 
 using namespace normgen;
 using namespace normgen::explore;

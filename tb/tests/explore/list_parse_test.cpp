@@ -1,8 +1,8 @@
 // The grid-list syntax: items, ranges, steps and every way to get it wrong.
 #include <gtest/gtest.h>
 
-#include "input_error.hpp"
-#include "list_parse.hpp"
+#include <normgen/ref/input_error.hpp>
+#include <normgen/explore/list_parse.hpp>
 
 using namespace normgen;
 using namespace normgen::explore;

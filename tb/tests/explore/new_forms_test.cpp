@@ -6,10 +6,10 @@
 
 #include <cmath>
 
-#include "form_registry.hpp"
-#include "reinsch_form.hpp"
-#include "sweep.hpp"
-#include "sweep_grid.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/explore/reinsch_form.hpp>
+#include <normgen/explore/sweep.hpp>
+#include <normgen/explore/sweep_grid.hpp>
 
 using namespace normgen;
 using namespace normgen::explore;

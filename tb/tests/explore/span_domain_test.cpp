@@ -7,13 +7,13 @@
 #include <cmath>
 #include <random>
 
-#include "adversarial_search.hpp"
-#include "bound_case.hpp"
-#include "error_bound.hpp"
-#include "form_registry.hpp"
-#include "patent_form.hpp"
-#include "sweep_grid.hpp"
-#include "width_chooser.hpp"
+#include <normgen/explore/adversarial_search.hpp>
+#include "tests/explore/bound_case.hpp"
+#include <normgen/explore/error_bound.hpp>
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/explore/patent_form.hpp>
+#include <normgen/explore/sweep_grid.hpp>
+#include <normgen/explore/width_chooser.hpp>
 
 using namespace normgen;
 using namespace normgen::explore;

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "run_binary.hpp"
+#include "tests/cli/run_binary.hpp"
 
 namespace {
 struct Outcome {

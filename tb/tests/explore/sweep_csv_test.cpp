@@ -6,8 +6,8 @@
 #include <map>
 #include <sstream>
 
-#include "form_registry.hpp"
-#include "sweep_csv.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/explore/sweep_csv.hpp>
 
 using namespace normgen;
 using namespace normgen::explore;

@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "run_binary.hpp"
+#include "tests/cli/run_binary.hpp"
 
 using normgen::test::run_normgen;
 

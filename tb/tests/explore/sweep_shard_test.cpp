@@ -4,10 +4,10 @@
 
 #include <sstream>
 
-#include "form_registry.hpp"
-#include "input_error.hpp"
-#include "sweep_csv.hpp"
-#include "sweep_shard.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/ref/input_error.hpp>
+#include <normgen/explore/sweep_csv.hpp>
+#include <normgen/explore/sweep_shard.hpp>
 
 using namespace normgen;
 using namespace normgen::explore;

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "form_registry.hpp"
-#include "gate_cost.hpp"
-#include "setup_unit_cost.hpp"
-#include "width_chooser.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/explore/gate_cost.hpp>
+#include <normgen/explore/setup_unit_cost.hpp>
+#include <normgen/explore/width_chooser.hpp>
 
 using namespace normgen;
 using namespace normgen::explore;

@@ -7,8 +7,8 @@
 #include <map>
 #include <sstream>
 
-#include "run_binary.hpp"
-#include "widths_csv.hpp"
+#include "tests/cli/run_binary.hpp"
+#include <normgen/explore/widths_csv.hpp>
 
 using normgen::test::read_file;
 using normgen::test::run_normgen;

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "worker_pool.hpp"
+#include <normgen/explore/worker_pool.hpp>
 
 namespace {
 using normgen::explore::run_workers;

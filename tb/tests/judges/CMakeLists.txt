@@ -3,7 +3,7 @@
 # the pin-level device.
 add_executable(judge_tests scoreboard_test.cpp handshake_findings_test.cpp protocol_findings_test.cpp
                            timing_findings_test.cpp pin_script.cpp)
-target_include_directories(judge_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(judge_tests PRIVATE ${PROJECT_SOURCE_DIR}/tb)
 target_link_libraries(judge_tests PRIVATE normgen_tb normgen_sc_gtest_main GTest::gtest)
 gtest_discover_tests(judge_tests PROPERTIES LABELS "unit")
 

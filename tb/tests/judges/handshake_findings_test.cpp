@@ -4,7 +4,7 @@
 // extra strobe.
 #include <gtest/gtest.h>
 
-#include "pin_script.hpp"
+#include "tests/judges/pin_script.hpp"
 
 using namespace normgen;
 using test::PinScript;

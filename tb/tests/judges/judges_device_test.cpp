@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "pin_harness.hpp"
+#include "tests/support/pin_harness.hpp"
 
 using namespace normgen;
 using sc_core::SC_NS;

@@ -1,6 +1,6 @@
-#include "pin_script.hpp"
+#include "tests/judges/pin_script.hpp"
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::test {
 

@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "clock_source.hpp"
-#include "handshake_checker.hpp"
-#include "protocol_checker.hpp"
-#include "reference_line.hpp"
-#include "scoreboard.hpp"
-#include "strobe_monitor.hpp"
-#include "timing_checker.hpp"
+#include "sim/clock_source.hpp"
+#include "sim/handshake_checker.hpp"
+#include "sim/protocol_checker.hpp"
+#include <normgen/ref/reference_line.hpp>
+#include "sim/scoreboard.hpp"
+#include "sim/strobe_monitor.hpp"
+#include "sim/timing_checker.hpp"
 
 namespace normgen::test {
 

@@ -3,7 +3,7 @@
 // a clean line raises none (HandshakeFindings.CleanLineRaisesNoFindingInAnyChecker).
 #include <gtest/gtest.h>
 
-#include "pin_script.hpp"
+#include "tests/judges/pin_script.hpp"
 
 using namespace normgen;
 using sc_core::SC_NS;

@@ -6,7 +6,7 @@
 
 #include <sstream>
 
-#include "pin_script.hpp"
+#include "tests/judges/pin_script.hpp"
 
 using namespace normgen;
 using sc_core::SC_NS;

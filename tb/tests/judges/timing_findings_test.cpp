@@ -5,7 +5,7 @@
 // point 10 and the checker on the real device: judges_device_test.cpp.
 #include <gtest/gtest.h>
 
-#include "pin_script.hpp"
+#include "tests/judges/pin_script.hpp"
 
 using namespace normgen;
 using sc_core::SC_NS;

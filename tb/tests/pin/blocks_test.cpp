@@ -2,10 +2,10 @@
 // itself (ctest runs each test in its own process: SystemC elaborates once per process).
 #include <gtest/gtest.h>
 
-#include "adder.hpp"
-#include "d_flip_flop.hpp"
-#include "down_counter.hpp"
-#include "multiplexer.hpp"
+#include <normgen/pin/adder.hpp>
+#include <normgen/pin/d_flip_flop.hpp>
+#include <normgen/pin/down_counter.hpp>
+#include <normgen/pin/multiplexer.hpp>
 
 using namespace normgen;
 using namespace normgen::pin;

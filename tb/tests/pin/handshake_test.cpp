@@ -1,7 +1,7 @@
 // The Fig. 5 steps as the handshake checker measures them.
 #include <gtest/gtest.h>
 
-#include "pin_harness.hpp"
+#include "tests/support/pin_harness.hpp"
 
 using namespace normgen;
 using sc_core::sc_time;

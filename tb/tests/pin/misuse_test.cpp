@@ -3,8 +3,8 @@
 // (docs/misuse.md), and a clean line afterwards comes out bit-exact.
 #include <gtest/gtest.h>
 
-#include "pin_harness.hpp"
-#include "reference_line.hpp"
+#include "tests/support/pin_harness.hpp"
+#include <normgen/ref/reference_line.hpp>
 
 using namespace normgen;
 

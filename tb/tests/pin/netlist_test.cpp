@@ -5,8 +5,8 @@
 #include <map>
 #include <sstream>
 
-#include "netlist_dump.hpp"
-#include "pin_harness.hpp"
+#include "sim/netlist_dump.hpp"
+#include "tests/support/pin_harness.hpp"
 
 using namespace normgen;
 

@@ -2,8 +2,8 @@
 // on the pin-level model (docs/open-points.md).
 #include <gtest/gtest.h>
 
-#include "pin_harness.hpp"
-#include "process.hpp"
+#include "tests/support/pin_harness.hpp"
+#include <normgen/pin/process.hpp>
 
 using namespace normgen;
 using sc_core::sc_time;

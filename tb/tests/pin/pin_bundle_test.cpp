@@ -4,8 +4,8 @@
 
 #include <stdexcept>
 
-#include "device.hpp"
-#include "pin_bundle.hpp"
+#include <normgen/pin/device.hpp>
+#include <normgen/pin/pin_bundle.hpp>
 
 using namespace normgen;
 using namespace normgen::pin;

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "process.hpp"
-#include "types.hpp"
+#include <normgen/pin/process.hpp>
+#include <normgen/pin/types.hpp>
 
 using namespace normgen::pin;
 using sc_core::SC_NS;

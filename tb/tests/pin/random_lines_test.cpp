@@ -2,7 +2,7 @@
 // every handshake as expected, lines back to back without reset.
 #include <gtest/gtest.h>
 
-#include "pin_harness.hpp"
+#include "tests/support/pin_harness.hpp"
 
 using namespace normgen;
 using normgen::ref::Rounding;

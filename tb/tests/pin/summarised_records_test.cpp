@@ -2,7 +2,7 @@
 // others are summarised, and their summary is the one their rows would give, value for value.
 #include <gtest/gtest.h>
 
-#include "pin_harness.hpp"
+#include "tests/support/pin_harness.hpp"
 
 using namespace normgen;
 

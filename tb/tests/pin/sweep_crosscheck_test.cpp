@@ -2,9 +2,9 @@
 // code for code, on sampled grid points: one configuration per test (one elaboration per process).
 #include <gtest/gtest.h>
 
-#include "form_registry.hpp"
-#include "pin_harness.hpp"
-#include "sweep.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include "tests/support/pin_harness.hpp"
+#include <normgen/explore/sweep.hpp>
 
 using namespace normgen;
 

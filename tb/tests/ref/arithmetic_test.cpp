@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "datapath.hpp"
+#include <normgen/ref/datapath.hpp>
 
 using namespace normgen::ref;
 

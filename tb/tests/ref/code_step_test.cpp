@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "reference_line.hpp"
-#include "random_code.hpp"
+#include <normgen/ref/reference_line.hpp>
+#include "tests/ref/random_code.hpp"
 
 using namespace normgen;
 using namespace normgen::ref;

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <vector>
 
-#include "datapath.hpp"
+#include <normgen/ref/datapath.hpp>
 
 using namespace normgen::ref;
 

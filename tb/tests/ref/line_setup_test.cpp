@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "input_error.hpp"
-#include "reference_line.hpp"
+#include <normgen/ref/input_error.hpp>
+#include <normgen/ref/reference_line.hpp>
 
 using namespace normgen;
 using namespace normgen::ref;

@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "datapath.hpp"
-#include "random_code.hpp"
+#include <normgen/ref/datapath.hpp>
+#include "tests/ref/random_code.hpp"
 
 using namespace normgen::ref;
 

@@ -3,7 +3,7 @@
 // wraps happen), uniform otherwise.
 #include <random>
 
-#include "fixed_point.hpp"
+#include <normgen/ref/fixed_point.hpp>
 
 namespace normgen::test {
 

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "reference_line.hpp"
+#include <normgen/ref/reference_line.hpp>
 
 using namespace normgen;
 using namespace normgen::ref;

@@ -4,7 +4,7 @@ gtest_discover_tests(render_tests PROPERTIES LABELS "unit")
 
 # `normgen render` as a user runs it.
 add_executable(render_cli_tests render_cli_test.cpp ${PROJECT_SOURCE_DIR}/tb/tests/cli/run_binary.cpp)
-target_include_directories(render_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tb/tests/cli)
+target_include_directories(render_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tb)
 target_link_libraries(render_cli_tests PRIVATE GTest::gtest_main)
 target_compile_definitions(render_cli_tests PRIVATE NORMGEN_BINARY="$<TARGET_FILE:normgen>")
 add_dependencies(render_cli_tests normgen)

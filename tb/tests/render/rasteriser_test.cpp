@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "form_registry.hpp"
-#include "rasteriser.hpp"
-#include "render_summary.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/render/rasteriser.hpp>
+#include <normgen/render/render_summary.hpp>
 
 namespace normgen::render {
 namespace {

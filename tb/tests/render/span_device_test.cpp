@@ -3,11 +3,11 @@
 
 #include <random>
 
-#include "form_registry.hpp"
-#include "input_error.hpp"
-#include "reference_line.hpp"
-#include "slerp.hpp"
-#include "span_device.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/ref/input_error.hpp>
+#include <normgen/ref/reference_line.hpp>
+#include <normgen/render/slerp.hpp>
+#include <normgen/render/span_device.hpp>
 
 namespace normgen::render {
 namespace {

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "icosphere.hpp"
-#include "input_error.hpp"
-#include "scene.hpp"
+#include <normgen/render/icosphere.hpp>
+#include <normgen/ref/input_error.hpp>
+#include <normgen/render/scene.hpp>
 
 namespace normgen::render {
 namespace {

@@ -1,6 +1,6 @@
-#include "lock_step.hpp"
+#include "tests/rtl/lock_step.hpp"
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::test {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "testbench.hpp"
-#include "verilated_device.hpp"
+#include "sim/testbench.hpp"
+#include <normgen/rtl/verilated_device.hpp>
 
 namespace normgen::test {
 

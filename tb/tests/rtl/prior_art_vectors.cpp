@@ -11,9 +11,9 @@
 #include <random>
 #include <string>
 
-#include "deering_form.hpp"
-#include "fixed_cut.hpp"
-#include "lyon_form.hpp"
+#include <normgen/explore/deering_form.hpp>
+#include <normgen/explore/fixed_cut.hpp>
+#include <normgen/explore/lyon_form.hpp>
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <iterator>
 #include <tuple>
 
-#include "lock_step.hpp"
-#include "pin_harness.hpp"
+#include "tests/rtl/lock_step.hpp"
+#include "tests/support/pin_harness.hpp"
 
 namespace normgen::test {
 namespace {

@@ -1,5 +1,5 @@
 add_executable(setup_tests setup_unit_test.cpp setup_price_test.cpp)
-target_include_directories(setup_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(setup_tests PRIVATE ${PROJECT_SOURCE_DIR}/tb)
 target_link_libraries(setup_tests PRIVATE normgen_explore GTest::gtest_main)
 gtest_discover_tests(setup_tests TEST_FILTER "SetupUnit.*:SetupPrice.*" PROPERTIES LABELS "unit")
 gtest_discover_tests(setup_tests TEST_FILTER "SetupUnitRegression.*" PROPERTIES LABELS "regression")
@@ -14,7 +14,7 @@ endif()
 
 # The options of run, ref and sweep, through the binary.
 add_executable(setup_cli_tests setup_cli_test.cpp ${PROJECT_SOURCE_DIR}/tb/tests/cli/run_binary.cpp)
-target_include_directories(setup_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tb/tests/cli)
+target_include_directories(setup_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tb)
 target_link_libraries(setup_cli_tests PRIVATE GTest::gtest_main)
 target_compile_definitions(setup_cli_tests PRIVATE NORMGEN_BINARY="$<TARGET_FILE:normgen>")
 add_dependencies(setup_cli_tests normgen)

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "run_binary.hpp"
+#include "tests/cli/run_binary.hpp"
 
 using normgen::test::run_normgen;
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "setup_unit_bound.hpp"
-#include "setup_unit_cost.hpp"
+#include <normgen/ref/setup_unit_bound.hpp>
+#include <normgen/explore/setup_unit_cost.hpp>
 
 using namespace normgen;
 using namespace normgen::explore;

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "setup_unit.hpp"
-#include "setup_unit_cost.hpp"
-#include "setup_unit_verilog.hpp"
+#include <normgen/ref/setup_unit.hpp>
+#include <normgen/explore/setup_unit_cost.hpp>
+#include <normgen/rtl/setup_unit_verilog.hpp>
 
 using namespace normgen;
 using namespace normgen::ref;

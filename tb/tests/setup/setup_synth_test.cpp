@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "setup_unit_cost.hpp"
-#include "setup_unit_verilog.hpp"
+#include <normgen/explore/setup_unit_cost.hpp>
+#include <normgen/rtl/setup_unit_verilog.hpp>
 
 using namespace normgen;
 

@@ -8,10 +8,10 @@
 #include <random>
 #include <vector>
 
-#include "exact_setup.hpp"
-#include "device_config.hpp"
-#include "line_setup.hpp"
-#include "setup_unit_bound.hpp"
+#include "tests/setup/exact_setup.hpp"
+#include <normgen/ref/device_config.hpp>
+#include <normgen/ref/line_setup.hpp>
+#include <normgen/ref/setup_unit_bound.hpp>
 
 using namespace normgen;
 using namespace normgen::ref;

@@ -1,4 +1,4 @@
-#include "pin_harness.hpp"
+#include "tests/support/pin_harness.hpp"
 
 #include <cmath>
 

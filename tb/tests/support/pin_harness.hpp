@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "testbench.hpp"
+#include "sim/testbench.hpp"
 
 namespace normgen::test {
 

@@ -5,8 +5,8 @@
 
 #include <algorithm>
 
-#include "line_setup.hpp"
-#include "testbench.hpp"
+#include <normgen/ref/line_setup.hpp>
+#include "sim/testbench.hpp"
 
 namespace normgen::tb {
 namespace {

@@ -7,8 +7,8 @@
 #include <regex>
 #include <sstream>
 
-#include "line_setup.hpp"
-#include "testbench.hpp"
+#include <normgen/ref/line_setup.hpp>
+#include "sim/testbench.hpp"
 
 namespace normgen::tb {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <functional>
 
-#include "process.hpp"
-#include "timing_checker.hpp"
+#include <normgen/pin/process.hpp>
+#include "sim/timing_checker.hpp"
 
 namespace normgen::tb {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <algorithm>
 
-#include "line_timing.hpp"
-#include "probe.hpp"
-#include "reference_line.hpp"
+#include <normgen/tlm/line_timing.hpp>
+#include "tests/tlm/probe.hpp"
+#include <normgen/ref/reference_line.hpp>
 
 using namespace normgen;
 using sc_core::sc_time;

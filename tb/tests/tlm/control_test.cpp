@@ -3,9 +3,9 @@
 // checked against the reference arithmetic and START -> 35 falls against the timing model.
 #include <gtest/gtest.h>
 
-#include "line_timing.hpp"
-#include "probe.hpp"
-#include "reference_line.hpp"
+#include <normgen/tlm/line_timing.hpp>
+#include "tests/tlm/probe.hpp"
+#include <normgen/ref/reference_line.hpp>
 
 using namespace normgen;
 using sc_core::sc_time;

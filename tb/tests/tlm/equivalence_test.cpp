@@ -8,12 +8,12 @@
 
 #include <algorithm>
 
-#include "line_timing.hpp"
-#include "outcome_compare.hpp"
-#include "random_tlm_lines.hpp"
-#include "reference_line.hpp"
-#include "register_map.hpp"
-#include "tlm_bench.hpp"
+#include <normgen/tlm/line_timing.hpp>
+#include "tlm/outcome_compare.hpp"
+#include "tlm/random_tlm_lines.hpp"
+#include <normgen/ref/reference_line.hpp>
+#include <normgen/tlm/register_map.hpp>
+#include "tlm/tlm_bench.hpp"
 
 using namespace normgen;
 using sc_core::sc_time;

@@ -5,7 +5,7 @@
 #include <iterator>
 #include <random>
 
-#include "fuzz_payload.hpp"
+#include "tests/tlm/fuzz_payload.hpp"
 
 namespace normgen::fuzz {
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "register_map.hpp"
+#include <normgen/tlm/register_map.hpp>
 
 namespace normgen::fuzz {
 

@@ -3,9 +3,9 @@
 #include <array>
 #include <cstdint>
 
-#include "device_config.hpp"
-#include "fixed_point.hpp"
-#include "fuzz_payload.hpp"
+#include <normgen/ref/device_config.hpp>
+#include <normgen/ref/fixed_point.hpp>
+#include "tests/tlm/fuzz_payload.hpp"
 
 namespace normgen::fuzz {
 

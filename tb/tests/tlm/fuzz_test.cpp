@@ -8,7 +8,7 @@
 // must hold throughout, and afterwards a clean line must still give the reference normals.
 #include <gtest/gtest.h>
 
-#include "fuzzer.hpp"
+#include "tests/tlm/fuzzer.hpp"
 
 using namespace normgen;
 using namespace normgen::fuzz;

@@ -1,4 +1,4 @@
-#include "fuzzer.hpp"
+#include "tests/tlm/fuzzer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,13 +12,13 @@
 #include <memory>
 #include <vector>
 
-#include "fuzz_generator.hpp"
-#include "fuzz_shadow.hpp"
-#include "normals_tlm_model.hpp"
-#include "pin_transactor.hpp"
-#include "process.hpp"
-#include "reference_line.hpp"
-#include "supported_config.hpp"
+#include "tests/tlm/fuzz_generator.hpp"
+#include "tests/tlm/fuzz_shadow.hpp"
+#include <normgen/tlm/normals_tlm_model.hpp>
+#include "tlm/pin_transactor.hpp"
+#include <normgen/pin/process.hpp>
+#include <normgen/ref/reference_line.hpp>
+#include <normgen/tlm/supported_config.hpp>
 
 namespace normgen::fuzz {
 

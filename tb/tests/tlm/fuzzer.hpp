@@ -7,7 +7,7 @@
 #include <array>
 #include <cstdint>
 
-#include "device_config.hpp"
+#include <normgen/ref/device_config.hpp>
 
 namespace normgen::fuzz {
 

@@ -4,8 +4,8 @@
 // and 35 rising on the first falling clock edge after Start's rising edge.
 #include <gtest/gtest.h>
 
-#include "line_timing.hpp"
-#include "pin_harness.hpp"
+#include <normgen/tlm/line_timing.hpp>
+#include "tests/support/pin_harness.hpp"
 
 using namespace normgen;
 using sc_core::sc_time;

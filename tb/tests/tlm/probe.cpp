@@ -1,8 +1,8 @@
-#include "probe.hpp"
+#include "tests/tlm/probe.hpp"
 
 #include <gtest/gtest.h>
 
-#include "process.hpp"
+#include <normgen/pin/process.hpp>
 
 namespace normgen::test {
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "normals_tlm_model.hpp"
-#include "pin_transactor.hpp"
-#include "register_map.hpp"
+#include <normgen/tlm/normals_tlm_model.hpp>
+#include "tlm/pin_transactor.hpp"
+#include <normgen/tlm/register_map.hpp>
 
 namespace normgen::test {
 

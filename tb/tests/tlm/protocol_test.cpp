@@ -2,7 +2,7 @@
 // transactor alike: every error response, and that a refused access changes nothing.
 #include <gtest/gtest.h>
 
-#include "probe.hpp"
+#include "tests/tlm/probe.hpp"
 
 using namespace normgen;
 using test::Access;

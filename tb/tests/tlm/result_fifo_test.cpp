@@ -2,7 +2,7 @@
 // (a reader lagging behind a writer) and when it empties.
 #include <gtest/gtest.h>
 
-#include "register_target.hpp"
+#include <normgen/tlm/register_target.hpp>
 
 using normgen::tlm_model::ResultEntry;
 using normgen::tlm_model::ResultFifo;

@@ -7,8 +7,8 @@
 // every operation.
 #include <gtest/gtest.h>
 
-#include "probe.hpp"
-#include "reference_line.hpp"
+#include "tests/tlm/probe.hpp"
+#include <normgen/ref/reference_line.hpp>
 
 using namespace normgen;
 using test::Probe;

@@ -11,10 +11,10 @@
 #include <sstream>
 #include <string>
 
-#include "device_trace.hpp"
-#include "input_error.hpp"
-#include "pin_harness.hpp"
-#include "vcd_writer.hpp"
+#include <normgen/pin/device_trace.hpp>
+#include <normgen/ref/input_error.hpp>
+#include "tests/support/pin_harness.hpp"
+#include "trace/vcd_writer.hpp"
 
 using namespace normgen;
 using sc_core::SC_NS;
