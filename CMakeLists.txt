@@ -29,3 +29,4 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/model ${NORMGEN_INCLUDE_ROOT}/normgen SYM
 
 add_subdirectory(model)
 add_subdirectory(tb)
+include(NormgenInstall)

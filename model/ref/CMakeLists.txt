@@ -11,3 +11,4 @@ add_library(normgen_ref STATIC
   vec3.cpp)
 target_include_directories(normgen_ref PUBLIC $<BUILD_INTERFACE:${NORMGEN_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(normgen_ref PUBLIC quadmath)
+target_compile_features(normgen_ref PUBLIC cxx_std_17)
