@@ -11,7 +11,8 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 case $mode in
   install)
-    cmake --install "$build" --prefix "$scratch/p" > "$scratch/install.log"
+    cmake --install "$build" --prefix "$scratch/installed-here" > "$scratch/install.log"
+    mv "$scratch/installed-here" "$scratch/p"  # relocatable: used from where it was moved to
     prefix=$scratch/p ;;
   deb)
     (cd "$scratch" && cpack --config "$build/CPackConfig.cmake" -G DEB -B "$scratch/pkg" > cpack.log) ||
