@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(g++ cmake ninja-build pkg-config libsystemc-dev libgtest-dev libcli11-dev nlohmann-json3-dev libboost-dev python3-venv gtkwave verilator iverilog yosys)
+packages=(g++ cmake ninja-build pkg-config libsystemc-dev libgtest-dev libcli11-dev nlohmann-json3-dev libboost-dev python3-venv gtkwave xvfb xauth librsvg2-bin verilator iverilog yosys)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -198,6 +199,20 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Ca
     if (!unbroken.choice) {
         unbroken.note = "every configuration up to W=C=48 is broken; worst line shown for the richest one";
         unbroken.search = adversarial_search(form, all.back().arith, pixels, full);
+        // An error that 8 more bits leave as it was is not rounding: it is the form's own error
+        // against slerp on that line, which no width removes.
+        const LineError& worst = unbroken.search.worst;
+        ref::ArithConfig narrower = all.back().arith;
+        narrower.width -= 8;
+        narrower.cos_width -= 8;
+        const LineError same_line = measure_line(form, narrower, worst.line);
+        if (worst.shade8 > 0 && std::fabs(same_line.shade8 - worst.shade8) <= 0.01 * worst.shade8) {
+            std::ostringstream s;
+            s << std::setprecision(3) << "every configuration up to W=C=48 is broken by the form itself: its worst line ("
+              << worst.shade8 << " shade LSB at psi " << worst.psi_deg << " deg) is off by as much 8 bits narrower, "
+              << "the form's own error against slerp, not a width problem (narrow the spans' angle with --psi-max-deg)";
+            unbroken.note = s.str();
+        }
     }
     return {certified, unbroken};
 }

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -292,6 +293,9 @@ fs::path verilated_library(const std::vector<VerilogFile>& files, const DeviceCo
                       "configuration: " + set_cache_hint());
     }
 
+    // A first use waits for verilator and the compiler: say so rather than sit silent.
+    std::cerr << "normgen: building the Verilated device (first use of this configuration, about 15 s) into "
+              << entry.string() << std::endl;
     const std::string root = first_line_of({"verilator", "--getenv", "VERILATOR_ROOT"});
     const fs::path runtime = runtime_objects(cache, tools, root);
     const fs::path dir = build_directory(cache);

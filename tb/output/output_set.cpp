@@ -17,6 +17,7 @@ AtomicFile& OutputSet::add(const std::string& path, const std::string& option) {
 }
 
 void OutputSet::discard(const AtomicFile& file) {
+    notes_.erase(&file);
     for (auto it = files_.begin(); it != files_.end(); ++it)
         if (it->get() == &file) {
             files_.erase(it);
@@ -38,7 +39,11 @@ void OutputSet::commit() {
     for (const auto& f : files_) f->publish();
     if (!announce) return;
     for (const auto& f : files_)
-        if (!f->target().special) std::cerr << "normgen: wrote " << f->target().path << '\n';
+        if (!f->target().special) {
+            std::cerr << "normgen: wrote " << f->target().path;
+            if (const auto note = notes_.find(f.get()); note != notes_.end()) std::cerr << " (" << note->second << ')';
+            std::cerr << '\n';
+        }
 }
 
 }  // namespace normgen::output

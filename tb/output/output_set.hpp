@@ -2,6 +2,7 @@
 // The output files of one command: each checked and its temporary created before any work, no
 // two the same file, all committed together at the end (every file finished before any is
 // renamed, so a write failure in one leaves none of them under its final name).
+#include <map>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -17,6 +18,8 @@ public:
     // `-` is standard output.
     AtomicFile& add(const std::string& path, const std::string& option);
     void discard(const AtomicFile& file);  // not written after all: its temporary is removed
+    // Said after the file's "wrote" line, in parentheses: "normgen: wrote out/line.gtkw (replacing ...)".
+    void note(const AtomicFile& file, const std::string& text) { notes_[&file] = text; }
     // Finishes every file, checks standard output (what the command printed before), then renames
     // each onto its target: an error in any leaves none of them under its final name. Whatever
     // the command still prints after commit must not be able to fail it.
@@ -24,6 +27,7 @@ public:
 
 private:
     std::vector<std::unique_ptr<AtomicFile>> files_;
+    std::map<const AtomicFile*, std::string> notes_;
 };
 
 // From then on each commit names every file it wrote on standard error ("normgen: wrote

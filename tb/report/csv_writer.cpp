@@ -19,14 +19,15 @@ void write_line_csv(std::ostream& out, const LineRecord& rec,
     for (const auto& [key, value] : extra_keys) out << "# " << key << '=' << value << '\n';
     // Columns are only ever appended (the contract of docs/csv-format.md).
     out << "t,x_code,y_code,z_code,x,y,z,ideal_x,ideal_y,ideal_z,angle_err_deg,max_err_lsb,norm_err,overflow,in_line,"
-           "overflow_blocks\n";
+           "overflow_blocks,err_shade8_lsb\n";
     for (const auto& r : rec.rows) {
         const ref::Vec3 v = ref::decode_normal(r.code, rec.config.arith);
         out << r.t;
         for (const auto c : r.code) out << ',' << ref::to_raw(c, w);
         out << ',' << v.x << ',' << v.y << ',' << v.z << ',' << r.ideal.x << ',' << r.ideal.y << ',' << r.ideal.z
             << ',' << r.error.angle_deg << ',' << r.error.max_lsb << ',' << r.error.norm_error << ','
-            << (r.result_overflow ? 1 : 0) << ',' << (r.in_line ? 1 : 0) << ',' << overflow_blocks(r.overflow) << '\n';
+            << (r.result_overflow ? 1 : 0) << ',' << (r.in_line ? 1 : 0) << ',' << overflow_blocks(r.overflow) << ','
+            << r.shade8 << '\n';
     }
 }
 

@@ -1,5 +1,6 @@
 #include "report/gtkw_writer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -84,7 +85,7 @@ void Session::slice(char axis, int first, int pin_n0, int pin_out) {
     const std::string x = std::string(" ") + axis;
     const std::string upper(1, static_cast<char>(axis - 'a' + 'A'));
     group(upper + " slice: adder " + number(first) + ", multiplier " + mul + ", registers " + prev + "/" + cur,
-          axis == 'x');
+          true);
     bus("pin_" + number(pin_n0) + "_" + axis + "_n0", number(pin_n0) + " N(0)" + x, w, normal());
     bus("pin_" + number(pin_n0 + 1) + "_" + axis + "_n1", number(pin_n0 + 1) + " N(1)" + x, w, normal());
     bus(reg_prev + ".mux_44.out", "mux 44 of " + prev, w, normal());
@@ -102,10 +103,25 @@ void Session::slice(char axis, int first, int pin_n0, int pin_out) {
     end_group(upper + " slice");
 }
 
-double zoom_to_fit(std::uint64_t end_ps) {
-    return end_ps == 0 ? 0.0 : -std::log2(static_cast<double>(end_ps) / wave_pane_px * pixels_per_frame);
+double zoom_to_fit(std::uint64_t span_ps) {
+    return span_ps == 0 ? 0.0 : -std::log2(static_cast<double>(span_ps) / wave_pane_px * pixels_per_frame);
 }
 }  // namespace
+
+TimeWindow opening_window(const FirstLine& first, std::uint64_t end_ps, GtkwView view) {
+    if (view == GtkwView::whole || !first.start_ps) return {0, end_ps};
+    const std::uint64_t begin = std::min(first.first_load_ps.value_or(*first.start_ps), *first.start_ps);
+    const std::vector<std::uint64_t>& strobes = first.strobes_ps;
+    std::uint64_t end = strobes.size() >= 4 ? strobes[3] : strobes.empty() ? *first.start_ps : strobes.back();
+    // Past the last strobe shown by one strobe period (or by a tenth of the view before any).
+    const std::uint64_t period = strobes.size() >= 2 ? strobes[1] - strobes[0] : (end - begin) / 10 + 1;
+    end += period;
+    // 35's fall joins the view when it comes within half the view again.
+    if (first.busy_fall_ps && *first.busy_fall_ps >= end && *first.busy_fall_ps - begin <= (end - begin) * 3 / 2)
+        end = *first.busy_fall_ps + period / 2;
+    const std::uint64_t margin = (end - begin) / 20;
+    return {begin > margin ? begin - margin : 0, std::min(end + margin, std::max(end_ps, begin + 1))};
+}
 
 namespace {
 bool ends_in(const std::string& name, const char* suffix) {
@@ -126,7 +142,7 @@ std::string gtkw_path_for(const std::string& vcd_path) {
 }
 
 std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config, std::uint64_t end_ps,
-                         TracedSignals traced) {
+                         TracedSignals traced, const FirstLine& first, GtkwView view) {
     const bool blocks = traced == TracedSignals::pins_and_blocks;
     const std::string vcd = vcd_path_for(vcd_path);
     const Format count{false, 0}, cos_phi{false, config.arith.cos_width - 1};
@@ -158,7 +174,7 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
         s.wire("net_37", "37 borrow of counter 14");
         s.bus("counter_14.count", "counter 14 count", k, count);
         s.end_group("Control unit 15");
-        s.group("Register 13 (cos phi)", false);
+        s.group("Register 13 (cos phi)", true);
         s.bus("register_13.out", "register 13 Q: cos phi", config.arith.cos_width, cos_phi);
         s.end_group("Register 13");
     }
@@ -187,15 +203,19 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
         s.end_group("Load pins 16-21");
     }
 
+    const TimeWindow window = opening_window(first, end_ps, view);
+    const auto marker = [](const std::optional<std::uint64_t>& t) { return t ? std::to_string(*t) : std::string("-1"); };
     std::ostringstream out;
     out << "[*] GTKWave save file written by normgen run (docs/timing.md)\n"
         << "[dumpfile] \"" << vcd << "\"\n"
         << "[savefile] \"" << gtkw_path_for(vcd_path) << "\"\n"
-        << "[timestart] 0\n"
+        << "[timestart] " << window.begin_ps << "\n"
         << "[size] " << window_width << " 1000\n"
         << "[pos] -1 -1\n"
-        << '*' << std::fixed << zoom_to_fit(end_ps) << std::defaultfloat << " -1";
-    for (int i = 0; i < 26; ++i) out << " -1";  // no marker, no named markers
+        // The zoom, the primary marker (at Start), then the 26 named markers A-Z (A at 35's fall).
+        << '*' << std::fixed << zoom_to_fit(window.end_ps - window.begin_ps) << std::defaultfloat << ' '
+        << marker(first.start_ps) << ' ' << marker(first.busy_fall_ps);
+    for (int i = 1; i < 26; ++i) out << " -1";
     out << "\n[treeopen] SystemC.\n"
         << "[treeopen] SystemC.device.\n"
         << "[sst_width] " << sst_width << "\n"

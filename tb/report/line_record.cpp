@@ -12,6 +12,7 @@ PixelRow row(long long t, const std::array<ref::code_t, 3>& code, const DeviceCo
     r.code = code;
     r.ideal = s.ideal(t);
     r.error = ref::measure_error(code, r.ideal, c.arith);
+    r.shade8 = shade8_levels * ref::norm(ref::decode_normal(code, c.arith) - r.ideal);
     r.in_line = t < s.pixels;
     return r;
 }
@@ -62,6 +63,7 @@ void LineStats::add(const PixelRow& r) {
     if (r.t < 2 || !r.in_line) return;
     max_angle_deg = std::max(max_angle_deg, r.error.angle_deg);
     max_lsb = std::max(max_lsb, r.error.max_lsb);
+    if (r.shade8 > max_shade8 || max_shade8_t < 0) max_shade8 = r.shade8, max_shade8_t = r.t;
     max_norm_error = std::max(max_norm_error, std::fabs(r.error.norm_error));
     sum_angle2 += r.error.angle_deg * r.error.angle_deg;
     ++in_line;
@@ -69,6 +71,15 @@ void LineStats::add(const PixelRow& r) {
 
 double LineRecord::max_angle_deg() const {
     return summarised ? stats.max_angle_deg : max_over(*this, [](const PixelRow& r) { return r.error.angle_deg; });
+}
+double LineRecord::max_shade8() const {
+    return summarised ? stats.max_shade8 : max_over(*this, [](const PixelRow& r) { return r.shade8; });
+}
+long long LineRecord::max_shade8_t() const {
+    if (summarised) return stats.max_shade8_t;
+    LineStats s;
+    for (const auto& r : rows) s.add(r);
+    return s.max_shade8_t;
 }
 double LineRecord::max_lsb() const {
     return summarised ? stats.max_lsb : max_over(*this, [](const PixelRow& r) { return r.error.max_lsb; });

@@ -10,11 +10,16 @@
 
 namespace normgen::report {
 
+// One 8-bit shade LSB is 1/255 of the diffuse term N.L; a normal off by dN moves N.L by at most
+// |dN| for a unit light, so 255 |dN| bounds the shade error (the unit `normgen widths` certifies in).
+constexpr double shade8_levels = 255.0;
+
 struct PixelRow {
     long long t = 0;
     std::array<ref::code_t, 3> code{};   // signed register codes
     ref::Vec3 ideal;
     ref::NormalError error;
+    double shade8 = 0;                   // 255 |decoded - ideal|: the worst 8-bit shade step it can cause
     std::array<ref::OverflowFlags, 3> overflow{};  // per slice X, Y, Z: which blocks wrapped
     bool result_overflow = false;        // any slice's normal wrapped
     bool in_line = true;                 // false for strobes past pixel n-1 (literal counter)
@@ -23,7 +28,8 @@ struct PixelRow {
 // The summary of LineRecord, accumulated one strobe at a time in the order of the rows: the same
 // values the rows give (a summarised record keeps it instead of its rows).
 struct LineStats {
-    double max_angle_deg = 0, sum_angle2 = 0, max_lsb = 0, max_norm_error = 0;
+    double max_angle_deg = 0, sum_angle2 = 0, max_lsb = 0, max_norm_error = 0, max_shade8 = 0;
+    long long max_shade8_t = -1;  // the first pixel at max_shade8
     long long in_line = 0;     // strobes t >= 2 inside the line
     long long overflows = 0;   // strobes whose normal wrapped (result_overflow), in the line or past it
     void add(const PixelRow& row);
@@ -40,6 +46,8 @@ struct LineRecord {
 
     // Summary over the in-line strobed normals (t >= 2).
     double max_angle_deg() const;
+    double max_shade8() const;
+    long long max_shade8_t() const;  // the first in-line pixel at max_shade8(); -1 with none
     double rms_angle_deg() const;
     double max_lsb() const;
     double max_norm_error() const;

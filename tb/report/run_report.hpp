@@ -1,7 +1,7 @@
 #pragma once
 // The report of `normgen run` on standard output: what the literal switches are known to do, the
 // delays, the shown line (set-up, normals, accuracy), a row per line, the model's own checks and
-// the verdict ("result: PASS (0 error(s))").
+// the verdict ("result: PASS (0 error(s))"), then the accuracy verdict against the shade target.
 #include <ostream>
 
 #include <normgen/ref/device_config.hpp>
@@ -13,6 +13,7 @@ struct RunReportLayout {
     std::size_t rows = 40;    // normals of the shown line printed
     bool line_table = false;  // one row per line
     long long pixels = 0;     // of each line: the strobes the handshake expects
+    double target_shade8 = 0.5;  // the verdict's target, 8-bit shade LSB (--target-shade8)
 };
 
 // Before the run, so that the checkers' findings on standard error come after them: the literal

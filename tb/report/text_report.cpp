@@ -35,7 +35,7 @@ void print_setup(std::ostream& out, const LineRecord& rec) {
 }
 
 void print_normals(std::ostream& out, const LineRecord& rec, std::size_t max_rows) {
-    out << "    t      x_code      y_code      z_code          x          y          z   err_deg  err_lsb\n";
+    out << "    t      x_code      y_code      z_code          x          y          z   err_deg  shade8  reg_lsb\n";
     const std::size_t n = rec.rows.size();
     for (std::size_t i = 0; i < n; ++i) {
         if (n > max_rows && i == max_rows / 2) out << "  ... " << (n - max_rows) << " rows omitted ...\n";
@@ -44,27 +44,54 @@ void print_normals(std::ostream& out, const LineRecord& rec, std::size_t max_row
         const ref::Vec3 v = ref::decode_normal(r.code, rec.config.arith);
         const std::string blocks = overflow_blocks(r.overflow, ',');
         const std::string wrapped = blocks.empty() ? "" : (r.result_overflow ? "  OVERFLOW " : "  wrap ") + blocks;
-        out << format("%5lld %11lld %11lld %11lld %10.6f %10.6f %10.6f %9.2e %8.2f%s%s\n", r.t,
+        out << format("%5lld %11lld %11lld %11lld %10.6f %10.6f %10.6f %9.2e %7.3g %8.2f%s%s\n", r.t,
                       static_cast<long long>(r.code[0]), static_cast<long long>(r.code[1]),
-                      static_cast<long long>(r.code[2]), v.x, v.y, v.z, r.error.angle_deg, r.error.max_lsb,
+                      static_cast<long long>(r.code[2]), v.x, v.y, v.z, r.error.angle_deg, r.shade8, r.error.max_lsb,
                       wrapped.c_str(), r.in_line ? "" : "  (past the line)");
     }
 }
 
 void print_accuracy(std::ostream& out, const LineRecord& rec) {
-    out << format("accuracy vs ideal slerp (t = 2..n-1): max %.3e deg, rms %.3e deg, max %.2f LSB, max ||N|-1| %.3e, "
-                  "overflows %lld\n",
-                  rec.max_angle_deg(), rec.rms_angle_deg(), rec.max_lsb(), rec.max_norm_error(), rec.overflow_count());
+    const long long at = rec.max_shade8_t();
+    out << format("accuracy vs ideal slerp (t = 2..n-1): max %.3g shade LSB (8-bit)%s, max %.3e deg, rms %.3e deg, "
+                  "max ||N|-1| %.3e, overflows %lld; register: max %.2f LSB of W=%d\n",
+                  rec.max_shade8(), at >= 0 ? format(" at t = %lld", at).c_str() : "", rec.max_angle_deg(),
+                  rec.rms_angle_deg(), rec.max_norm_error(), rec.overflow_count(), rec.max_lsb(), rec.config.arith.width);
 }
 
 void print_line_table(std::ostream& out, const std::vector<LineRecord>& records) {
-    out << "lines: " << records.size() << "\n  line  psi_deg      max_angle_deg  max_lsb    N_A -> N_B\n";
+    out << "lines: " << records.size()
+        << "\n  line  psi_deg      max_shade8  max_angle_deg  reg_lsb    N_A -> N_B\n";
     for (std::size_t k = 0; k < records.size(); ++k) {
         const LineRecord& r = records[k];
         const ref::Vec3 a = r.setup.na, b = r.setup.nb;
-        out << format("  %-5zu %-12.6g %-14.3e %-10.2f %.6g,%.6g,%.6g -> %.6g,%.6g,%.6g\n", k + 1, r.setup.psi * 180 / M_PI,
-                      r.max_angle_deg(), r.max_lsb(), a.x, a.y, a.z, b.x, b.y, b.z);
+        out << format("  %-5zu %-12.6g %-11.3g %-14.3e %-10.2f %.6g,%.6g,%.6g -> %.6g,%.6g,%.6g\n", k + 1,
+                      r.setup.psi * 180 / M_PI, r.max_shade8(), r.max_angle_deg(), r.max_lsb(), a.x, a.y, a.z, b.x,
+                      b.y, b.z);
     }
+}
+
+void print_verdict(std::ostream& out, const std::vector<LineRecord>& records, double target_shade8) {
+    const LineRecord* worst = nullptr;
+    std::size_t worst_line = 0;
+    for (std::size_t k = 0; k < records.size(); ++k)
+        if (records[k].max_shade8_t() >= 0 && (!worst || records[k].max_shade8() > worst->max_shade8()))
+            worst = &records[k], worst_line = k + 1;
+    if (!worst) {
+        out << "verdict: no normal inside a line was strobed: nothing to judge against the "
+            << format("%g", target_shade8) << " shade LSB target\n";
+        return;
+    }
+    const auto& a = worst->config.arith;
+    const bool above = worst->max_shade8() > target_shade8;
+    out << format("verdict: worst %.3g shade LSB at t = %lld%s (worst angle %.3g deg): %s the %g target (--target-shade8)",
+                  worst->max_shade8(), worst->max_shade8_t(),
+                  records.size() > 1 ? format(" of line %zu", worst_line).c_str() : "", worst->max_angle_deg(),
+                  above ? "above" : "within", target_shade8);
+    if (above)
+        out << format("; what W=%d, C=%d give on %lld pixels ('normgen widths --pixels %lld' chooses widths)", a.width,
+                      a.cos_width, worst->setup.pixels, worst->setup.pixels);
+    out << '\n';
 }
 
 }  // namespace normgen::report

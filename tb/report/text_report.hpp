@@ -12,5 +12,8 @@ void print_normals(std::ostream& out, const LineRecord& record, std::size_t max_
 void print_accuracy(std::ostream& out, const LineRecord& record);
 // One row per line: its ends, psi and accuracy (runs of several lines, --lines FILE).
 void print_line_table(std::ostream& out, const std::vector<LineRecord>& records);
+// The last line of `run` and `ref`: the worst in-line normal of every line in 8-bit shade LSB (and
+// degrees) against `target_shade8`, "above" or "within" it; the exit code does not depend on it.
+void print_verdict(std::ostream& out, const std::vector<LineRecord>& records, double target_shade8);
 
 }  // namespace normgen::report

@@ -24,7 +24,9 @@ const char* register_group(int figure_register) {
     return figure_register == 46 ? "registers 3/7/11 (register 46, mux 44)" : "registers 4/8/12 (register 49, mux 47)";
 }
 
-void print_op10(std::ostream& out, const std::vector<tb::Op10Capture>& captures) {
+// `windowed`: set-up/hold windows the race opens, counted instead of reported (harmless: the write
+// is the line's last and its result is reloaded before the next Start).
+void print_op10(std::ostream& out, const std::vector<tb::Op10Capture>& captures, long long windowed) {
     // outcome and skew range per register group, for the clock-edge race only (a reset on 33 is
     // a different cause and is counted apart).
     struct Summary {
@@ -49,7 +51,9 @@ void print_op10(std::ostream& out, const std::vector<tb::Op10Capture>& captures)
         out << "  OP10 race: 35 never fell on a write edge of 36 (no line ended)\n";
         return;
     }
-    out << "  OP10 race (35 falls on the clock edge of the last rising edge of 36), measured:\n";
+    out << "  OP10 race (35 falls on the clock edge of the last rising edge of 36), measured";
+    if (windowed) out << " (" << windowed << " set-up/hold windows it opens are not violations: the write is the line's last)";
+    out << ":\n";
     for (const auto& [reg, s] : groups) {
         out << "    " << register_group(reg) << ':';
         const char* sep = " ";
@@ -77,8 +81,9 @@ void print_timing(std::ostream& out, const TimingFindings& findings) {
         << l.min_pulse.to_string() << "): " << findings.checked_edges << " edges checked; violations: set-up "
         << count_of(e, "setup") << ", hold " << count_of(e, "hold") << ", race " << count_of(e, "race") << ", glitch "
         << count_of(e, "glitch") << ", paths " << count_of(e, "path") << ", handshake limits "
-        << e.count("strobe-period") + e.count("strobe-width") + e.count("start-late") + e.count("end-late") << '\n'
-        << "  35 falls -> next load (27 rises): " << findings.ready_to_load.to_string() << '\n';
+        << e.count("strobe-period") + e.count("strobe-width") + e.count("start-late") + e.count("end-late") << '\n';
+    if (findings.ready_to_load.samples > 0)  // only runs of several lines load again after 35 falls
+        out << "  35 falls -> next load (27 rises): " << findings.ready_to_load.to_string() << '\n';
     double min_period = 0;
     for (const auto& p : findings.paths) min_period = std::max(min_period, p.min_period_ns);
     if (min_period > 0) {
@@ -87,12 +92,9 @@ void print_timing(std::ostream& out, const TimingFindings& findings) {
         out << "  minimum clock period for these delays: " << min_period << " ns\n";
     }
     if (findings.watches_registers)
-        print_op10(out, findings.op10);
+        print_op10(out, findings.op10, e.warnings("op10-race"));
     else
         out << "  OP10 race: not watched (no inner nets: registers 46/49 are inside the Verilated device)\n";
-    if (const long long races = e.warnings("op10-race"))
-        out << "  (" << races << " OP10 window findings reported as warnings: the write is the line's last and its "
-               "result is reloaded before the next Start)\n";
 }
 
 }  // namespace normgen::report

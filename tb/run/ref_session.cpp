@@ -17,6 +17,7 @@ RefJob ref_job(const OptionValues& o) {
     report::RunReportLayout& layout = job.layout;
     layout.rows = static_cast<std::size_t>(o.integer("--rows", 40, 0, 1LL << 40));
     layout.line_table = lines_from_file(o);
+    layout.target_shade8 = o.real("--target-shade8", 0.5, 0, 255, OptionValues::Lower::open);
     if (o.has("--csv")) job.csv = NamedFile{*o.value("--csv"), "--csv"};
     return job;
 }
@@ -37,6 +38,7 @@ void ref_session(const RefJob& job, std::ostream& out) {
     if (layout.rows > 0) report::print_normals(out, records.front(), layout.rows);
     report::print_accuracy(out, records.front());
     if (layout.line_table) report::print_line_table(out, records);
+    report::print_verdict(out, records, layout.target_shade8);
     if (!csv) return;
     report::write_line_csv(csv->stream(), records.front());
     outputs.commit();

@@ -46,6 +46,7 @@ RunRequest parse_request(const OptionValues& o, report::RunReportLayout& layout)
                          "at most " + std::to_string(max_recorded_normals) + " normals per run, a line counting 16 more");
     layout.rows = static_cast<std::size_t>(o.integer("--rows", 40, 0, 1LL << 40));
     layout.line_table = file;
+    layout.target_shade8 = o.real("--target-shade8", 0.5, 0, 255, Lower::open);
     layout.pixels = line.pixels;
     const std::vector<ref::LineSetup> setups = parse_line_setups(o, r.config);
     r.model = parse_model(o);
@@ -72,6 +73,12 @@ RunCommand run_command(const OptionValues& o) {
     c.request = parse_request(o, c.layout);
     if (o.has("--csv")) c.files.csv = NamedFile{*o.value("--csv"), "--csv"};
     if (o.has("--vcd")) c.files.vcd = NamedFile{*o.value("--vcd"), "--vcd"};
+    if (o.has("--gtkw-view")) {
+        const std::string view = *o.value("--gtkw-view");
+        if (view != "first-line" && view != "whole") throw InputError("--gtkw-view must be first-line or whole, got '" + view + "'");
+        if (!c.files.vcd) throw InputError("--gtkw-view applies with --vcd (it shapes the session FILE.gtkw)");
+        if (view == "whole") c.files.gtkw_view = report::GtkwView::whole;
+    }
     return c;
 }
 

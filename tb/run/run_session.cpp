@@ -2,11 +2,13 @@
 
 #include <sys/stat.h>
 
+#include <fstream>
 #include <memory>
 
 #include "report/csv_writer.hpp"
 #include "output/fst_convert.hpp"
 #include "report/gtkw_writer.hpp"
+#include "report/vcd_landmarks.hpp"
 #include <normgen/ref/input_error.hpp>
 #include "output/output_set.hpp"
 #include "run/run_model.hpp"
@@ -27,6 +29,17 @@ output::AtomicFile& add_vcd_file(output::OutputSet& outputs, const NamedFile& gi
     if (stat(given.path.c_str(), &s) == 0 && !S_ISREG(s.st_mode)) throw not_regular(given.path);
     if (stat(path.c_str(), &s) == 0 && !S_ISREG(s.st_mode) && !S_ISDIR(s.st_mode)) throw not_regular(path);
     return outputs.add(path, n);
+}
+
+// X.vcd and X.fst share the session X.gtkw: when it was another waveform's, its "wrote" line says so.
+void note_replaced_session(output::OutputSet& outputs, const output::AtomicFile& gtkw, const std::string& wave) {
+    std::ifstream old(gtkw.target().path);
+    for (std::string line; std::getline(old, line);)
+        if (line.rfind("[dumpfile] \"", 0) == 0) {
+            const std::string before = line.substr(12, line.size() - 13);
+            if (before != wave) outputs.note(gtkw, "replacing the session of " + before);
+            return;
+        }
 }
 }  // namespace
 
@@ -57,11 +70,19 @@ int run_session(RunRequest request, const RunFiles& files, const report::RunRepo
         out << "no line was recorded: no CSV written\n";
         outputs.discard(*csv);
     }
-    if (vcd_text) output::convert_to_fst(vcd2fst, *vcd_text, *wave);
-    if (gtkw)
+    if (gtkw) {
+        // The first line's landmarks, read back from the VCD text the tracer wrote (closed by now).
+        output::AtomicFile& text = vcd_text ? *vcd_text : *wave;
+        text.stream().flush();
+        std::ifstream written(text.temporary());
+        const report::FirstLine first = report::first_line_landmarks(written);
         gtkw->stream() << report::gtkw_session(
             files.vcd->path, request.config, static_cast<std::uint64_t>(outcome.end_time / sc_core::sc_time(1, sc_core::SC_PS)),
-            request.model == RunModel::rtl ? report::TracedSignals::pins_only : report::TracedSignals::pins_and_blocks);
+            request.model == RunModel::rtl ? report::TracedSignals::pins_only : report::TracedSignals::pins_and_blocks,
+            first, files.gtkw_view);
+        note_replaced_session(outputs, *gtkw, report::vcd_path_for(files.vcd->path));
+    }
+    if (vcd_text) output::convert_to_fst(vcd2fst, *vcd_text, *wave);
     outputs.commit();
     return outcome.errors == 0 ? 0 : 1;
 }

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <string>
 
+#include "report/gtkw_writer.hpp"
 #include "report/run_report.hpp"
 #include "run/run_request.hpp"
 
@@ -19,6 +20,7 @@ struct NamedFile {
 struct RunFiles {
     std::optional<NamedFile> csv;  // the shown line's per-pixel CSV
     std::optional<NamedFile> vcd;  // X: X.vcd and the session X.gtkw (pin-level model only)
+    report::GtkwView gtkw_view = report::GtkwView::first_line;  // what the session opens on
 };
 
 int run_session(RunRequest request, const RunFiles& files, const report::RunReportLayout& layout, std::ostream& out);

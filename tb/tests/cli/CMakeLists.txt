@@ -1,10 +1,10 @@
 # The normgen binary as a user runs it.
 add_executable(cli_tests bad_input_test.cpp conventions_test.cpp line_file_test.cpp long_delay_test.cpp misuse_cli_test.cpp output_files_test.cpp overflow_report_test.cpp quiet_and_files_test.cpp
-  reliability_test.cpp run_binary.cpp run_command_test.cpp standard_output_test.cpp)
+  reliability_test.cpp run_binary.cpp run_command_test.cpp standard_output_test.cpp verdict_test.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE NORMGEN_BINARY="$<TARGET_FILE:normgen>" NORMGEN_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_tests normgen)
-gtest_discover_tests(cli_tests PROPERTIES LABELS "integration")
+gtest_discover_tests(cli_tests NO_PRETTY_VALUES PROPERTIES LABELS "integration")
 
 # tools/plot_line.py, the quick start's plot, on CSVs of `run` and `ref`.
 add_test(NAME plot_line_tool

@@ -40,13 +40,13 @@ std::vector<Row> read_rows(const std::string& path) {
         if (!header) {
             EXPECT_EQ(line,
                       "t,x_code,y_code,z_code,x,y,z,ideal_x,ideal_y,ideal_z,angle_err_deg,max_err_lsb,norm_err,"
-                      "overflow,in_line,overflow_blocks");
+                      "overflow,in_line,overflow_blocks,err_shade8_lsb");
             header = true;
             continue;
         }
         const auto cells = split(line);
-        EXPECT_EQ(cells.size(), 16u) << line;
-        if (cells.size() != 16) continue;
+        EXPECT_EQ(cells.size(), 17u) << line;
+        if (cells.size() != 17) continue;
         rows.push_back({std::stoll(cells[0]), cells[13] == "1", cells[15]});
     }
     return rows;

@@ -1,6 +1,6 @@
 add_executable(render_tests rasteriser_test.cpp span_device_test.cpp surface_test.cpp)
 target_link_libraries(render_tests PRIVATE normgen_render GTest::gtest_main)
-gtest_discover_tests(render_tests PROPERTIES LABELS "unit")
+gtest_discover_tests(render_tests NO_PRETTY_VALUES PROPERTIES LABELS "unit")
 
 # `normgen render` as a user runs it.
 add_executable(render_cli_tests render_cli_test.cpp ${PROJECT_SOURCE_DIR}/tb/tests/cli/run_binary.cpp)
@@ -8,7 +8,7 @@ target_include_directories(render_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tb)
 target_link_libraries(render_cli_tests PRIVATE GTest::gtest_main)
 target_compile_definitions(render_cli_tests PRIVATE NORMGEN_BINARY="$<TARGET_FILE:normgen>")
 add_dependencies(render_cli_tests normgen)
-gtest_discover_tests(render_cli_tests PROPERTIES LABELS "integration")
+gtest_discover_tests(render_cli_tests NO_PRETTY_VALUES PROPERTIES LABELS "integration")
 
 # tools/render.py, the picture, on small renders in the project venv.
 add_test(NAME render_tool

@@ -89,9 +89,9 @@ add_test(NAME rtl_model_cache_ready
 set_tests_properties(rtl_model_cache_ready PROPERTIES LABELS "integration" DEPENDS "${rtl_cache_tests}")
 add_executable(rtl_model_tests rtl_model_test.cpp lock_step.cpp)
 target_link_libraries(rtl_model_tests PRIVATE normgen_test_support normgen_sc_gtest_main normgen_rtl)
-gtest_discover_tests(rtl_model_tests TEST_FILTER "-*Regression*" PROPERTIES LABELS "integration"
+gtest_discover_tests(rtl_model_tests NO_PRETTY_VALUES TEST_FILTER "-*Regression*" PROPERTIES LABELS "integration"
   ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache} DEPENDS rtl_model_cache_ready)
-gtest_discover_tests(rtl_model_tests TEST_FILTER "*Regression*" PROPERTIES LABELS "regression"
+gtest_discover_tests(rtl_model_tests NO_PRETTY_VALUES TEST_FILTER "*Regression*" PROPERTIES LABELS "regression"
   ENVIRONMENT NORMGEN_RTL_CACHE=${rtl_cache} DEPENDS rtl_model_cache_ready)
 
 set(cache_test ${CMAKE_CURRENT_SOURCE_DIR}/model_cache_test.sh)

@@ -27,10 +27,14 @@ if [ "$mode" = failing ]; then
     CXX=false NORMGEN_RTL_CACHE="$work/cache" "$normgen" run --model rtl --pixels 4 --width 8 --cos-width 8 >"$work/out" 2>"$work/err"
     code=$?
     [ "$code" -eq 3 ] || fail "exit $code, expected 3"
-    [ "$(wc -l <"$work/err")" -eq 1 ] || fail "expected one line on stderr: $(cat "$work/err")"
-    grep -q "^normgen run: internal error: --model rtl: compiling the Verilated device failed (false, log: .*build.log)" "$work/err" ||
+    # The first use says what it waits for (and where it builds), then the one-line error.
+    [ "$(wc -l <"$work/err")" -eq 2 ] || fail "expected two lines on stderr: $(cat "$work/err")"
+    head -n 1 "$work/err" | grep -q "^normgen: building the Verilated device (first use of this configuration, about 15 s) into $work/cache/[0-9a-f]*$" ||
+        fail "no build message first: $(cat "$work/err")"
+    tail -n 1 "$work/err" >"$work/error"
+    grep -q "^normgen run: internal error: --model rtl: compiling the Verilated device failed (false, log: .*build.log)" "$work/error" ||
         fail "$(cat "$work/err")"
-    log=$(sed 's/.*log: \(.*\))$/\1/' "$work/err")
+    log=$(sed 's/.*log: \(.*\))$/\1/' "$work/error")
     [ -f "$log" ] || fail "no build log at '$log'"
     [ "$(find "$work/cache" -name device.so | wc -l)" -eq 0 ] || fail "a failed build left a library"
     echo "PASS: $(cat "$work/err")"

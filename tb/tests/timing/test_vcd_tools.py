@@ -1,6 +1,6 @@
 """tools/vcd on a small VCD of `normgen run` (n = 6): the edges and the Fig. 5 diagram's data
 agree with the run's own record (its CSV), the .gtkw session names only signals the VCD has (under
-patent aliases, in fixed point, zoomed to the run), and the WaveDrom export follows the VCD."""
+patent aliases, in fixed point, opening on the first line), and the WaveDrom export follows the VCD."""
 import csv
 import json
 import os
@@ -110,12 +110,18 @@ class VcdTools(unittest.TestCase):
             self.assertRegex(text, r"@40008424\n\[fpshift_count\] %d\n\+\{%s N\(t\+1\) %s analog\} "
                                    r"SystemC\.device\.pin_%s_%s\[[^\n]*\n@20000\n-\n" % (fraction, pin, axis, pin, axis))
 
-    def test_gtkw_session_opens_zoomed_to_the_run(self):
+    def test_gtkw_session_opens_on_the_first_line(self):
         with open(self.gtkw_path) as f:
-            zoom = float(re.search(r"^\*(-?[\d.]+) ", f.read(), re.M).group(1))
-        # GTKWave draws 2^-zoom ps in 200 pixels: the whole run fits its wave pane (about 800 pixels)
-        pixels = self.vcd.end_ps / 2 ** -zoom * 200
-        self.assertTrue(600 <= pixels <= 800, pixels)
+            text = f.read()
+        zoom, marker, marker_a = re.search(r"^\*(-?[\d.]+) (-?\d+) (-?\d+) ", text, re.M).groups()
+        begin = int(re.search(r"^\[timestart\] (\d+)$", text, re.M).group(1))
+        start = min(e for e in self.vcd.edges("pin_31_start_n", rising=False) if e > 0)
+        line = handshake_edges(self.vcd)["lines"][0]
+        self.assertEqual((int(marker), int(marker_a)), (start, line["busy_fall_ps"]))
+        # GTKWave draws 2^-zoom ps in 200 pixels over a wave pane of about 760: the view from
+        # timestart holds the first load, Start and (n = 6) 35's fall.
+        end = begin + 2 ** -float(zoom) * 760 / 200
+        self.assertTrue(begin <= start and line["busy_fall_ps"] <= end, (begin, end))
 
     def test_wavedrom_export_follows_the_vcd(self):
         json_path, svg_path = os.path.join(OUT, "vcd_tools_fig5.wavedrom.json"), os.path.join(OUT, "vcd_tools_fig5.svg")
