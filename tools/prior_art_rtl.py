@@ -15,6 +15,7 @@ import argparse
 import os
 import subprocess
 import sys
+import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import synth  # noqa: E402  (the Yosys flow and the gate-equivalent prices)
@@ -260,9 +261,15 @@ def main():
     lw, lr = args.lyon.split(",")
     dt, dw, dc, dr = args.deering.split(",")
     forms = [("lyon", int(lw), 0, lr), (f"deering:{dt}", int(dw), int(dc), dr)]
+    started = time.monotonic()
+
+    def progress(what):  # each step takes seconds to a minute (Icarus, Yosys): say which runs
+        print(f"prior_art_rtl: {what} ({time.monotonic() - started:.0f} s so far)", file=sys.stderr, flush=True)
+
     if args.check:
         for spec, w, c, rounding in forms:
             for pipelined in (False, True):
+                progress(f"checking {spec}{' pipelined' if pipelined else ''} against model/explore under Icarus")
                 check(args, spec, w, c, g, rounding, pipelined, args.work)
     if args.no_synth:
         return 0
@@ -271,6 +278,7 @@ def main():
     subprocess.run([args.normgen, "verilog", "--width", pw, "--cos-width", pc, "--rounding", pr, "--out", rtl],
                    check=True, stdout=subprocess.DEVNULL)
     files = [os.path.join(rtl, f) for f in open(os.path.join(rtl, "files.f")).read().split()]
+    progress(f"synthesising the patent's slice W={pw} C={pc} under Yosys")
     depth, ge, ffs = synthesise(files, "slice_x", os.path.join(args.work, "patent_slice.log"))
     # Three slices and register 13, as tools/synth.py's datapath.
     rows.append(dict(form="patent", pipelined="no (feedback loop)", width=pw, cos_width=pc, rounding=pr, depth=depth,
@@ -283,10 +291,11 @@ def main():
             path = os.path.join(args.work, top + ".v")
             with open(path, "w") as fh:
                 fh.write(text + pixel_top(top, inner, w, g))
+            progress(f"synthesising {spec}{' pipelined' if pipelined else ''} under Yosys")
             depth, ge, ffs = synthesise([path], top, os.path.join(args.work, top + ".log"))
             rows.append(dict(form=spec, pipelined="yes" if pipelined else "no", width=w, cos_width=c or "",
                              rounding=rounding, depth=depth, ge=ge, flip_flops=ffs))
-        print(rows[-1], file=sys.stderr)
+            print(rows[-1], file=sys.stderr, flush=True)
     synth.write_rows(rows, args.csv)
     return 0
 

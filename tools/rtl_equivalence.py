@@ -33,7 +33,7 @@ def random_line(rng, max_pixels):
 def pin_model_line(args, device, na, nb, pixels, csv):
     vec = lambda v: ",".join(repr(c) for c in v)
     subprocess.run([args.normgen, "run", *device, "--na", vec(na), "--nb", vec(nb), "--pixels", str(pixels),
-                    "--csv", csv, "--rows", "0"], check=True, stdout=subprocess.DEVNULL)
+                    "--csv", csv, "--rows", "0", "--quiet"], check=True)  # --quiet: no "wrote" line per line
     header, rows = {}, []
     with open(csv) as f:
         for text in f:

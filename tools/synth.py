@@ -11,6 +11,7 @@ import os
 import re
 import subprocess
 import sys
+import time
 
 # Cell area / NAND2 area in the Nangate 45 nm open cell library (X1 drive): INV 0.532, NAND2 and
 # NOR2 0.798, AND2 and OR2 1.064, XOR2 and XNOR2 1.596, MUX2 1.862, DFF 4.522, DFFR 5.320,
@@ -109,10 +110,14 @@ def main():
     args = p.parse_args()
     os.makedirs(args.work, exist_ok=True)
     rows = []
-    for config in args.config:
+    started = time.monotonic()
+    for k, config in enumerate(args.config, 1):
         w, c, rounding = config.split(",")
+        # Yosys takes tens of seconds a configuration: say which one runs, and how long so far.
+        print(f"synth: {k}/{len(args.config)} W={w} C={c} {rounding} (Yosys{'' if args.no_fpga else ', then xc7'}; "
+              f"{time.monotonic() - started:.0f} s so far)", file=sys.stderr, flush=True)
         rows.append(synthesise(args, int(w), int(c), rounding))
-        print(rows[-1], file=sys.stderr)
+        print(rows[-1], file=sys.stderr, flush=True)
     write_rows(rows, args.csv)
     return 0
 
