@@ -89,6 +89,15 @@ def handshake_edges(vcd: DeviceVcd) -> dict:
     }
 
 
+def fixed_point(code: int | None, fraction: int, width: int) -> str:
+    """A code as fixed point (docs/number-formats.md): code / 2^fraction, with as many decimals as the
+    width resolves (about 0.3 a bit, 2 to 6), so W = 12 reads 0.396 and W = 24 reads 0.396118."""
+    if code is None:
+        return "x"
+    digits = max(2, min(6, round((width - 2) * 0.30103)))
+    return f"{code / 2 ** fraction:.{digits}f}"
+
+
 def add_window_arguments(parser) -> None:
     """--start/--end of a time window in ns, as fig5.py and fig5_wavedrom.py take them."""
     parser.add_argument("--start", type=float, default=0.0, help="window start, ns (default 0)")

@@ -1,7 +1,9 @@
 """tools/vcd on a small VCD of `normgen run` (n = 6): the edges and the Fig. 5 diagram's data
 agree with the run's own record (its CSV), the .gtkw session names only signals the VCD has (under
 patent aliases, in fixed point, opening on the first line), and the WaveDrom export follows the VCD."""
+import contextlib
 import csv
+import io
 import json
 import os
 import re
@@ -62,13 +64,31 @@ class VcdTools(unittest.TestCase):
 
     def test_fig5_renders_and_its_data_follow_the_recurrence(self):
         png, data_path = os.path.join(OUT, "vcd_tools_fig5.png"), os.path.join(OUT, "vcd_tools_fig5.json")
-        self.assertEqual(fig5.main([self.vcd_path, "--out", png, "--json", data_path]), 0)
+        with contextlib.redirect_stdout(io.StringIO()) as said:
+            self.assertEqual(fig5.main([self.vcd_path, "--out", png, "--json", data_path]), 0)
+        self.assertEqual(said.getvalue(), f"fig5: wrote {png}\nfig5: wrote {data_path}\n")
         with open(png, "rb") as f:
             self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
         with open(data_path) as f:
             ordered = json.load(f)["traces"]
         traces = {t["name"]: t for t in ordered}
-        self.assertEqual([t["label"].split()[0] for t in ordered[:7]], ["33", "31", "32", "35", "34", "36", "37"])
+        self.assertEqual([t["label"].split()[0] for t in ordered[:11]],
+                         ["33", "27", "28", "29", "30", "31", "32", "35", "34", "36", "37"])
+        # The external unit's load order, as the first pulses on 27-30 came, all before Start.
+        with open(data_path) as f:
+            order = json.load(f)["load_order"]
+        self.assertEqual(sorted(order), sorted(fig5.LOAD_PINS))
+        firsts = [min(t for t, v in traces[p]["changes"] if v == 0) for p in order]
+        self.assertEqual(firsts, sorted(firsts))
+        start = min(t for t, v in traces["pin_31_start_n"]["changes"] if v == 0)
+        self.assertLess(firsts[-1], start)
+        # Normals read in fixed point with the digits their width resolves, counts as counts.
+        width = int(self.header["width"])
+        reg4 = traces["slice_x.register_4.register_49.stored"]
+        code = int(self.rows[2]["x_code"])
+        self.assertEqual(fig5.label(reg4, code, width), "%.6f" % (code / 2 ** (width - 2)))
+        self.assertEqual(fig5.label(reg4, code, 12), "%.3f" % (code / 2 ** 10))
+        self.assertEqual(fig5.label(traces["counter_14.count"], 3, 16), "3")
         pulses = [t for t, v in traces["pin_34_valid"]["changes"] if v == 1]
         self.assertEqual(len(pulses), len(self.strobed_rows()))
         # counter 14: loaded with the CSV's counter value, one decrement per rising edge of 36.
@@ -128,8 +148,11 @@ class VcdTools(unittest.TestCase):
         for path in (json_path, svg_path):
             if os.path.exists(path):
                 os.remove(path)
-        subprocess.run([sys.executable, os.path.join(TOOLS, "fig5_wavedrom.py"), self.vcd_path, "--json", json_path,
-                        "--svg", svg_path], check=True, stdout=subprocess.DEVNULL)
+        png_path = svg_path[:-4] + ".png"
+        said = subprocess.run([sys.executable, os.path.join(TOOLS, "fig5_wavedrom.py"), self.vcd_path, "--json", json_path,
+                               "--svg", svg_path], check=True, capture_output=True, text=True)
+        self.assertEqual(said.stdout, "".join(f"fig5_wavedrom: wrote {p}\n" for p in (json_path, svg_path, png_path)))
+        self.assertEqual(said.stderr, "")  # the default step fits: nothing to say
         with open(json_path) as f:
             groups = [g for g in json.load(f)["signal"] if g]
         waves = {s["name"]: s for g in groups for s in g[1:]}
@@ -140,9 +163,35 @@ class VcdTools(unittest.TestCase):
         # register 4 (X) shows the normals in fixed point: N(1).x, ..., as the CSV's codes over 2^(W-2)
         scale = 2 ** (int(self.header["width"]) - 2)
         reg4 = next(s for n, s in waves.items() if n.startswith("register 4"))["data"]
-        self.assertEqual(reg4[1:PIXELS - 1], ["%.4f" % (int(r["x_code"]) / scale) for r in self.rows[1:PIXELS - 1]])
+        self.assertEqual(reg4[1:PIXELS - 1], ["%.6f" % (int(r["x_code"]) / scale) for r in self.rows[1:PIXELS - 1]])
+        self.assertEqual([n for n in waves if n.startswith(("27 ", "28 ", "29 ", "30 "))],
+                         ["27  write N(0) (1)", "28  write N(1) (2)", "29  write cos phi (3)", "30  load counter 14 (low) (4)"])
         with open(svg_path) as f:
             self.assertIn("<svg", f.read(200))
+        with open(png_path, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+
+    def test_wavedrom_export_chooses_a_coarser_slot_for_a_typical_delay_vcd(self):
+        vcd, json_path = os.path.join(OUT, "vcd_tools_typical.vcd"), os.path.join(OUT, "vcd_tools_typical.json")
+        subprocess.run([os.environ["NORMGEN"], "run", "--pixels", str(PIXELS), "--delays", "typical", "--vcd", vcd,
+                        "--rows", "0", "--quiet"], check=True)
+        said = subprocess.run([sys.executable, os.path.join(TOOLS, "fig5_wavedrom.py"), vcd, "--json", json_path],
+                              capture_output=True, text=True)
+        self.assertEqual(said.returncode, 0, said.stderr)
+        step = re.search(r"one slot = (\d+) ns \(a pulse shorter", said.stderr)
+        self.assertIsNotNone(step, said.stderr)
+        with open(json_path) as f:
+            diagram = json.load(f)
+        slots = {len(s["wave"]) for g in diagram["signal"] if g for s in g[1:]}
+        self.assertEqual(len(slots), 1)
+        self.assertLessEqual(slots.pop(), 200)
+        self.assertIn(f"one slot = {step.group(1)} ns", diagram["foot"]["text"])
+        # the 1-2-5 step is the smallest that fits: the one before it in 1, 2, 5, 10, 20, ... does not
+        span, chosen = DeviceVcd(vcd).end_ps, int(step.group(1)) * 1000
+        steps = [m * 10**k for k in range(12) for m in (1, 2, 5)]
+        finer = steps[steps.index(chosen) - 1]
+        self.assertLessEqual(-(-span // chosen), 200)
+        self.assertGreater(-(-span // finer), 200)
 
     def test_wavedrom_export_refuses_too_many_slots(self):
         result = subprocess.run([sys.executable, os.path.join(TOOLS, "fig5_wavedrom.py"), self.vcd_path, "--json",
