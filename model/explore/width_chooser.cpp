@@ -209,7 +209,8 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Ca
         if (worst.shade8 > 0 && std::fabs(same_line.shade8 - worst.shade8) <= 0.01 * worst.shade8) {
             std::ostringstream s;
             s << std::setprecision(3) << "every configuration up to W=C=48 is broken by the form itself: its worst line ("
-              << worst.shade8 << " shade LSB at psi " << worst.psi_deg << " deg) is off by as much 8 bits narrower, "
+              << worst.shade8 << " shade LSB at psi " << std::fixed << std::setprecision(1) << worst.psi_deg
+              << " deg) is off by as much 8 bits narrower, "
               << "the form's own error against slerp, not a width problem (narrow the spans' angle with --psi-max-deg)";
             unbroken.note = s.str();
         }

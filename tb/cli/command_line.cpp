@@ -86,9 +86,34 @@ std::string command_text(const std::string& program, const Args& args) {
     return line;
 }
 
+namespace {
+class CuratedFormatter : public CLI::Formatter {
+public:
+    std::string make_option_opts(const CLI::Option* opt) const override {
+        if (!opt->get_option_text().empty()) return " " + opt->get_option_text();
+        if (opt->get_type_size() == 0) return "";
+        const std::string type = opt->get_type_name();
+        return " " + type.substr(0, type.find(':'));
+    }
+    std::string make_option_desc(const CLI::Option* opt) const override {
+        std::string text = opt->get_description();
+        const std::string fallback = opt->get_default_str();
+        if (!fallback.empty() && text.find("(default") == std::string::npos) text += " (default " + fallback + ")";
+        if (opt->get_required()) text += " (required)";
+        return text;
+    }
+};
+}  // namespace
+
+void curate_help(CLI::App& app, const std::string& program) {
+    app.name(program);
+    app.set_help_flag("--help", "this help");
+    app.formatter(std::make_shared<CuratedFormatter>());
+}
+
 CommandLine::CommandLine(const std::string& program, const std::string& description)
     : app_(description, program) {
-    app_.set_help_flag("--help", "this help");
+    curate_help(app_, program);
 }
 
 void CommandLine::value(const std::string& name, const std::string& value_name, const std::string& help,

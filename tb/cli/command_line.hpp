@@ -24,6 +24,11 @@ std::optional<int> parse(CLI::App& app, const Args& args);
 CLI::Validator number_in(const std::string& name, double min, double max, tb::Lower lower = tb::Lower::closed);
 CLI::Validator integer_in(const std::string& name, long long min, long long max);
 
+// Every command's help in one style: "Usage: normgen X [OPTIONS]", "--help  this help", each
+// option as "--name VALUE  what it does (default D) (required)", without CLI11's types and ranges
+// (the description gives the range). The typed commands set each VALUE with ->option_text().
+void curate_help(CLI::App& app, const std::string& program);
+
 // "normgen sweep --widths 8..10": the command as given, for a CSV header.
 std::string command_text(const std::string& program, const Args& args);
 

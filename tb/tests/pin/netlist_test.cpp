@@ -1,4 +1,4 @@
-// The elaborated wiring against the netlist transcribed from SPEC (model/pin/netlist.txt).
+// The elaborated wiring against the netlist transcribed from the patent's description (model/pin/netlist.txt).
 #include <gtest/gtest.h>
 
 #include <fstream>

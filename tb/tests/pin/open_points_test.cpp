@@ -1,4 +1,4 @@
-// SPEC open points 1-10: for each, the patent-literal behaviour and the corrected one, measured
+// Open points 1-10 (docs/open-points.md): for each, the patent-literal behaviour and the corrected one, measured
 // on the pin-level model (docs/open-points.md).
 #include <gtest/gtest.h>
 

@@ -24,3 +24,15 @@ add_test(NAME mutation
 # unmutated objects come from the cache.
 set_tests_properties(mutation PROPERTIES LABELS "regression;mutation" TIMEOUT 14400
   ENVIRONMENT TMPDIR=${CMAKE_CURRENT_BINARY_DIR})
+
+# Docs that run: every sh block of README.md and docs/*.md in a scratch directory against this
+# build, its shown output compared; blocks marked slow run under the regression label.
+foreach(label default regression)
+  add_test(NAME docs.commands_${label}
+           COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python -m unittest -v test_docs_commands
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(docs.commands_${label} PROPERTIES TIMEOUT 3600
+    ENVIRONMENT "NORMGEN_SOURCE=${PROJECT_SOURCE_DIR};NORMGEN_BUILD=${PROJECT_BINARY_DIR};NORMGEN_DOCS_LABEL=${label};PYTHONDONTWRITEBYTECODE=1")
+endforeach()
+set_tests_properties(docs.commands_default PROPERTIES LABELS "integration")
+set_tests_properties(docs.commands_regression PROPERTIES LABELS "regression")
