@@ -45,10 +45,16 @@ def main(argv=None):
         top.plot(t, rows[f"ideal_{axis}"], color=colour, linewidth=1, label=f"ideal {axis}")
         top.plot(t, rows[axis], "o", color=colour, markersize=3, label=f"{axis} (pins)")
     top.set_ylabel("component")
-    top.legend(ncol=3, fontsize="small")
+    # Above the axes: inside, some placement always covers a component's curve.
+    top.legend(ncol=6, fontsize="small", loc="lower center", bbox_to_anchor=(0.5, 1.0), frameon=False,
+               handletextpad=0.3, columnspacing=1.0)
     bottom.semilogy(t[2:], rows["angle_err_deg"][2:].clip(lower=1e-12), ".-")
     bottom.set_xlabel("pixel t")
     bottom.set_ylabel("angle error vs slerp (deg)")
+    if "err_shade8_lsb" in rows:  # the unit widths certifies in, on the right
+        shade = bottom.twinx()
+        shade.semilogy(t[2:], rows["err_shade8_lsb"][2:].clip(lower=1e-12), "s", color="0.45", markersize=2.5)
+        shade.set_ylabel("error, 8-bit shade LSB (grey)")
     fig.suptitle(
         f"normgen {header.get('model', '?')}: {header.get('variant', '?')}, W={header.get('width')}, "
         f"C={header.get('cos_width')}, {header.get('rounding')}, carry-in {header.get('carry_in')}, "

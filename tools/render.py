@@ -6,7 +6,10 @@ device at the CSV's configuration, Gouraud and linear interpolation + renormalis
 error maps in 8-bit shade LSB, the device against exact slerp, then every method against the
 truth, each with its maximum in the title.
 Several CSVs (e.g. one surface at several widths): one column each, the device's shade above its
-error against exact slerp."""
+error against exact slerp.
+--panel NAME: one panel of one CSV alone at full resolution, one image pixel per rendered pixel
+(truth, exact, device, gouraud, linear-renorm; or error, the device against exact slerp, on the
+error colour map from 0 to max(worst, 0.5) LSB), with no axes or titles."""
 import argparse
 import os
 import sys
@@ -113,11 +116,33 @@ def draw_row(renders):
     return fig, axes
 
 
+# --panel NAME -> the CSV column it shows
+PANELS = {"truth": "shade_truth", "exact": "shade_exact", "device": "shade_device", "gouraud": "shade_gouraud",
+          "linear-renorm": "shade_linear_renorm", "error": "err_shade8_lsb"}
+
+
+def save_panel(header, columns, name, output):
+    """One panel at the render's own size: each rendered pixel one image pixel."""
+    size = int(header["size"])
+    column = PANELS[name]
+    if column not in columns or np.all(np.isnan(columns[column])):
+        raise ValueError(f"--panel {name}: the CSV has no {column} values (a mesh has no truth)")
+    image = to_image(columns, size, columns[column])
+    grey, heat = colour_maps()
+    if name == "error":
+        plt.imsave(output, image, cmap=heat, vmin=0, vmax=max(float(np.nanmax(image)), 0.5))
+    else:
+        plt.imsave(output, image, cmap=grey, vmin=0, vmax=255)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("csv", nargs="+", help="per-pixel CSVs written by normgen render --csv")
     parser.add_argument("output", help="image to write (.png or .svg)")
+    parser.add_argument("--panel", choices=sorted(PANELS), help="one panel of one CSV at full resolution, nothing else")
     args = parser.parse_args(argv)
+    if args.panel and len(args.csv) != 1:
+        parser.error("--panel draws one CSV")
     style.use()
     try:
         renders = [read_render_csv(path) for path in args.csv]
@@ -126,6 +151,14 @@ def main(argv=None):
     except (OSError, ValueError, KeyError) as e:
         print(f"render: error: {e}", file=sys.stderr)
         return 2
+    if args.panel:
+        try:
+            save_panel(*renders[0], args.panel, args.output)
+        except ValueError as e:
+            print(f"render: error: {e}", file=sys.stderr)
+            return 2
+        print(f"render: wrote {args.output}")
+        return 0
     fig, axes = draw_methods(*renders[0]) if len(renders) == 1 else draw_row(renders)
     for axis in axes.flat:
         axis.set_xticks([])

@@ -1,5 +1,7 @@
-"""Accuracy against cost (register + table bits): each form's own Pareto front over a grey cloud of
-every configuration, and the front of all forms. A module of make_figures.py."""
+"""Accuracy against cost, the datapath's gate equivalents (cost_ge, what `normgen widths` ranks
+by with its set-up unit): each form's own Pareto front over a grey cloud of every configuration,
+each front labelled at its cheapest point under the 0.5 shade LSB target. A module of
+make_figures.py."""
 import sys
 
 import matplotlib.pyplot as plt
@@ -25,7 +27,7 @@ def plot(rows, out_path, pixel_counts=(64, 256, 1024, 4096)):
     for ax, n in zip(axes.flat, pixel_counts):
         configs = sweep_csv.worst_over_lines(rows, pixels=n)
         configs = configs[configs["overflow_count"] == 0]
-        cost = configs["register_bits"] + configs["table_bits"]
+        cost = configs["cost_ge"]
         error = sweep_csv.floored(configs["max_err_shade8_lsb"])
         # Every configuration as a small grey dot: where the fronts sit in the space.
         ax.scatter(cost, error, s=3, color="0.8", rasterized=True, zorder=1)
@@ -35,19 +37,21 @@ def plot(rows, out_path, pixel_counts=(64, 256, 1024, 4096)):
             if front:
                 ax.step(*zip(*front), where="post", marker="o", ms=2.5, lw=1.2, color=style.form_colour(form),
                         zorder=2)
-        overall = pareto_front(zip(cost, error))
-        if overall:
-            ax.step(*zip(*overall), where="post", color="0.6", lw=4, alpha=0.6, zorder=1.5)  # under the forms
+                # Where the form first meets the target: the cost a designer would pay for it.
+                met = [(c, e) for c, e in front if e <= 0.5]
+                if met:
+                    ax.annotate(form, met[0], xytext=(4, -10), textcoords="offset points", fontsize=7,
+                                color=style.form_colour(form))
         ax.axhline(0.5, **style.TARGET_LINE)
-        ax.set(xscale="log", yscale="log", title=f"n = {n}", xlabel="register + table bits",
+        ax.set(xscale="log", yscale="log", title=f"n = {n}", xlabel="datapath cost, gate equivalents (cost_ge)",
                ylabel="max error, 8-bit shade LSB")
         ax.grid(True, which="both")
     handles = [Line2D([], [], color=style.form_colour(f), marker="o", ms=4, label=f"{f}: its Pareto front") for f in forms]
-    handles += [Line2D([], [], color="0.6", lw=4, alpha=0.6, label="Pareto front of all forms"),
-                Line2D([], [], color="0.8", marker="o", ls="", label="every configuration"),
+    handles += [Line2D([], [], color="0.8", marker="o", ls="", label="every configuration"),
                 Line2D([], [], **style.TARGET_LINE, label="0.5 shade LSB")]
     fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=9, frameon=False)
-    fig.suptitle("accuracy against cost (worst over the lines' angles; configurations with overflows left out)")
+    fig.suptitle("accuracy against gate cost, one front per form (measured: worst over the sweep's lines; "
+                 "configurations with overflows left out)")
     fig.tight_layout(rect=(0, 0.1, 1, 1))
     fig.savefig(out_path)
     plt.close(fig)
