@@ -124,3 +124,28 @@ TEST(WidthChooser, AFormWithoutABoundIsNotCertified) {
     EXPECT_GT(answers[1].search.worst.shade8, 0.5);
 }
 }  // namespace
+
+// When no width survives, the note says why: a form whose error is the same 8 bits narrower (lyon
+// near 180 degrees, its own error against slerp) is not a width problem; a target below what
+// 48 bits resolve is.
+TEST(WidthChooser, TheNoteSaysWhenTheFormItselfBreaksEveryWidth) {
+    const auto lyon = make_form("lyon");
+    WidthQuery q;
+    q.form = lyon.get();
+    q.domain = exact_length(48, {0, 179.9});
+    q.target = {0.5, std::nullopt};
+    q.search = fixed_lines();
+    const WidthAnswer own = choose_widths(q)[1];
+    ASSERT_FALSE(own.choice.has_value());
+    EXPECT_NE(own.note.find("broken by the form itself"), std::string::npos) << own.note;
+    EXPECT_NE(own.note.find("not a width problem (narrow the spans' angle with --psi-max-deg)"), std::string::npos)
+        << own.note;
+    EXPECT_GT(own.search.worst.shade8, 100);
+
+    const auto patent = make_form("patent");
+    q.form = patent.get();
+    q.target = {1e-9, std::nullopt};
+    const WidthAnswer rounding = choose_widths(q)[1];
+    ASSERT_FALSE(rounding.choice.has_value());
+    EXPECT_EQ(rounding.note, "every configuration up to W=C=48 is broken; worst line shown for the richest one");
+}
