@@ -128,3 +128,14 @@ TEST(QuietReport, AnFstRunSaysWhenItReplacedTheSessionOfAVcd) {
     const auto again = run_normgen("run --pixels 4 --rows 0 --vcd " + base + ".fst");
     EXPECT_EQ(again.err, "normgen: wrote " + base + ".fst\nnormgen: wrote " + base + ".gtkw\n");
 }
+
+TEST(QuietReport, GtkwViewIsCheckedBeforeAnyWork) {
+    const auto without_vcd = run_normgen("run --pixels 4 --gtkw-view whole");
+    EXPECT_EQ(without_vcd.exit_code, 2);
+    EXPECT_EQ(without_vcd.err, "normgen run: error: --gtkw-view applies with --vcd (it shapes the session FILE.gtkw)\n");
+    const std::string base = temp_path("verdict_view");
+    const auto unknown = run_normgen("run --pixels 4 --gtkw-view all --vcd " + base);
+    EXPECT_EQ(unknown.exit_code, 2);
+    EXPECT_EQ(unknown.err, "normgen run: error: --gtkw-view must be first-line or whole, got 'all'\n");
+    EXPECT_EQ(unknown.out, "");
+}
