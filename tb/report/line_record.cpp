@@ -43,7 +43,7 @@ std::string overflow_blocks(const std::array<ref::OverflowFlags, 3>& flags, char
 
 LineRecord make_record(const std::string& model, const DeviceConfig& config, const ref::LineSetup& setup,
                        const std::vector<ref::ReferenceNormal>& strobes) {
-    LineRecord rec{model, config, setup, {}};
+    LineRecord rec{model, config, setup, {}, false, {}};
     rec.rows.reserve(strobes.size() + 2);
     rec.rows.push_back(row(0, setup.n0, config, setup));
     rec.rows.push_back(row(1, setup.n1, config, setup));
