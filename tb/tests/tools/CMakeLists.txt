@@ -32,7 +32,7 @@ foreach(label default regression)
            COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python -m unittest -v test_docs_commands
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(docs.commands_${label} PROPERTIES TIMEOUT 3600
-    ENVIRONMENT "NORMGEN_SOURCE=${PROJECT_SOURCE_DIR};NORMGEN_BUILD=${PROJECT_BINARY_DIR};NORMGEN_DOCS_LABEL=${label};PYTHONDONTWRITEBYTECODE=1")
+    ENVIRONMENT "NORMGEN_SOURCE=${PROJECT_SOURCE_DIR};NORMGEN_BUILD=${PROJECT_BINARY_DIR};NORMGEN_DOCS_LABEL=${label};NORMGEN_RTL_CACHE=${PROJECT_BINARY_DIR}/rtl_cache;PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 set_tests_properties(docs.commands_default PROPERTIES LABELS "integration")
 set_tests_properties(docs.commands_regression PROPERTIES LABELS "regression")
