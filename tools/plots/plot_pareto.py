@@ -1,7 +1,8 @@
 """Accuracy against cost, the datapath's gate equivalents (cost_ge, what `normgen widths` ranks
 by with its set-up unit): each form's own Pareto front over a grey cloud of every configuration,
-each front labelled at its cheapest point under the 0.5 shade LSB target. A module of
-make_figures.py."""
+each front labelled at its cheapest point under the 0.5 shade LSB target. Slerp is left out: its
+per-pixel sin/cos unit has no price in cost_ge, so it would sit far left at no real cost. A module
+of make_figures.py."""
 import sys
 
 import matplotlib.pyplot as plt
@@ -23,6 +24,7 @@ def pareto_front(points):
 
 def plot(rows, out_path, pixel_counts=(64, 256, 1024, 4096)):
     fig, axes = plt.subplots(2, 2, figsize=(11, 8.5), sharey=True)
+    rows = rows[rows["form"] != "slerp"]  # the reference, unpriced (see above)
     forms = list(dict.fromkeys(rows["form"]))
     for ax, n in zip(axes.flat, pixel_counts):
         configs = sweep_csv.worst_over_lines(rows, pixels=n)
