@@ -11,7 +11,7 @@ namespace {
 // GTKWave trace flags (the TR_* bits of gtkwave's analyzer.h).
 constexpr std::uint64_t tr_dec = 1u << 2, tr_bin = 1u << 3, tr_rjustify = 1u << 5, tr_blank = 1u << 9,
                         tr_signed = 1u << 10, tr_analog_step = 1u << 15, tr_analog_blank_stretch = 1u << 17,
-                        tr_closed = 1u << 22, tr_grp_begin = 1u << 23, tr_grp_end = 1u << 24,
+                        tr_grp_begin = 1u << 23, tr_grp_end = 1u << 24,
                         tr_fpdecshift = 1u << 30;
 // GTKWave 3.3 builds the fraction mask as the int 1 << shift: wider fractions would show garbage.
 constexpr int max_fraction_bits = 30;
@@ -36,8 +36,8 @@ class Session {
 public:
     explicit Session(const DeviceConfig& c) : config_(c) {}
     Format normal() const { return {true, config_.arith.width - 2}; }
-    void group(const std::string& name, bool open) {
-        flags(tr_grp_begin | tr_blank | (open ? 0 : tr_closed));
+    void group(const std::string& name) {  // open: a closed group reads as empty at first sight
+        flags(tr_grp_begin | tr_blank);
         text_ << '-' << name << '\n';
     }
     void end_group(const std::string& name) {
@@ -84,8 +84,7 @@ void Session::slice(char axis, int first, int pin_n0, int pin_out) {
     const std::string reg_prev = scope + "register_" + prev, reg_cur = scope + "register_" + cur;
     const std::string x = std::string(" ") + axis;
     const std::string upper(1, static_cast<char>(axis - 'a' + 'A'));
-    group(upper + " slice: adder " + number(first) + ", multiplier " + mul + ", registers " + prev + "/" + cur,
-          true);
+    group(upper + " slice: adder " + number(first) + ", multiplier " + mul + ", registers " + prev + "/" + cur);
     bus("pin_" + number(pin_n0) + "_" + axis + "_n0", number(pin_n0) + " N(0)" + x, w, normal());
     bus("pin_" + number(pin_n0 + 1) + "_" + axis + "_n1", number(pin_n0 + 1) + " N(1)" + x, w, normal());
     bus(reg_prev + ".mux_44.out", "mux 44 of " + prev, w, normal());
@@ -148,14 +147,14 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
     const Format count{false, 0}, cos_phi{false, config.arith.cos_width - 1};
     const int w = config.arith.width, k = config.counter_width;
     Session s(config);
-    s.group("Pins 31-35 (Fig. 1: Start, clock, reset, data valid, End)", true);
+    s.group("Pins 31-35 (Fig. 1: Start, clock, reset, data valid, End)");
     s.wire("pin_33_reset_n", "33 initial reset (low)");
     s.wire("pin_31_start_n", "31 Start (low)");
     s.wire("pin_32_clock", "32 clock");
     s.wire("pin_35_busy", "35 End (1 = busy)");
     s.wire("pin_34_valid", "34 data valid");
     s.end_group("Pins 31-35");
-    s.group("Load pins 22, 23, 27-30", true);
+    s.group("Load pins 22, 23, 27-30");
     s.wire("pin_27_write_n0", "27 write N(0)");
     s.wire("pin_28_write_n1", "28 write N(1)");
     s.wire("pin_29_write_cos", "29 write cos phi");
@@ -164,7 +163,7 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
     s.bus("pin_23_count", "23 pixel count", k, count);
     s.end_group("Load pins");
     if (blocks) {
-        s.group("Control unit 15 (Fig. 2) and counter 14", true);
+        s.group("Control unit 15 (Fig. 2) and counter 14");
         s.wire("control_unit_15.and_38.out", "AND 38: reset of flip-flop 39");
         s.wire("control_unit_15.dff_39.q", "flip-flop 39 Q");
         s.wire("control_unit_15.inverter_40.out", "inverter 40: clock of flip-flop 41");
@@ -174,16 +173,16 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
         s.wire("net_37", "37 borrow of counter 14");
         s.bus("counter_14.count", "counter 14 count", k, count);
         s.end_group("Control unit 15");
-        s.group("Register 13 (cos phi)", true);
+        s.group("Register 13 (cos phi)");
         s.bus("register_13.out", "register 13 Q: cos phi", config.arith.cos_width, cos_phi);
         s.end_group("Register 13");
     }
-    s.group("Outputs 24-26", true);
+    s.group("Outputs 24-26");
     s.bus("pin_24_x", "24 N(t+1) x", w, s.normal());
     s.bus("pin_25_y", "25 N(t+1) y", w, s.normal());
     s.bus("pin_26_z", "26 N(t+1) z", w, s.normal());
     s.end_group("Outputs 24-26");
-    s.group("Outputs 24-26, analog", true);
+    s.group("Outputs 24-26, analog");
     s.bus("pin_24_x", "24 N(t+1) x analog", w, s.normal(), true);
     s.bus("pin_25_y", "25 N(t+1) y analog", w, s.normal(), true);
     s.bus("pin_26_z", "26 N(t+1) z analog", w, s.normal(), true);
@@ -193,7 +192,7 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
         s.slice('y', 5, 18, 25);
         s.slice('z', 9, 20, 26);
     } else {
-        s.group("Load pins 16-21: N(0), N(1)", true);
+        s.group("Load pins 16-21: N(0), N(1)");
         for (int axis = 0; axis < 3; ++axis) {
             const std::string a(1, static_cast<char>('x' + axis)), n0 = std::to_string(16 + 2 * axis);
             const std::string n1 = std::to_string(17 + 2 * axis);
