@@ -1,5 +1,6 @@
 #include "report/gtkw_writer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -10,7 +11,7 @@ namespace {
 // GTKWave trace flags (the TR_* bits of gtkwave's analyzer.h).
 constexpr std::uint64_t tr_dec = 1u << 2, tr_bin = 1u << 3, tr_rjustify = 1u << 5, tr_blank = 1u << 9,
                         tr_signed = 1u << 10, tr_analog_step = 1u << 15, tr_analog_blank_stretch = 1u << 17,
-                        tr_closed = 1u << 22, tr_grp_begin = 1u << 23, tr_grp_end = 1u << 24,
+                        tr_grp_begin = 1u << 23, tr_grp_end = 1u << 24,
                         tr_fpdecshift = 1u << 30;
 // GTKWave 3.3 builds the fraction mask as the int 1 << shift: wider fractions would show garbage.
 constexpr int max_fraction_bits = 30;
@@ -35,8 +36,8 @@ class Session {
 public:
     explicit Session(const DeviceConfig& c) : config_(c) {}
     Format normal() const { return {true, config_.arith.width - 2}; }
-    void group(const std::string& name, bool open) {
-        flags(tr_grp_begin | tr_blank | (open ? 0 : tr_closed));
+    void group(const std::string& name) {  // open: a closed group reads as empty at first sight
+        flags(tr_grp_begin | tr_blank);
         text_ << '-' << name << '\n';
     }
     void end_group(const std::string& name) {
@@ -83,8 +84,7 @@ void Session::slice(char axis, int first, int pin_n0, int pin_out) {
     const std::string reg_prev = scope + "register_" + prev, reg_cur = scope + "register_" + cur;
     const std::string x = std::string(" ") + axis;
     const std::string upper(1, static_cast<char>(axis - 'a' + 'A'));
-    group(upper + " slice: adder " + number(first) + ", multiplier " + mul + ", registers " + prev + "/" + cur,
-          axis == 'x');
+    group(upper + " slice: adder " + number(first) + ", multiplier " + mul + ", registers " + prev + "/" + cur);
     bus("pin_" + number(pin_n0) + "_" + axis + "_n0", number(pin_n0) + " N(0)" + x, w, normal());
     bus("pin_" + number(pin_n0 + 1) + "_" + axis + "_n1", number(pin_n0 + 1) + " N(1)" + x, w, normal());
     bus(reg_prev + ".mux_44.out", "mux 44 of " + prev, w, normal());
@@ -102,10 +102,25 @@ void Session::slice(char axis, int first, int pin_n0, int pin_out) {
     end_group(upper + " slice");
 }
 
-double zoom_to_fit(std::uint64_t end_ps) {
-    return end_ps == 0 ? 0.0 : -std::log2(static_cast<double>(end_ps) / wave_pane_px * pixels_per_frame);
+double zoom_to_fit(std::uint64_t span_ps) {
+    return span_ps == 0 ? 0.0 : -std::log2(static_cast<double>(span_ps) / wave_pane_px * pixels_per_frame);
 }
 }  // namespace
+
+TimeWindow opening_window(const FirstLine& first, std::uint64_t end_ps, GtkwView view) {
+    if (view == GtkwView::whole || !first.start_ps) return {0, end_ps};
+    const std::uint64_t begin = std::min(first.first_load_ps.value_or(*first.start_ps), *first.start_ps);
+    const std::vector<std::uint64_t>& strobes = first.strobes_ps;
+    std::uint64_t end = strobes.size() >= 4 ? strobes[3] : strobes.empty() ? *first.start_ps : strobes.back();
+    // Past the last strobe shown by one strobe period (or by a tenth of the view before any).
+    const std::uint64_t period = strobes.size() >= 2 ? strobes[1] - strobes[0] : (end - begin) / 10 + 1;
+    end += period;
+    // 35's fall joins the view when it comes within half the view again.
+    if (first.busy_fall_ps && *first.busy_fall_ps >= end && *first.busy_fall_ps - begin <= (end - begin) * 3 / 2)
+        end = *first.busy_fall_ps + period / 2;
+    const std::uint64_t margin = (end - begin) / 20;
+    return {begin > margin ? begin - margin : 0, std::min(end + margin, std::max(end_ps, begin + 1))};
+}
 
 namespace {
 bool ends_in(const std::string& name, const char* suffix) {
@@ -126,20 +141,20 @@ std::string gtkw_path_for(const std::string& vcd_path) {
 }
 
 std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config, std::uint64_t end_ps,
-                         TracedSignals traced) {
+                         TracedSignals traced, const FirstLine& first, GtkwView view) {
     const bool blocks = traced == TracedSignals::pins_and_blocks;
     const std::string vcd = vcd_path_for(vcd_path);
     const Format count{false, 0}, cos_phi{false, config.arith.cos_width - 1};
     const int w = config.arith.width, k = config.counter_width;
     Session s(config);
-    s.group("Pins 31-35 (Fig. 1: Start, clock, reset, data valid, End)", true);
+    s.group("Pins 31-35 (Fig. 1: Start, clock, reset, data valid, End)");
     s.wire("pin_33_reset_n", "33 initial reset (low)");
     s.wire("pin_31_start_n", "31 Start (low)");
     s.wire("pin_32_clock", "32 clock");
     s.wire("pin_35_busy", "35 End (1 = busy)");
     s.wire("pin_34_valid", "34 data valid");
     s.end_group("Pins 31-35");
-    s.group("Load pins 22, 23, 27-30", true);
+    s.group("Load pins 22, 23, 27-30");
     s.wire("pin_27_write_n0", "27 write N(0)");
     s.wire("pin_28_write_n1", "28 write N(1)");
     s.wire("pin_29_write_cos", "29 write cos phi");
@@ -148,7 +163,7 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
     s.bus("pin_23_count", "23 pixel count", k, count);
     s.end_group("Load pins");
     if (blocks) {
-        s.group("Control unit 15 (Fig. 2) and counter 14", true);
+        s.group("Control unit 15 (Fig. 2) and counter 14");
         s.wire("control_unit_15.and_38.out", "AND 38: reset of flip-flop 39");
         s.wire("control_unit_15.dff_39.q", "flip-flop 39 Q");
         s.wire("control_unit_15.inverter_40.out", "inverter 40: clock of flip-flop 41");
@@ -158,16 +173,16 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
         s.wire("net_37", "37 borrow of counter 14");
         s.bus("counter_14.count", "counter 14 count", k, count);
         s.end_group("Control unit 15");
-        s.group("Register 13 (cos phi)", false);
+        s.group("Register 13 (cos phi)");
         s.bus("register_13.out", "register 13 Q: cos phi", config.arith.cos_width, cos_phi);
         s.end_group("Register 13");
     }
-    s.group("Outputs 24-26", true);
+    s.group("Outputs 24-26");
     s.bus("pin_24_x", "24 N(t+1) x", w, s.normal());
     s.bus("pin_25_y", "25 N(t+1) y", w, s.normal());
     s.bus("pin_26_z", "26 N(t+1) z", w, s.normal());
     s.end_group("Outputs 24-26");
-    s.group("Outputs 24-26, analog", true);
+    s.group("Outputs 24-26, analog");
     s.bus("pin_24_x", "24 N(t+1) x analog", w, s.normal(), true);
     s.bus("pin_25_y", "25 N(t+1) y analog", w, s.normal(), true);
     s.bus("pin_26_z", "26 N(t+1) z analog", w, s.normal(), true);
@@ -177,7 +192,7 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
         s.slice('y', 5, 18, 25);
         s.slice('z', 9, 20, 26);
     } else {
-        s.group("Load pins 16-21: N(0), N(1)", true);
+        s.group("Load pins 16-21: N(0), N(1)");
         for (int axis = 0; axis < 3; ++axis) {
             const std::string a(1, static_cast<char>('x' + axis)), n0 = std::to_string(16 + 2 * axis);
             const std::string n1 = std::to_string(17 + 2 * axis);
@@ -187,15 +202,19 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
         s.end_group("Load pins 16-21");
     }
 
+    const TimeWindow window = opening_window(first, end_ps, view);
+    const auto marker = [](const std::optional<std::uint64_t>& t) { return t ? std::to_string(*t) : std::string("-1"); };
     std::ostringstream out;
     out << "[*] GTKWave save file written by normgen run (docs/timing.md)\n"
         << "[dumpfile] \"" << vcd << "\"\n"
         << "[savefile] \"" << gtkw_path_for(vcd_path) << "\"\n"
-        << "[timestart] 0\n"
+        << "[timestart] " << window.begin_ps << "\n"
         << "[size] " << window_width << " 1000\n"
         << "[pos] -1 -1\n"
-        << '*' << std::fixed << zoom_to_fit(end_ps) << std::defaultfloat << " -1";
-    for (int i = 0; i < 26; ++i) out << " -1";  // no marker, no named markers
+        // The zoom, the primary marker (at Start), then the 26 named markers A-Z (A at 35's fall).
+        << '*' << std::fixed << zoom_to_fit(window.end_ps - window.begin_ps) << std::defaultfloat << ' '
+        << marker(first.start_ps) << ' ' << marker(first.busy_fall_ps);
+    for (int i = 1; i < 26; ++i) out << " -1";
     out << "\n[treeopen] SystemC.\n"
         << "[treeopen] SystemC.device.\n"
         << "[sst_width] " << sst_width << "\n"
