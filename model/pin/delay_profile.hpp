@@ -1,6 +1,6 @@
 #pragma once
 // Propagation delay of each block type: zero by default (the cycle view), or the typical delays
-// of the 74-series parts the text implies (SPEC: "74-series logic of its day, the K155 family").
+// of the 74-series parts the text implies (the K155 family of its day; docs/device.md).
 // Each block's output is delayed by its type's delay (transport: every change arrives); see
 // docs/timing.md for the parts, the figures and what they do to Fig. 5.
 #include <systemc>

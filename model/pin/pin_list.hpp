@@ -1,5 +1,5 @@
 #pragma once
-// The 20 pins of Fig. 1 (SPEC.md, "Device pins"), listed once. Every view of them is made from
+// The 20 pins of Fig. 1 (docs/device.md, "Pins"), listed once. Every view of them is made from
 // this list, in its order: the device's ports (DevicePorts), a driver's (DriverPorts), a
 // checker's or monitor's (ObserverPorts), the testbench's nets (PinBundle), PinBundle::bind's
 // lookup by name and the VCD's pin traces.

@@ -1,5 +1,5 @@
 #pragma once
-// One switch per open point of SPEC where the literal text and a working device differ
+// One switch per open point (docs/open-points.md) where the literal text and a working device differ
 // (docs/open-points.md). `patent` and `corrected` are presets over these switches; the adder
 // carry-in (OP1) lives in ArithConfig and is set by the same presets (DeviceConfig).
 #include <string>
