@@ -1,3 +1,5 @@
+# Testbench sources include testbench headers relative to tb/ ("sim/scoreboard.hpp", "tests/cli/run_binary.hpp").
+include_directories(${PROJECT_SOURCE_DIR}/tb)
 add_subdirectory(report)
 add_subdirectory(trace)
 add_subdirectory(sim)

@@ -1,5 +1,3 @@
-# Test sources include testbench headers relative to tb/ ("tests/cli/run_binary.hpp", "sim/scoreboard.hpp").
-include_directories(${PROJECT_SOURCE_DIR}/tb)
 add_subdirectory(support)
 add_subdirectory(ref)
 add_subdirectory(setup)
