@@ -3,6 +3,7 @@
 add_library(normgen_explore STATIC
   adversarial_search.cpp
   deering_form.cpp
+  depth_model.cpp
   error_bound.cpp
   feedback_form.cpp
   form.cpp
@@ -14,6 +15,7 @@ add_library(normgen_explore STATIC
   linear_renorm_form.cpp
   line_metrics.cpp
   list_parse.cpp
+  lookahead_form.cpp
   line_file.cpp
   lyon_form.cpp
   patent_form.cpp

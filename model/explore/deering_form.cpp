@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <normgen/explore/depth_model.hpp>
 #include <normgen/explore/fixed_cut.hpp>
 #include <normgen/explore/linear_interpolator.hpp>
 #include <normgen/explore/lyon_form.hpp>
@@ -43,6 +44,7 @@ Cost DeeringForm::cost(const ref::ArithConfig& arith, long long pixels) const {
     c.table_bits = static_cast<long long>(table_size_) * arith.cos_width;
     c.pipeline_stages = 5;  // square, add, add, table look-up, scale
     c.setup_normals = 2;
+    c.depth_levels = multiply_add_levels(arith.width, std::max(arith.width, arith.cos_width));  // pipelined, as lyon
     return c;
 }
 

@@ -89,11 +89,12 @@ ErrorBound combine(const ChebyshevSums& u, const RecurrenceErrorModel& m) {
 }  // namespace
 
 std::shared_ptr<const std::vector<IntervalTerms>> interval_terms(const std::string& key, const BoundDomain& d,
-                                                                 long long segment, const CoefficientModel& model) {
-    using Key = std::tuple<std::string, long long, long long, double, double, double, double, double, long long>;
+                                                                 long long segment, const CoefficientModel& model,
+                                                                 long long stride) {
+    using Key = std::tuple<std::string, long long, long long, double, double, double, double, double, long long, long long>;
     static std::mutex mutex;
     static std::map<Key, std::shared_ptr<const std::vector<IntervalTerms>>> cache;
-    const Key k{key, d.min_pixels, d.pixels, d.psi.lo_deg, d.psi.hi_deg, d.setup_error_lsb, d.k_phi_min_rad, d.k_abs_error, segment};
+    const Key k{key, d.min_pixels, d.pixels, d.psi.lo_deg, d.psi.hi_deg, d.setup_error_lsb, d.k_phi_min_rad, d.k_abs_error, segment, stride};
     {
         const std::lock_guard<std::mutex> lock(mutex);
         if (const auto it = cache.find(k); it != cache.end()) return it->second;
@@ -101,7 +102,8 @@ std::shared_ptr<const std::vector<IntervalTerms>> interval_terms(const std::stri
     auto terms = std::make_shared<std::vector<IntervalTerms>>();
     for (const PhiInterval& interval : phi_intervals(d)) {
         IntervalTerms t{interval, model(interval), {}};
-        t.sums = cached_sums(std::min(interval.span, segment), t.coefficient.theta_lo, t.coefficient.theta_hi);
+        const long long pixels = (std::min(interval.span, segment) + stride - 1) / stride;
+        t.sums = cached_sums(pixels, t.coefficient.theta_lo, t.coefficient.theta_hi);
         terms->push_back(t);
     }
     const std::lock_guard<std::mutex> lock(mutex);

@@ -98,9 +98,12 @@ struct IntervalTerms {
     ChebyshevSums sums;
 };
 using CoefficientModel = std::function<RecurrenceErrorModel(const PhiInterval&)>;
-// Memoised under `key`, which must name everything `model` depends on besides the domain.
+// Memoised under `key`, which must name everything `model` depends on besides the domain. With
+// `stride` K, the sums are those of the longest of K interleaved sub-sequences of each line
+// (pixels t = r, r + K, ...: ceil(min(span, segment) / K) of them), the look-ahead forms'.
 std::shared_ptr<const std::vector<IntervalTerms>> interval_terms(const std::string& key, const BoundDomain& domain,
-                                                                 long long segment, const CoefficientModel& model);
+                                                                 long long segment, const CoefficientModel& model,
+                                                                 long long stride = 1);
 
 // The largest bound over the intervals for the per-step errors of one configuration (the terms'
 // coefficient parts filled in), with where it is reached.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include <normgen/explore/depth_model.hpp>
 #include <normgen/explore/patent_form.hpp>
 
 namespace normgen::explore {
@@ -12,6 +13,7 @@ Cost FeedbackForm::cost(const ref::ArithConfig& arith, long long pixels) const {
     const long long residual = arith.cos_width - 1;
     c.register_bits += 3 * residual;  // one residual register per component
     c.adder_bits += 3 * residual;     // the residual enters the multiplier's array as one more row
+    c.depth_levels = multiply_add_levels(arith.width, arith.cos_width + 1);
     return c;
 }
 

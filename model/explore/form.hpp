@@ -27,6 +27,7 @@ struct Cost {
     int pipeline_stages = 0;     // arithmetic blocks on the longest register-to-output path
     long long setup_normals = 0; // normals per line the external unit computes exactly
     double setup_extra_ge = 0;   // the external unit's cost beyond the one per line every form needs
+    double depth_levels = 0;     // gate levels of the longest register-to-register path (depth_model.hpp)
 };
 
 // The line as the external unit knows it: unit end normals and the ideal slerp.
@@ -52,6 +53,9 @@ public:
     // What its external unit must deliver for a device drawing the domain's spans; nullopt where
     // the unit only passes N_A and N_B through (the forms that interpolate linearly).
     virtual std::optional<SetupNeeds> setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const;
+    // What the bound assumes of the external unit beyond its proven model (empty: nothing); the
+    // widths rows say it in their note.
+    virtual std::string setup_assumption() const { return ""; }
     // Every pixel t = 0 .. n-1 of the line into `metrics`, in order.
     virtual void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const = 0;
 };

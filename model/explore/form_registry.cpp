@@ -5,6 +5,7 @@
 #include <normgen/ref/input_error.hpp>
 #include <normgen/explore/linear_renorm_form.hpp>
 #include <normgen/explore/list_parse.hpp>
+#include <normgen/explore/lookahead_form.hpp>
 #include <normgen/explore/lyon_form.hpp>
 #include <normgen/explore/patent_form.hpp>
 #include <normgen/explore/reinsch_form.hpp>
@@ -15,7 +16,7 @@
 namespace normgen::explore {
 
 const char* const form_names_help =
-    "patent, feedback, reinsch, reinsch-scaled:G, restart:K, lyon, deering:T, linear-renorm, slerp";
+    "patent, feedback, reinsch, reinsch-scaled:G, restart:K, lookahead:K, lyon, deering:T, linear-renorm, slerp";
 
 namespace {
 long long parameter(const std::string& spec, const std::string& form, const std::string& what, long long min,
@@ -41,6 +42,8 @@ std::unique_ptr<Form> make_form(const std::string& spec) {
     if (spec == "slerp") return std::make_unique<SlerpForm>();
     if (spec.rfind("restart", 0) == 0 && (spec.size() == 7 || spec[7] == ':'))
         return std::make_unique<RestartForm>(parameter(spec, "restart", "period K", min_restart_period, max_restart_period));
+    if (spec.rfind("lookahead", 0) == 0 && (spec.size() == 9 || spec[9] == ':'))
+        return std::make_unique<LookaheadForm>(static_cast<int>(parameter(spec, "lookahead", "look-ahead K", 1, max_lookahead)));
     if (spec.rfind("deering", 0) == 0 && (spec.size() == 7 || spec[7] == ':')) {
         const long long size = parameter(spec, "deering", "table size T", 2, DeeringForm::max_table_size);
         if (size & (size - 1)) throw InputError("--forms: the deering table size must be a power of two, got " + std::to_string(size));

@@ -1,5 +1,5 @@
 #pragma once
-// `--forms` names to Form objects: patent, reinsch, restart:K, lyon, deering:T, linear-renorm, slerp.
+// `--forms` names to Form objects: patent, reinsch, restart:K, lookahead:K, lyon, deering:T, linear-renorm, slerp.
 #include <memory>
 #include <string>
 #include <vector>

@@ -1,5 +1,6 @@
 #include <normgen/explore/linear_renorm_form.hpp>
 
+#include <normgen/explore/depth_model.hpp>
 #include <normgen/explore/linear_interpolator.hpp>
 #include <normgen/ref/reference_line.hpp>
 
@@ -14,6 +15,7 @@ Cost LinearRenormForm::cost(const ref::ArithConfig& arith, long long pixels) con
     c.register_bits = LinearInterpolator::register_bits(arith, pixels);
     c.pipeline_stages = 5;  // square, add, add, 1/sqrt, scale
     c.setup_normals = 2;
+    c.depth_levels = multiply_add_levels(arith.width, arith.width);  // pipelined; the 1/sqrt unit not counted
     return c;
 }
 

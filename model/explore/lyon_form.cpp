@@ -1,5 +1,6 @@
 #include <normgen/explore/lyon_form.hpp>
 
+#include <normgen/explore/depth_model.hpp>
 #include <normgen/explore/fixed_cut.hpp>
 #include <normgen/explore/linear_interpolator.hpp>
 
@@ -34,6 +35,7 @@ Cost LyonForm::cost(const ref::ArithConfig& arith, long long pixels) const {
     c.register_bits = LinearInterpolator::register_bits(arith, pixels);
     c.pipeline_stages = 5;  // square, add, add, subtract, scale
     c.setup_normals = 2;    // N_A, N_B
+    c.depth_levels = multiply_add_levels(arith.width, arith.width);  // pipelined: a square or a scaling a stage
     return c;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include <normgen/explore/depth_model.hpp>
 #include <normgen/ref/datapath.hpp>
 
 namespace normgen::explore {
@@ -16,6 +17,7 @@ Cost PatentForm::cost(const ref::ArithConfig& arith, long long) const {
     c.register_bits = 6LL * arith.width + arith.cos_width;  // 3/4/7/8/11/12 and 13
     c.pipeline_stages = 2;  // multiplier, then adder, in one clock
     c.setup_normals = 2;    // N(0), N(1)
+    c.depth_levels = lookahead_depth_levels(arith, 1);
     return c;
 }
 
@@ -80,6 +82,8 @@ double cos_code_error(const ref::ArithConfig& arith, double phi_lo, double phi_h
     return std::min(reach, round_up(std::max(std::fabs(cos_hi - c_q), std::fabs(cos_lo - c_q)))) + libm;
 }
 }  // namespace
+
+double patent_step_error_lsb(const ref::ArithConfig& arith) { return step_error_lsb(arith); }
 
 RecurrenceErrorModel patent_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi,
                                               double setup_error_lsb) {

@@ -20,6 +20,8 @@ public:
 // within setup_error_lsb of its LSB, and the interval of acos(c_q). Shared with the feedback form.
 RecurrenceErrorModel patent_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi,
                                               double setup_error_lsb);
+// The largest |error| one step of the cut and the adder injects, LSB of N (shared with lookahead).
+double patent_step_error_lsb(const ref::ArithConfig& arith);
 // The bound of the patent's recurrence over the domain's lines, each run for at most `segment`
 // pixels from loaded normals (N(0), N(1), then segment - 2 steps). Shared with restart.
 ErrorBound patent_recurrence_bound(const ref::ArithConfig& arith, const BoundDomain& domain, long long segment);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include <normgen/explore/depth_model.hpp>
 #include <normgen/explore/fixed_cut.hpp>
 #include <normgen/ref/setup_unit.hpp>
 
@@ -48,6 +49,8 @@ Cost ReinschForm::cost(const ref::ArithConfig& arith, long long) const {
     c.register_bits = 6LL * arith.width + arith.cos_width + reinsch_exponent_bits;
     c.pipeline_stages = 3;  // multiplier, subtractor, adder
     c.setup_normals = 2;
+    // k N through the exponent's shifter (a multiplexer level per bit), then D - kN, then N + D.
+    c.depth_levels = multiply_add_levels(arith.width, arith.cos_width) + reinsch_exponent_bits + extra_adder_levels;
     return c;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include <normgen/explore/depth_model.hpp>
 #include <normgen/explore/fixed_cut.hpp>
 #include <normgen/explore/reinsch_form.hpp>
 
@@ -19,6 +20,7 @@ Cost ReinschScaledForm::cost(const ref::ArithConfig& arith, long long) const {
     c.shifter_mux_bits = 3LL * (w + arith.cos_width) * reinsch_exponent_bits;
     c.pipeline_stages = 3;
     c.setup_normals = 2;
+    c.depth_levels = multiply_add_levels(d, arith.cos_width) + reinsch_exponent_bits + extra_adder_levels;  // as reinsch's
     return c;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <normgen/explore/depth_model.hpp>
 
 namespace normgen::explore {
 
@@ -11,6 +12,7 @@ Cost SlerpForm::cost(const ref::ArithConfig& arith, long long pixels) const {
     c.register_bits = 3LL * arith.width;
     c.pipeline_stages = 1;
     c.setup_normals = pixels;
+    c.depth_levels = multiply_add_levels(arith.width, arith.width);  // the unit's W x W products and sums
     return c;
 }
 

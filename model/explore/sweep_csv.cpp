@@ -2,6 +2,7 @@
 
 #include <iomanip>
 
+#include <normgen/explore/depth_model.hpp>
 #include <normgen/explore/gate_cost.hpp>
 
 namespace normgen::explore {
@@ -11,7 +12,8 @@ const std::vector<std::string> summary_columns = {
     "pixels",        "psi_deg",        "pair_seed",         "max_angle_deg", "rms_angle_deg",
     "max_err_lsb",   "max_err_shade8_lsb", "max_norm_err",  "first_pixel_over_threshold",
     "overflow_count", "multipliers",   "adders",            "register_bits", "table_bits",
-    "cycles_per_normal", "pipeline_stages", "setup_normals", "cost_ge", "na", "nb"};
+    "cycles_per_normal", "pipeline_stages", "setup_normals", "cost_ge", "na", "nb",
+    "depth_levels",  "clock_mhz",      "normals_per_s"};
 
 const std::vector<std::string> per_pixel_columns = {
     "form",  "width",  "cos_width", "rounding", "carry_in",  "pixels",         "psi_deg",  "pair_seed", "t",
@@ -67,7 +69,8 @@ void write_summary_csv(std::ostream& out, const std::vector<LinePoint>& lines, c
         write_vector(out, line.na);
         out << ',';
         write_vector(out, line.nb);
-        out << '\n';
+        const Throughput rate = throughput(c);
+        out << ',' << rate.depth_levels << ',' << rate.clock_mhz << ',' << rate.normals_per_s << '\n';
     });
 }
 

@@ -10,7 +10,7 @@
 
 namespace normgen::explore {
 
-constexpr int csv_version = 2;  // 2: cost_ge, na, nb appended
+constexpr int csv_version = 3;  // 2: cost_ge, na, nb appended; 3: depth_levels, clock_mhz, normals_per_s
 extern const std::vector<std::string> summary_columns;    // one row per grid point
 extern const std::vector<std::string> per_pixel_columns;  // one row per pixel of every grid point
 

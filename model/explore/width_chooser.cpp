@@ -7,9 +7,11 @@
 #include <stdexcept>
 #include <tuple>
 
+#include <normgen/explore/depth_model.hpp>
 #include <normgen/explore/gate_cost.hpp>
 #include <normgen/explore/sweep_grid.hpp>
 #include <normgen/explore/worker_pool.hpp>
+#include <normgen/ref/input_error.hpp>
 #include <normgen/ref/setup_unit_bound.hpp>
 #include <normgen/explore/setup_unit_cost.hpp>
 
@@ -110,6 +112,47 @@ std::optional<Candidate> cheapest_certified(const std::vector<Candidate>& all, c
     return std::nullopt;
 }
 
+Objective parse_objective(const std::string& text) {
+    if (text == "area") return Objective::area;
+    if (text == "rate") return Objective::rate;
+    if (text == "area-per-rate") return Objective::area_per_rate;
+    throw InputError("--objective: '" + text + "' is not one of area, rate, area-per-rate");
+}
+
+std::string to_string(Objective objective) {
+    switch (objective) {
+    case Objective::rate: return "rate";
+    case Objective::area_per_rate: return "area-per-rate";
+    case Objective::area: break;
+    }
+    return "area";
+}
+
+namespace {
+// The objective's figure of a candidate, lower is better.
+double figure(const Candidate& k, Objective objective) {
+    const double rate = throughput(k.cost).normals_per_s;
+    if (objective == Objective::rate) return -rate;
+    if (objective == Objective::area_per_rate) return k.total_cost_ge / rate;
+    return k.total_cost_ge;
+}
+
+// k comes after `answer` in the objective's order by its figure alone (ties are not after).
+bool ranks_after(const Candidate& k, const Candidate& answer, Objective objective) {
+    if (objective == Objective::area) return k.total_cost_ge > answer.total_cost_ge;
+    return figure(k, objective) > figure(answer, objective);
+}
+}  // namespace
+
+std::vector<Candidate> ordered_for(const std::vector<Candidate>& all, Objective objective) {
+    std::vector<Candidate> ordered = all;
+    if (objective != Objective::area)
+        std::stable_sort(ordered.begin(), ordered.end(), [&](const Candidate& a, const Candidate& b) {
+            return figure(a, objective) < figure(b, objective);
+        });
+    return ordered;
+}
+
 namespace {
 std::string describe(const Candidate& k) {
     std::ostringstream s;
@@ -142,7 +185,9 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q) {
     return choose_widths(q, candidates(*q.form, q.domain, true, q.search.threads));
 }
 
-std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Candidate>& all) {
+std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Candidate>& by_area) {
+    const std::vector<Candidate> reordered = q.objective == Objective::area ? std::vector<Candidate>{} : ordered_for(by_area, q.objective);
+    const std::vector<Candidate>& all = q.objective == Objective::area ? by_area : reordered;
     const Form& form = *q.form;
     const long long pixels = q.domain.pixels;
     SearchOptions full = q.search;
@@ -169,13 +214,13 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Ca
                                    : "no proven bound for this form";
     }
 
-    // Unbroken: the cheapest candidate (never dearer than the certified one) that survives the
+    // Unbroken: the cheapest candidate (never ranked after the certified one) that survives the
     // pool of known breakers and then the full search.
     WidthAnswer unbroken{"unbroken", std::nullopt, {}, ""};
     BreakerPool pool;
     const SearchTarget target = q.target.search_target();
     for (const Candidate& k : all) {
-        if (certified.choice && k.total_cost_ge > certified.choice->total_cost_ge) break;
+        if (certified.choice && ranks_after(k, *certified.choice, q.objective)) break;
         if (pool.breaks(form, k, target)) continue;
         if (certified.choice && k.arith.width == certified.choice->arith.width &&
             k.arith.cos_width == certified.choice->arith.cos_width && k.arith.rounding == certified.choice->arith.rounding &&
@@ -195,6 +240,8 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Ca
         unbroken.search = r;
         break;
     }
+    for (WidthAnswer* a : {&certified, &unbroken})
+        if (a->choice && !form.setup_assumption().empty()) a->note = form.setup_assumption();
     if (!unbroken.choice) {
         unbroken.note = "every configuration up to W=C=48 is broken; worst line shown for the richest one";
         unbroken.search = adversarial_search(form, all.back().arith, pixels, full);

@@ -1,7 +1,7 @@
 #pragma once
-// `normgen widths`: for one form and pixel count, the cheapest configuration (by cost_ge) whose
-// proven bound meets a target (certified) and the cheapest that the adversarial search cannot
-// break (unbroken). Configurations span the form's own axes of the sweep: W and C in 6..48,
+// `normgen widths`: for one form and pixel count, the cheapest configuration (by cost_ge; or the
+// fastest, or the cheapest per rate) whose proven bound meets a target (certified) and the
+// cheapest that the adversarial search cannot break (unbroken). Configurations span the form's own axes of the sweep: W and C in 6..48,
 // both roundings, both carry-ins.
 #include <optional>
 #include <string>
@@ -38,10 +38,20 @@ struct WidthAnswer {
     std::string note;
 };
 
+// What "best" means (--objective): the lowest total_cost_ge (area: the default), the most normals
+// per second (rate), the lowest total_cost_ge per normal per second (area-per-rate); ties in area
+// order. Rates from depth_model.hpp.
+enum class Objective { area, rate, area_per_rate };
+Objective parse_objective(const std::string& text);  // throws InputError naming --objective
+std::string to_string(Objective objective);
+// `all` (in area order, as candidates() returns it) in the objective's order; stable.
+std::vector<Candidate> ordered_for(const std::vector<Candidate>& all, Objective objective);
+
 struct WidthQuery {
     const Form* form = nullptr;
     BoundDomain domain;  // every span of min_pixels .. pixels, psi, the set-up's error
     WidthTarget target;
+    Objective objective = Objective::area;  // which certified and unbroken candidate is the answer
     SearchOptions search;  // threads, seed, effort; psi and target are the query's
 };
 
@@ -56,7 +66,8 @@ std::optional<Candidate> cheapest_certified(const std::vector<Candidate>& all, c
 
 // Both answers. Throws std::logic_error if the search finds a line above a certified bound.
 std::vector<WidthAnswer> choose_widths(const WidthQuery& query);
-// The same over candidates(*query.form, query.domain, true, ...), computed once for several targets.
+// The same over candidates(*query.form, query.domain, true, ...) in area order, computed once for
+// several targets.
 std::vector<WidthAnswer> choose_widths(const WidthQuery& query, const std::vector<Candidate>& all);
 
 }  // namespace normgen::explore

@@ -3,6 +3,8 @@
 #include <iomanip>
 #include <limits>
 
+#include <normgen/explore/depth_model.hpp>
+
 namespace normgen::explore {
 
 const std::vector<std::string> widths_columns = {
@@ -11,7 +13,8 @@ const std::vector<std::string> widths_columns = {
     "register_bits", "table_bits", "target_deg", "bound_deg", "worst_found_deg", "bound_setup_shade8_lsb",
     "bound_rounding_shade8_lsb", "bound_coefficient_shade8_lsb", "lines_searched", "note", "min_pixels", "worst_pixels",
     "bound_pixels", "total_cost_ge", "patent_share", "setup_error_lsb", "setup_state_bits", "setup_coef_bits",
-    "setup_coef_exp_bits", "setup_guard_bits", "setup_units", "setup_cost_ge", "setup_clocks"};
+    "setup_coef_exp_bits", "setup_guard_bits", "setup_units", "setup_cost_ge", "setup_clocks", "depth_levels", "clock_mhz",
+    "normals_per_s"};
 
 namespace {
 // A note may hold a comma: quote it as RFC 4180 does.
@@ -27,7 +30,7 @@ void write_text(std::ostream& out, const std::string& text) {
 }  // namespace
 
 void write_widths_header(std::ostream& out, const HeaderKeys& keys) {
-    out << "# normgen widths csv\n# csv_version=1\n";
+    out << "# normgen widths csv\n# csv_version=2\n";  // 2: depth_levels, clock_mhz, normals_per_s
     for (const auto& [key, value] : keys) out << "# " << key << '=' << value << '\n';
     for (std::size_t i = 0; i < widths_columns.size(); ++i) out << (i ? "," : "") << widths_columns[i];
     out << '\n';
@@ -102,6 +105,13 @@ void write_widths_row(std::ostream& out, const WidthsRow& row) {
             << unit.units << ',' << unit.cost_ge << ',' << unit.clocks;
     } else {
         out << ",,,,,,";
+    }
+    out << ',';
+    if (chosen) {
+        const Throughput rate = throughput(a.choice->cost);
+        out << rate.depth_levels << ',' << rate.clock_mhz << ',' << rate.normals_per_s;
+    } else {
+        out << ",,";
     }
     out << '\n';
 }

@@ -4,6 +4,8 @@
 #include <limits>
 #include <string>
 
+#include <normgen/explore/depth_model.hpp>
+
 namespace normgen::explore {
 
 namespace {
@@ -54,9 +56,18 @@ void write_widths_table(std::ostream& out, const WidthsTable& t) {
         << fixed(t.domain.psi.hi_deg, 1) << " deg, set-up codes within " << fixed(t.domain.setup_error_lsb, 3)
         << " LSB (requested; each row's unit proves its own); errors in 8-bit shade LSB (255 |N - ideal|).\n"
         << "certified: proven bound; unbroken: no line found above the target; total GE: datapath and set-up unit.\n";
-    const std::vector<int> widths = {18, 5, 6, 9, 28, 7, 7, 6, 10, 7, 10};
-    cells(out, {"form", "n", "target", "kind", "configuration", "bound", "worst", "at m", "total GE", "patent", "set-up"},
-          widths);
+    const bool rates = t.objective != Objective::area;
+    if (rates)
+        out << "best by " << to_string(t.objective) << "; levels: logic depth, MHz at " << fixed(gate_delay_ps, 0)
+            << " ps a level + " << fixed(register_overhead_ps, 0) << " ps a register (docs/exploration.md).\n";
+    std::vector<int> widths = {18, 5, 6, 9, 28, 7, 7, 6, 10, 7, 10};
+    std::vector<std::string> heads = {"form", "n", "target", "kind", "configuration", "bound", "worst", "at m", "total GE", "patent"};
+    if (rates) {
+        widths.insert(widths.end() - 1, {6, 6, 9});
+        heads.insert(heads.end(), {"levels", "MHz", "normals/s"});
+    }
+    heads.push_back("set-up");
+    cells(out, heads, widths);
     for (const WidthsRow& row : t.rows) {
         const WidthAnswer& a = row.answer;
         std::vector<std::string> items = {row.form, std::to_string(row.pixels), fixed(row.target.shade8, 2), a.kind};
@@ -72,6 +83,12 @@ void write_widths_table(std::ostream& out, const WidthsTable& t) {
         items.push_back(a.search.lines_tried > 0 ? std::to_string(a.search.worst.line.pixels) : "-");
         items.push_back(fixed(a.choice->total_cost_ge, 0));
         items.push_back(row.patent_total_cost_ge ? fixed(100 * a.choice->total_cost_ge / *row.patent_total_cost_ge, 0) + " %" : "-");
+        if (rates) {
+            const Throughput rate = throughput(a.choice->cost);
+            char text[32];
+            std::snprintf(text, sizeof text, "%.3g", rate.normals_per_s);
+            items.insert(items.end(), {fixed(rate.depth_levels, 0), fixed(rate.clock_mhz, 0), text});
+        }
         items.push_back(setup(*a.choice));
         cells(out, items, widths);
     }

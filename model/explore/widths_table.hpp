@@ -12,6 +12,7 @@ namespace normgen::explore {
 struct WidthsTable {
     BoundDomain domain;  // min_pixels, psi and set-up error (pixels: per row)
     std::vector<WidthsRow> rows;
+    Objective objective = Objective::area;  // other than area: the depth, clock and rate columns too
 };
 
 void write_widths_table(std::ostream& out, const WidthsTable& table);

@@ -23,3 +23,7 @@ if(NORMGEN_RTL)
     endif()
   endforeach()
 endif()
+# The look-ahead forms' pipelined datapath (docs/exploration.md, "Look-ahead forms"): plain C++.
+add_library(normgen_lookahead_rtl STATIC lookahead_verilog.cpp)
+target_include_directories(normgen_lookahead_rtl PUBLIC $<BUILD_INTERFACE:${NORMGEN_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(normgen_lookahead_rtl PUBLIC normgen_explore)

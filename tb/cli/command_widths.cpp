@@ -36,6 +36,9 @@ int command_widths(const Args& args) {
         ->capture_default_str();
     app.add_option("--psi-max-deg", r.psi_max_deg, "lines with psi up to this angle")->check(number_in("--psi-max-deg", 0.0, explore::max_psi_deg))
         ->capture_default_str();
+    app.add_option("--objective", r.objective,
+                   "which answer: area (lowest total GE), rate (most normals/s), area-per-rate (lowest GE per normal/s)")
+        ->capture_default_str();
     app.add_option("--csv", r.csv, "the CSV into this file; - : the CSV alone on standard output (default: a table there)");
     app.add_option("--threads", r.threads, "search threads (default: all cores)")->check(integer_in("--threads", 1, 256));
     app.add_option("--seed", r.seed, "seed of the random small-psi lines")->check(integer_in("--seed", 0, 1LL << 62))->capture_default_str();

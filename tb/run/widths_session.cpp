@@ -38,6 +38,7 @@ WidthsJob widths_job(const WidthsRequest& r, const std::string& command_line) {
         throw InputError("--pixels: the query has " + std::to_string(static_cast<long long>(work)) +
                          " pixels (the sum of n, times " + std::to_string(job.forms.size()) + " forms and " +
                          std::to_string(job.targets.size()) + " targets), more than " + std::to_string(max_widths_work) + ": narrow --pixels, --forms or the targets");
+    job.objective = explore::parse_objective(r.objective);
     job.min_pixels = r.min_pixels;
     job.setup_error_lsb = r.setup_error_lsb;
     job.psi_min_deg = r.psi_min_deg;
@@ -104,11 +105,13 @@ void widths_session(const WidthsJob& job, std::ostream& standard_output) {
                                 {"certified", "bound_shade8_lsb is proven for every line of pixels_range and psi_range_deg (docs/error-bound.md)"},
                                 {"unbroken", "no line the adversarial search tried exceeds the target: evidence, not proof"}};
     if (job.targets.front().degrees) keys.emplace_back("target_deg", list_text(job.targets, true));
+    if (job.objective != explore::Objective::area) keys.emplace_back("objective", explore::to_string(job.objective));
     std::ostream* csv_out = job.csv_on_stdout ? &standard_output : csv ? &csv->stream() : nullptr;
     if (csv_out) explore::write_widths_header(*csv_out, keys);
 
     explore::WidthsTable table;
     table.domain = {job.min_pixels, 0, {job.psi_min_deg, job.psi_max_deg}, job.setup_error_lsb};
+    table.objective = job.objective;
     double total_work = 0;
     for (const long long n : job.pixels) total_work += static_cast<double>(n) * static_cast<double>(job.forms.size());
     Progress progress(job.progress, total_work);
@@ -122,6 +125,7 @@ void widths_session(const WidthsJob& job, std::ostream& standard_output) {
             q.domain = {job.min_pixels, n, {job.psi_min_deg, job.psi_max_deg}, job.setup_error_lsb};
             q.search.threads = job.threads;
             q.search.seed = job.seed;
+            q.objective = job.objective;
             const std::vector<explore::Candidate> all = explore::candidates(*form, q.domain, true, job.threads);
             auto reference_n = patent_by_n.find(n);
             if (reference_n == patent_by_n.end())

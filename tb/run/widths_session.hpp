@@ -29,6 +29,7 @@ struct WidthsJob {
     std::string command_line;  // for the CSV header
     std::optional<NamedFile> csv;
     bool csv_on_stdout = false;  // --csv -: standard output is the CSV alone, no table
+    explore::Objective objective = explore::Objective::area;
 };
 
 // The request as tb/cli's CLI11 binds widths' options.
@@ -44,6 +45,7 @@ constexpr long long max_widths_work = 1LL << 20;
 struct WidthsRequest {
     std::string pixels, forms = default_forms, csv;
     std::string target_shade8 = "0.5";  // lists
+    std::string objective = "area";     // area, rate or area-per-rate
     std::optional<std::string> target_deg;
     long long min_pixels = 3;
     double setup_error_lsb = 0.5;

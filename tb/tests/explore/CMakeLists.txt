@@ -18,7 +18,8 @@ target_compile_definitions(explore_tests PRIVATE
   NORMGEN_BINARY="$<TARGET_FILE:normgen>"
   NORMGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(explore_tests normgen)
-gtest_discover_tests(explore_tests PROPERTIES LABELS "unit")
+gtest_discover_tests(explore_tests TEST_FILTER "-*Regression*" PROPERTIES LABELS "unit")
+gtest_discover_tests(explore_tests TEST_FILTER "*Regression*" PROPERTIES LABELS "regression")
 
 # The plotting scripts on a tiny sweep, in the project venv that tools/setup.sh creates.
 add_test(NAME explore_plots_smoke
@@ -35,7 +36,8 @@ foreach(mode identical bad-input worker-killed)
 endforeach()
 
 # The certified-widths engine: the bound against measured errors, the chooser against scans.
-add_executable(bound_tests error_bound_test.cpp new_forms_test.cpp span_domain_test.cpp width_chooser_test.cpp)
+add_executable(bound_tests error_bound_test.cpp lookahead_form_test.cpp new_forms_test.cpp span_domain_test.cpp
+  width_chooser_test.cpp)
 target_link_libraries(bound_tests PRIVATE normgen_explore GTest::gtest_main)
 gtest_discover_tests(bound_tests TEST_FILTER "-*Regression*" PROPERTIES LABELS "unit")
 gtest_discover_tests(bound_tests TEST_FILTER "*Regression*" PROPERTIES LABELS "regression")

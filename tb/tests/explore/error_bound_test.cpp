@@ -30,6 +30,8 @@ const BoundCase bound_cases[] = {
     {"slerp", 10, 16, ref::Rounding::nearest, 1, 64},
     {"feedback", 18, 24, ref::Rounding::nearest, 1, 256}, {"feedback", 20, 22, ref::Rounding::truncate, 0, 64},
     {"reinsch-scaled:8", 18, 10, ref::Rounding::nearest, 1, 256}, {"reinsch-scaled:3", 18, 9, ref::Rounding::truncate, 1, 128},
+    {"lookahead:2", 20, 22, ref::Rounding::nearest, 1, 256}, {"lookahead:4", 18, 17, ref::Rounding::truncate, 0, 128},
+    {"lookahead:8", 17, 19, ref::Rounding::nearest, 1, 256},
 };
 
 
@@ -154,7 +156,8 @@ namespace {
 // lines the search never saw (fresh seeds, small psi in random planes), at random lengths 3..n and
 // at n itself.
 TEST(RegressionCertifiedAnswers, HoldOnLinesTheSearchNeverSawAtEveryLength) {
-    for (const char* name : {"patent", "feedback", "reinsch", "reinsch-scaled:12", "restart:16", "slerp"})
+    for (const char* name : {"patent", "feedback", "reinsch", "reinsch-scaled:12", "restart:16", "slerp", "lookahead:2",
+                             "lookahead:4", "lookahead:8"})
         for (const long long n : {64LL, 256LL, 1024LL, 4096LL}) {
             const auto form = make_form(name);
             const auto chosen = cheapest_certified(candidates(*form, BoundDomain{3, n, {0, 179.9}, 0.5}, true), {0.5, std::nullopt});

@@ -71,6 +71,7 @@ const DomainCase domain_cases[] = {
     {"restart:16", 19, 10, ref::Rounding::nearest, 1, 1024}, {"restart:8", 16, 8, ref::Rounding::truncate, 1, 300},
     {"reinsch", 20, 8, ref::Rounding::nearest, 1, 256},    {"feedback", 20, 18, ref::Rounding::nearest, 1, 128},
     {"reinsch-scaled:8", 18, 8, ref::Rounding::nearest, 1, 256}, {"slerp", 10, 16, ref::Rounding::nearest, 1, 64},
+    {"lookahead:4", 18, 14, ref::Rounding::nearest, 1, 256}, {"lookahead:8", 18, 13, ref::Rounding::truncate, 1, 512},
 };
 
 class SpanBoundHolds : public testing::TestWithParam<DomainCase> {

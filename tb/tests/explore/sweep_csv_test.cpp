@@ -97,7 +97,7 @@ TEST(SweepCsv, ColumnsAreTheDocumentedContract) {
     const Csv csv = parse(summary_text(tiny_sweep(2, false)));
     EXPECT_EQ(csv.columns, summary_columns);
     EXPECT_EQ(csv.comments.at(0), "normgen sweep summary csv");
-    EXPECT_EQ(csv.comments.at(1), "csv_version=2");
+    EXPECT_EQ(csv.comments.at(1), "csv_version=3");
     EXPECT_EQ(csv.comments.at(2), "command=test");
 }
 

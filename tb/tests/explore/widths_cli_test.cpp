@@ -3,11 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 
 #include "tests/cli/run_binary.hpp"
+#include <normgen/explore/adversarial_search.hpp>
+#include <normgen/explore/sweep_grid.hpp>
 #include <normgen/explore/widths_csv.hpp>
 
 using normgen::test::read_file;
@@ -66,7 +70,7 @@ TEST(WidthsCli, CsvHasTheContractColumnsAndOneRowPerFormPixelsKind) {
         EXPECT_NE(std::find(t.columns.begin(), t.columns.end(), column), t.columns.end()) << column;
     EXPECT_EQ(t.columns, normgen::explore::widths_columns);
     ASSERT_EQ(t.rows.size(), 8u);
-    EXPECT_EQ(t.comments.at(1), "csv_version=1");
+    EXPECT_EQ(t.comments.at(1), "csv_version=2");
     const char* kinds[] = {"certified", "unbroken"};
     for (std::size_t i = 0; i < t.rows.size(); ++i) EXPECT_EQ(t.rows[i].at("kind"), kinds[i % 2]);
     for (const auto& row : t.rows) {
@@ -152,6 +156,80 @@ TEST(WidthsCli, MinPixelsSetsTheDomain) {
     EXPECT_LT(std::stoi(b.rows[0].at("cos_width")), std::stoi(a.rows[0].at("cos_width")));
 }
 
+// Every certified row of a widths CSV, run by the sweep on lines the search never saw (fresh random
+// pairs and small-psi lines in random planes, seeds far from the search's) at random lengths
+// 3..n and at n: no line above the row's bound. Returns the certified rows checked.
+int replay_certified_rows(const Table& t, int pairs, std::uint64_t seed) {
+    int checked = 0;
+    for (const auto& row : t.rows) {
+        if (row.at("kind") != "certified") continue;
+        EXPECT_FALSE(row.at("bound_shade8_lsb").empty()) << row.at("form");
+        if (row.at("bound_shade8_lsb").empty()) continue;
+        const long long n = std::stoll(row.at("pixels"));
+        const std::string lines = temp_path("fresh_lines.txt");
+        {
+            std::ofstream out(lines);
+            out.precision(17);
+            auto write = [&](const normgen::ref::Vec3& v) { out << v.x << ',' << v.y << ',' << v.z; };
+            for (int k = 0; k < pairs; ++k) {
+                const auto [a, b] = normgen::explore::random_pair(seed + static_cast<std::uint64_t>(k));
+                write(a), out << ' ', write(b), out << '\n';
+            }
+            for (const auto& l : normgen::explore::random_small_psi_lines(pairs, seed, {0, 179.9}, 0))
+                write(l.na), out << ' ', write(l.nb), out << '\n';
+        }
+        std::mt19937_64 rng(seed + static_cast<std::uint64_t>(n));
+        std::uniform_real_distribution<double> log_length(std::log(3.0), std::log(static_cast<double>(n) + 1));
+        std::string lengths = std::to_string(n);
+        for (int i = 0; i < 4; ++i)
+            lengths += "," + std::to_string(std::clamp(static_cast<long long>(std::exp(log_length(rng))), 3LL, n - 1));
+        const auto replay = run_normgen("sweep --no-progress --forms " + row.at("form") + " --widths " + row.at("width") +
+                                        " --cos-widths " + row.at("cos_width") + " --rounding " + row.at("rounding") +
+                                        " --carry-in " + row.at("carry_in") + " --pixels " + lengths + " --lines " + lines);
+        EXPECT_EQ(replay.exit_code, 0) << replay.err;
+        const Table s = parse(replay.out);
+        EXPECT_EQ(s.rows.size(), static_cast<std::size_t>(2 * pairs * 5));
+        const double bound = std::stod(row.at("bound_shade8_lsb"));
+        for (const auto& line : s.rows)
+            EXPECT_LE(std::stod(line.at("max_err_shade8_lsb")), bound)
+                << row.at("form") << " n " << n << " m " << line.at("pixels") << " psi " << line.at("psi_deg");
+        ++checked;
+    }
+    return checked;
+}
+
+// --objective rate: every row with its depth, clock and rate; the answer is the fastest certified
+// configuration, the look-ahead faster than the patent's loop, and the rows hold on fresh lines.
+TEST(WidthsCli, RateObjectiveRowsCarryTheirRateAndHoldOnFreshLines) {
+    const auto r = run_normgen("widths --no-progress --pixels 48 --forms patent,lookahead:2,lookahead:4 --objective rate --csv -");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Table t = parse(r.out);
+    ASSERT_EQ(t.rows.size(), 6u);
+    EXPECT_NE(std::find(t.comments.begin(), t.comments.end(), "objective=rate"), t.comments.end());
+    std::map<std::string, double> rate;
+    for (const auto& row : t.rows) {
+        EXPECT_GT(std::stod(row.at("depth_levels")), 0) << row.at("form");
+        EXPECT_GT(std::stod(row.at("clock_mhz")), 0) << row.at("form");
+        EXPECT_DOUBLE_EQ(std::stod(row.at("normals_per_s")), std::stod(row.at("clock_mhz")) * 1e6) << row.at("form");
+        if (row.at("kind") == "certified") rate[row.at("form")] = std::stod(row.at("normals_per_s"));
+    }
+    EXPECT_GT(rate.at("lookahead:2"), rate.at("patent"));
+    EXPECT_GT(rate.at("lookahead:4"), rate.at("lookahead:2"));
+    EXPECT_EQ(replay_certified_rows(t, 40, 9100000), 3);
+}
+
+// The default objective is area, as before: no objective key and no rate columns in the table.
+TEST(WidthsCli, AreaIsTheDefaultObjective) {
+    const std::string args = "widths --no-progress --threads 1 --pixels 16 --forms patent,lookahead:2 --psi-max-deg 30";
+    const auto by_default = run_normgen(args), area = run_normgen(args + " --objective area"), rate = run_normgen(args + " --objective rate");
+    ASSERT_EQ(by_default.exit_code, 0) << by_default.err;
+    EXPECT_EQ(by_default.out, area.out);
+    EXPECT_EQ(by_default.out.find("normals/s"), std::string::npos);
+    EXPECT_NE(rate.out.find("normals/s"), std::string::npos) << rate.out;
+    const auto csv = run_normgen(args + " --csv -");
+    for (const std::string& comment : parse(csv.out).comments) EXPECT_NE(comment.rfind("objective=", 0), 0u) << comment;
+}
+
 TEST(WidthsCli, BadInputExitsTwoWithOneLine) {
     const std::pair<const char*, const char*> cases[] = {
         {"", "--pixels is required"},
@@ -169,6 +247,7 @@ TEST(WidthsCli, BadInputExitsTwoWithOneLine) {
         {"--pixels 64 --psi-min-deg 30 --psi-max-deg 20", "--psi-min-deg must not exceed --psi-max-deg"},
         {"--pixels 64 --threads 0", "--threads"},
         {"--pixels 64 --bogus", "--bogus"},
+        {"--pixels 64 --objective speed", "--objective: 'speed' is not one of area, rate, area-per-rate"},
         {"--pixels 64 --csv /nonexistent-dir/x.csv", "--csv"},
     };
     for (const auto& [args, message] : cases) {
@@ -184,7 +263,25 @@ TEST(WidthsCli, HelpListsTheOptions) {
     const auto r = run_normgen("widths --help");
     EXPECT_EQ(r.exit_code, 0);
     for (const char* option : {"--pixels", "--target-shade8", "--target-deg", "--forms", "--psi-max-deg", "--csv", "--threads",
-                               "--no-progress", "--min-pixels", "--setup-error-lsb"})
+                               "--no-progress", "--min-pixels", "--setup-error-lsb", "--objective"})
         EXPECT_NE(r.out.find(option), std::string::npos) << option;
+}
+}  // namespace
+
+namespace {
+// The look-ahead forms' acceptance: certified rows at n = 256 and 1024 by rate, each with depth,
+// clock and rate, holding on lines the search never saw (about 3 minutes on 2 cores).
+TEST(RegressionWidthsCli, LookaheadRateRowsHoldOnLinesTheyNeverSaw) {
+    const auto r = run_normgen("widths --no-progress --pixels 256,1024 --forms patent,lookahead:2,lookahead:4,lookahead:8 "
+                               "--objective rate --csv -");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Table t = parse(r.out);
+    ASSERT_EQ(t.rows.size(), 16u);
+    for (const auto& row : t.rows) {
+        ASSERT_FALSE(row.at("width").empty()) << row.at("form") << " " << row.at("kind") << ": " << row.at("note");
+        EXPECT_GT(std::stod(row.at("normals_per_s")), 0);
+        if (row.at("kind") == "certified") EXPECT_LE(std::stod(row.at("bound_shade8_lsb")), 0.5);
+    }
+    EXPECT_EQ(replay_certified_rows(t, 150, 9900000), 8);
 }
 }  // namespace

@@ -63,6 +63,12 @@ add_test(NAME prior_art_rtl_depth
           --csv ${CMAKE_CURRENT_BINARY_DIR}/prior_art_depth.csv)
 set_tests_properties(prior_art_rtl_depth PROPERTIES LABELS "regression" TIMEOUT 3600)
 
+# The look-ahead forms' pipelined datapath (docs/exploration.md, "Look-ahead forms"): model/rtl's
+# Verilog checked code for code against explore::LookaheadForm under Icarus; its Yosys depth and
+# area against the depth model and cost_ge (tools/lookahead_rtl.py).
+add_executable(lookahead_vectors lookahead_vectors.cpp)
+target_link_libraries(lookahead_vectors PRIVATE normgen_lookahead_rtl)
+
 # --model rtl (docs/rtl.md). The rtl_model_cache_* tests build the cache entries of the
 # configurations the tests use (W = 16/24 x both roundings, W = 24 nearest the default) in
 # build/rtl_cache, and the tests that load them run after them (DEPENDS, through
