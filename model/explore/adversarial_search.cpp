@@ -133,9 +133,9 @@ std::vector<TestLine> probe_lines(const SearchOptions& o, long long pixels) {
     return lines;
 }
 
-// Lines whose span puts cos phi next to a boundary between register 13's codes near 1 (where a
-// coarse coefficient stops rounding to 1, or jumps one code): for a set of angles, the lengths
-// m at which cos(psi / (m - 1)) crosses the boundary, and their neighbours.
+// Lines whose span puts cos phi (cos K phi for lookahead:K) next to a boundary between register
+// 13's codes near 1 (where a coarse coefficient stops rounding to 1, or jumps one code): for a set
+// of angles, the lengths m at which cos(K psi / (m - 1)) crosses the boundary, and their neighbours.
 std::vector<TestLine> code_transition_lines(const SearchOptions& o, const ref::ArithConfig& arith, long long pixels) {
     std::vector<TestLine> lines;
     if (o.min_pixels <= 0 || o.min_pixels >= pixels) return lines;
@@ -146,7 +146,7 @@ std::vector<TestLine> code_transition_lines(const SearchOptions& o, const ref::A
         for (int j = 0; j < 6; ++j) {
             const double boundary = 1 - (j + 0.5) * lsb;
             if (boundary <= 0) break;
-            const double m_star = 1 + psi * radians_per_degree / std::acos(boundary);
+            const double m_star = 1 + o.coefficient_multiple * psi * radians_per_degree / std::acos(boundary);
             for (const double m_real : {std::floor(m_star), std::floor(m_star) + 1}) {
                 if (!(m_real >= static_cast<double>(o.min_pixels) && m_real <= static_cast<double>(pixels))) continue;
                 for (int p = 0; p < 2; ++p)
@@ -312,7 +312,9 @@ SearchResult adversarial_search(const Form& form, const ref::ArithConfig& arith,
         merge_into(total, r, options.target);
         return options.stop_at_break && total.broken;
     };
-    if (merge(worst_of(form, arith, search_lines(arith, pixels, options), options))) return total;
+    SearchOptions own = options;
+    own.coefficient_multiple = form.coefficient_angle_multiple();
+    if (merge(worst_of(form, arith, search_lines(arith, pixels, own), options))) return total;
 
     if (options.local_starts <= 0 || total.lines_tried == 0) return total;
     // Local search from the worst line so far and from the worst lines of a few angle bands.

@@ -53,6 +53,7 @@ struct SearchOptions {
     int local_starts = 4;         // 0: no local search
     int local_evaluations = 400;  // per start
     double density = 1;           // scales the number of dense angles (tests use less)
+    int coefficient_multiple = 1;  // register 13 holds cos(multiple phi): adversarial_search sets the form's
 };
 
 struct SearchResult {

@@ -56,6 +56,8 @@ public:
     // What the bound assumes of the external unit beyond its proven model (empty: nothing); the
     // widths rows say it in their note.
     virtual std::string setup_assumption() const { return ""; }
+    // Register 13 holds cos(multiple phi) (lookahead:K: K); the search aims at its code boundaries.
+    virtual int coefficient_angle_multiple() const { return 1; }
     // Every pixel t = 0 .. n-1 of the line into `metrics`, in order.
     virtual void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const = 0;
 };

@@ -22,6 +22,7 @@ public:
     std::optional<ErrorBound> error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const override;
     std::optional<SetupNeeds> setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const override;
     std::string setup_assumption() const override;
+    int coefficient_angle_multiple() const override { return k_; }
     int k() const { return k_; }
 
 private:

@@ -21,6 +21,9 @@ FORM_COLOURS = {
     "deering:4096": "#e377c2",
     "linear-renorm": "#7f7f7f",
     "slerp": "#17becf",
+    "lookahead:2": "#fdae6b",
+    "lookahead:4": "#e7298a",
+    "lookahead:8": "#000000",
 }
 # Forms not listed above (another parameter) take a colour fixed by their name.
 SPARE_COLOURS = ["#393b79", "#637939", "#8c6d31", "#843c39", "#7b4173", "#3182bd", "#e6550d", "#31a354"]

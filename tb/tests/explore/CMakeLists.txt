@@ -41,3 +41,8 @@ add_executable(bound_tests error_bound_test.cpp lookahead_form_test.cpp new_form
 target_link_libraries(bound_tests PRIVATE normgen_explore GTest::gtest_main)
 gtest_discover_tests(bound_tests TEST_FILTER "-*Regression*" PROPERTIES LABELS "unit")
 gtest_discover_tests(bound_tests TEST_FILTER "*Regression*" PROPERTIES LABELS "regression")
+
+# The area-rate fronts of the certified configurations, for docs/figures/area_rate.png
+# (tools/plots/plot_area_rate.py).
+add_executable(certified_front certified_front.cpp)
+target_link_libraries(certified_front PRIVATE normgen_explore)

@@ -68,6 +68,19 @@ set_tests_properties(prior_art_rtl_depth PROPERTIES LABELS "regression" TIMEOUT 
 # area against the depth model and cost_ge (tools/lookahead_rtl.py).
 add_executable(lookahead_vectors lookahead_vectors.cpp)
 target_link_libraries(lookahead_vectors PRIVATE normgen_lookahead_rtl)
+set(lookahead_rtl ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/lookahead_rtl.py --normgen $<TARGET_FILE:normgen>
+    --vectors $<TARGET_FILE:lookahead_vectors>)
+add_test(NAME lookahead_rtl_check
+  COMMAND ${lookahead_rtl} --check --no-synth --config 12,10,2 --config 16,16,1,truncate,0 --config 14,13,4,nearest,0
+          --config 10,7,8,truncate,1 --config 20,22,3 --work ${CMAKE_CURRENT_BINARY_DIR}/lookahead_check)
+set_tests_properties(lookahead_rtl_check PROPERTIES LABELS "integration")
+# The certified answers of `normgen widths --pixels 256,1024 --forms patent,lookahead:2,lookahead:4,lookahead:8
+# --objective rate` (docs/exploration.md): Icarus on 1024-pixel lines, then Yosys depth within 15 % of the model.
+add_test(NAME lookahead_rtl_depth
+  COMMAND ${lookahead_rtl} --check --pixels 1024 --lines 12 --config 27,26,1 --config 31,30,1 --config 25,24,2
+          --config 28,30,2 --config 22,25,4 --config 26,28,4 --config 20,23,8 --config 24,27,8 --max-depth-error 0.15
+          --work ${CMAKE_CURRENT_BINARY_DIR}/lookahead_depth --csv ${CMAKE_CURRENT_BINARY_DIR}/lookahead_depth.csv)
+set_tests_properties(lookahead_rtl_depth PROPERTIES LABELS "regression" TIMEOUT 3600)
 
 # --model rtl (docs/rtl.md). The rtl_model_cache_* tests build the cache entries of the
 # configurations the tests use (W = 16/24 x both roundings, W = 24 nearest the default) in
