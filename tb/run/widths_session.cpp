@@ -133,7 +133,9 @@ void widths_session(const WidthsJob& job, std::ostream& standard_output) {
             const std::vector<explore::Candidate>& patent = reference_n->second;
             for (const explore::WidthTarget& target : job.targets) {
                 q.target = target;
-                const auto reference = explore::cheapest_certified(patent, target);
+                const auto reference = job.objective == explore::Objective::area
+                                           ? explore::cheapest_certified(patent, target)
+                                           : explore::cheapest_certified(explore::ordered_for(patent, job.objective), target);
                 for (const explore::WidthAnswer& a : explore::choose_widths(q, all)) {
                     explore::WidthsRow row{form->name(), n, target, form.get(), a, q.domain, std::nullopt};
                     if (reference) row.patent_total_cost_ge = reference->total_cost_ge;
