@@ -41,6 +41,10 @@ int command_widths(const Args& args) {
         ->capture_default_str();
     app.add_option("--psi-max-deg", r.psi_max_deg, "lines with psi up to this angle, degrees, 0..179.9")->option_text("DEG")->check(number_in("--psi-max-deg", 0.0, explore::max_psi_deg))
         ->capture_default_str();
+    app.add_option("--objective", r.objective,
+                   "which answer: area (lowest total GE), rate (most normals/s), area-per-rate (lowest GE per normal/s)")
+        ->option_text("area|rate|area-per-rate")
+        ->capture_default_str();
     app.add_option("--csv", r.csv, "the CSV into this file; - : the CSV alone on standard output (default: a table there)")
         ->option_text("FILE");
     app.add_option("--threads", r.threads, "search threads, 1..256 (default: all cores)")->option_text("T")->check(integer_in("--threads", 1, 256));
