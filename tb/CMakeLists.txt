@@ -2,6 +2,7 @@
 include_directories(${PROJECT_SOURCE_DIR}/tb)
 add_subdirectory(report)
 add_subdirectory(trace)
+add_subdirectory(coverage)
 add_subdirectory(sim)
 add_subdirectory(output)
 add_subdirectory(tlm)

@@ -4,16 +4,20 @@
 
 namespace normgen::rtl {
 
-VerilatedDevice::VerilatedDevice(sc_core::sc_module_name name, const DeviceConfig& config)
-    : sc_module(name), config_(config), twin_("twin", config) {
+VerilatedDevice::VerilatedDevice(sc_core::sc_module_name name, const DeviceConfig& config, std::string coverage_file)
+    : sc_module(name), config_(config), twin_("twin", config), coverage_file_(std::move(coverage_file)) {
 #define NORMGEN_INPUT_PORT(name, carries, driven_by, idle) NORMGEN_IF_INPUT(driven_by, name, )
     pin::spawn_method(*this, &VerilatedDevice::evaluate, "evaluate", {NORMGEN_PINS(NORMGEN_INPUT_PORT)});
 #undef NORMGEN_INPUT_PORT
 }
 
 void VerilatedDevice::end_of_elaboration() {
-    library_ = verilated_library(device_verilog(twin_.device(), verilog_header(config_)), config_);
+    library_ = verilated_library(device_verilog(twin_.device(), verilog_header(config_)), config_, !coverage_file_.empty());
     model_ = std::make_unique<VerilatedModel>(library_);
+}
+
+VerilatedDevice::~VerilatedDevice() {
+    if (model_ && !coverage_file_.empty()) model_->write_coverage(coverage_file_);
 }
 
 void VerilatedDevice::evaluate() {

@@ -15,7 +15,10 @@ namespace normgen::rtl {
 
 class VerilatedDevice : public sc_core::sc_module, public pin::DevicePorts {
 public:
-    VerilatedDevice(sc_core::sc_module_name name, const DeviceConfig& config);
+    // `coverage_file` not empty: Verilated with --coverage, and Verilator's coverage.dat of the run
+    // written there when the device is destroyed (tools/coverage.py merges it, docs/coverage.md).
+    VerilatedDevice(sc_core::sc_module_name name, const DeviceConfig& config, std::string coverage_file = "");
+    ~VerilatedDevice() override;
 
     const DeviceConfig& config() const { return config_; }
     const std::filesystem::path& library() const { return library_; }  // set once elaborated
@@ -29,6 +32,7 @@ private:
     DeviceConfig config_;
     DeviceHarness twin_;
     std::filesystem::path library_;
+    std::string coverage_file_;
     std::unique_ptr<VerilatedModel> model_;
 };
 

@@ -131,7 +131,7 @@ std::vector<std::string> compiler() {
 std::string mask(int width) { return width >= 64 ? "~0ULL" : "0x" + hex((1ULL << width) - 1) + "ULL"; }
 
 // The C-ABI glue for the Verilated top of this configuration.
-std::string glue(const DeviceConfig& config) {
+std::string glue(const DeviceConfig& config, bool coverage) {
     const int w = config.arith.width, c = config.arith.cos_width, k = config.counter_width;
     const auto bits = [&](pin::Carries carries) {
         return carries == pin::Carries::normal ? w : carries == pin::Carries::cos ? c : carries == pin::Carries::count ? k : 1;
@@ -157,6 +157,9 @@ std::string glue(const DeviceConfig& config) {
         if (p.driven_by == pin::DrivenBy::device)
             s << "    out[" << out++ << "] = " << (p.carries == pin::Carries::wire ? std::string("d.") + p.name : std::string("signed_code(d.") + p.name + ")") << ";\n";
     s << "}\n";
+    if (coverage)
+        s << "EXPORT void normgen_rtl_write_coverage(void* m, const char* path) {\n"
+             "    static_cast<Model*>(m)->context.coveragep()->write(path);\n}\n";
     return s.str();
 }
 
@@ -200,13 +203,16 @@ void move_into_place(const fs::path& dir, const fs::path& entry, const char* mar
 
 // Verilator's runtime (verilated.cpp, verilated_threads.cpp), compiled once for this Verilator
 // and compiler and linked into every library: half of an entry's build time.
-fs::path runtime_objects(const fs::path& cache, const std::string& key_text, const std::string& root) {
+fs::path runtime_objects(const fs::path& cache, const std::string& key_text, const std::string& root, bool coverage) {
     const fs::path entry = cache / ("runtime-" + hex(fnv1a(key_text + '\n' + root)));
     if (fs::exists(entry / "verilated_threads.o")) return entry;
     const fs::path dir = build_directory(cache), log = dir / "build.log";
     const RemovedOnSignal removed(dir);
-    for (const char* name : {"verilated", "verilated_threads"}) {
+    std::vector<const char*> names{"verilated", "verilated_threads"};
+    if (coverage) names.insert(names.begin(), "verilated_cov");  // verilated_threads.o last: the entry's marker
+    for (const char* name : names) {
         std::vector<std::string> cxx = compile_command(root, "");
+        if (coverage) cxx.push_back("-DVM_COVERAGE=1");
         cxx.insert(cxx.end(), {"-c", root + "/include/" + name + ".cpp", "-o", (dir / (std::string(name) + ".o")).string()});
         if (run_logged(cxx, log) != 0)
             throw failure("compiling the Verilated device failed (" + cxx[0] + ", log: " + log.string() + ")");
@@ -217,10 +223,11 @@ fs::path runtime_objects(const fs::path& cache, const std::string& key_text, con
 
 // Writes the sources into `dir`, Verilates and compiles them, with the runtime, into dir/device.so.
 void build(const std::vector<VerilogFile>& files, const std::string& glue_text, const fs::path& dir,
-           const std::string& root, const fs::path& runtime) {
+           const std::string& root, const fs::path& runtime, bool coverage) {
     const fs::path log = dir / "build.log";
     std::vector<std::string> verilator{"verilator", "--cc", "-O3", "--top-module", top_module, "--prefix", "Vdevice",
                                        "-Mdir", (dir / "obj").string()};
+    if (coverage) verilator.push_back("--coverage");
     for (const VerilogFile& f : files) {
         if (f.name == "files.f") continue;
         std::ofstream(dir / f.name) << f.text;
@@ -236,6 +243,7 @@ void build(const std::vector<VerilogFile>& files, const std::string& glue_text, 
 
     std::vector<std::string> cxx = compile_command(root, (dir / "obj").string());
     cxx.insert(cxx.end(), {"-shared", "-Wl,-Bsymbolic"});
+    if (coverage) cxx.push_back("-DVM_COVERAGE=1");
     std::vector<std::string> sources;
     for (const auto& entry : fs::directory_iterator(dir / "obj"))
         if (entry.path().extension() == ".cpp") sources.push_back(entry.path().string());
@@ -243,6 +251,7 @@ void build(const std::vector<VerilogFile>& files, const std::string& glue_text, 
     sources.push_back((dir / "glue.cpp").string());
     sources.push_back((runtime / "verilated.o").string());
     sources.push_back((runtime / "verilated_threads.o").string());
+    if (coverage) sources.push_back((runtime / "verilated_cov.o").string());
     cxx.insert(cxx.end(), sources.begin(), sources.end());
     cxx.insert(cxx.end(), {"-o", (dir / library_name).string()});
     if (run_logged(cxx, log) != 0)
@@ -260,7 +269,7 @@ fs::path rtl_cache_directory() {
     return fs::path(environment("HOME")) / ".cache" / "normgen" / "rtl";
 }
 
-fs::path verilated_library(const std::vector<VerilogFile>& files, const DeviceConfig& config) {
+fs::path verilated_library(const std::vector<VerilogFile>& files, const DeviceConfig& config, bool coverage) {
     if (!on_path("verilator")) throw failure("verilator not found on PATH (tools/setup.sh installs it)");
     const std::vector<std::string> cxx = compiler();
     if (!on_path(cxx.front())) throw failure("C++ compiler '" + cxx.front() + "' not found (set CXX)");
@@ -271,8 +280,8 @@ fs::path verilated_library(const std::vector<VerilogFile>& files, const DeviceCo
         throw failure("cannot create the cache directory '" + cache.string() + "': " + error.message() + ": " + set_cache_hint());
 
     const std::string version = first_line_of({"verilator", "--version"});
-    const std::string glue_text = glue(config);
-    const std::string tools = std::string(recipe) + '\n' + version + '\n' + environment("CXX");
+    const std::string glue_text = glue(config, coverage);
+    const std::string tools = std::string(recipe) + (coverage ? " --coverage" : "") + '\n' + version + '\n' + environment("CXX");
     std::uint64_t key = fnv1a(tools + '\n' + glue_text);
     for (const VerilogFile& f : files) key = fnv1a(f.name + '\n' + f.text, key);
     const fs::path entry = cache / hex(key), library = entry / library_name;
@@ -297,10 +306,10 @@ fs::path verilated_library(const std::vector<VerilogFile>& files, const DeviceCo
     std::cerr << "normgen: building the Verilated device (first use of this configuration, about 15 s) into "
               << entry.string() << std::endl;
     const std::string root = first_line_of({"verilator", "--getenv", "VERILATOR_ROOT"});
-    const fs::path runtime = runtime_objects(cache, tools, root);
+    const fs::path runtime = runtime_objects(cache, tools, root, coverage);
     const fs::path dir = build_directory(cache);
     const RemovedOnSignal removed(dir);
-    build(files, glue_text, dir, root, runtime);
+    build(files, glue_text, dir, root, runtime, coverage);
     move_into_place(dir, entry, library_name);
     return library;
 }
@@ -315,7 +324,14 @@ VerilatedModel::VerilatedModel(const fs::path& library) {
         dlclose(library_);
         throw failure("'" + library.string() + "' lacks the normgen_rtl_* functions");
     }
+    write_coverage_ = reinterpret_cast<decltype(write_coverage_)>(dlsym(library_, "normgen_rtl_write_coverage"));
     instance_ = create();
+}
+
+bool VerilatedModel::write_coverage(const std::string& path) const {
+    if (!write_coverage_) return false;
+    write_coverage_(instance_, path.c_str());
+    return true;
 }
 
 VerilatedModel::~VerilatedModel() {

@@ -26,7 +26,10 @@ std::filesystem::path rtl_cache_directory();
 // built into a temporary directory beside the entries and renamed into place, so processes
 // building the same entry at once leave one complete entry. Throws std::runtime_error, one line,
 // when verilator or the compiler is missing or fails (the build log's path in the message).
-std::filesystem::path verilated_library(const std::vector<VerilogFile>& files, const DeviceConfig& config);
+// `coverage`: Verilated with --coverage (line, toggle, branch points; its own cache entry), the
+// library then exports normgen_rtl_write_coverage.
+std::filesystem::path verilated_library(const std::vector<VerilogFile>& files, const DeviceConfig& config,
+                                        bool coverage = false);
 
 // One instance of the Verilated device in a loaded library.
 class VerilatedModel {
@@ -41,12 +44,16 @@ public:
     void eval(const std::uint64_t (&in)[glue_inputs], std::int64_t (&out)[glue_outputs]) {
         eval_(instance_, in, out);
     }
+    // Verilator's coverage counts so far, as its coverage.dat, to `path`; false for a library
+    // built without coverage.
+    bool write_coverage(const std::string& path) const;
 
 private:
     void* library_ = nullptr;
     void* instance_ = nullptr;
     void (*eval_)(void*, const std::uint64_t*, std::int64_t*) = nullptr;
     void (*destroy_)(void*) = nullptr;
+    void (*write_coverage_)(void*, const char*) = nullptr;
 };
 
 }  // namespace normgen::rtl

@@ -4,6 +4,7 @@
 #include "run/compare_session.hpp"
 #include "cli/device_options.hpp"
 #include "output/standard_output.hpp"
+#include "coverage/output.hpp"
 
 namespace normgen::cli {
 
@@ -24,9 +25,11 @@ int command_compare(const Args& args) {
     o.value("--reset-fraction", "F", "share of lines reset mid-way, 0..1 (default 0.05)");
     o.value("--show", "D", "differences printed (default 10)");
     o.flag("--quiet", "no report on standard output; errors and the exit code stay");
+    o.value("--coverage", "FILE", "write the run's functional coverage to FILE, UCIS XML (docs/coverage.md)");
     if (const auto done = o.parse(args)) return *done;
     const tb::CompareJob job = tb::compare_job(o);
-    return tb::compare_session(job, output::report_stream(o.flag("--quiet")));
+    const coverage::CommandCoverage coverage(o.value("--coverage"));
+    return coverage.finish(tb::compare_session(job, output::report_stream(o.flag("--quiet"))));
 }
 
 }  // namespace normgen::cli

@@ -4,6 +4,7 @@
 #include "cli/device_options.hpp"
 #include "run/run_command.hpp"
 #include "output/standard_output.hpp"
+#include "coverage/output.hpp"
 
 namespace normgen::cli {
 
@@ -66,6 +67,7 @@ void add_options(CommandLine& c) {
             "(docs/tlm.md), or the generated Verilog, Verilated, on the same pins (zero delays; cache "
             "NORMGEN_RTL_CACHE, docs/rtl.md)", group);
     c.value("--quantum-ns", "Q", "--model tlm: run the initiator decoupled with this global quantum", group);
+    c.value("--coverage", "FILE", "write the run's functional coverage to FILE, UCIS XML (docs/coverage.md)");
 }
 
 }  // namespace
@@ -79,7 +81,8 @@ int command_run(const Args& args) {
     add_options(o);
     if (const auto done = o.parse(args)) return *done;
     const tb::RunCommand run = tb::run_command(o);
-    return tb::run_session(run.request, run.files, run.layout, output::report_stream(o.flag("--quiet")));
+    const coverage::CommandCoverage coverage(o.value("--coverage"));
+    return coverage.finish(tb::run_session(run.request, run.files, run.layout, output::report_stream(o.flag("--quiet"))));
 }
 
 }  // namespace normgen::cli

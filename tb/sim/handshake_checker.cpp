@@ -1,6 +1,8 @@
 #include "sim/handshake_checker.hpp"
 
 #include <normgen/pin/process.hpp>
+#include "coverage/handshake.hpp"
+#include "coverage/misuse.hpp"
 
 namespace normgen::tb {
 
@@ -32,11 +34,16 @@ void HandshakeChecker::begin_line(const LineJob& job) {
     job_ = job;
     strobes_ = 0;
     strobe_in_line_ = false;
+    coverage::sample_line_start(lines_begun_++ == 0 ? coverage::LineStart::first
+                                : reset_since_line_ ? coverage::LineStart::after_reset
+                                                    : coverage::LineStart::back_to_back);
+    reset_since_line_ = false;
 }
 
 void HandshakeChecker::end_line(LineEnd how) {
     if (!job_) return;
     figures_.strobes_per_line.push_back(strobes_);
+    coverage::sample_misuse(*job_, how);
     if (how == LineEnd::finished && strobes_ != job_->expected_strobes)
         errors_.error("strobe-count", "line of n=" + std::to_string(job_->setup.pixels) + " gave " +
                                           std::to_string(strobes_) + " strobes on 34, expected " +
@@ -45,6 +52,7 @@ void HandshakeChecker::end_line(LineEnd how) {
 }
 
 void HandshakeChecker::on_start() {
+    coverage::sample_start(pin_35_busy.read());
     if (pin_35_busy.read()) errors_.error("start-while-busy", "Start on 31 at " + sc_time_stamp().to_string() + " while 35 = 1");
     start_seen_ = true;
     start_time_ = sc_time_stamp();
@@ -54,10 +62,18 @@ void HandshakeChecker::on_reset_release() {
     if (pin_35_busy.read())
         errors_.error("busy-through-reset", "35 = 1 after the reset pulse on 33 ended at " + sc_time_stamp().to_string());
     start_seen_ = false;
+    reset_since_line_ = true;
+}
+
+void HandshakeChecker::sample_pins() {
+    const int now = 2 * pin_34_valid.read() + pin_35_busy.read();
+    if (now != pins_34_35_) coverage::sample_handshake_transition(pins_34_35_, now);
+    pins_34_35_ = now;
 }
 
 void HandshakeChecker::on_valid() {
     const sc_time now = sc_time_stamp();
+    sample_pins();
     if (!pin_34_valid.read()) {
         figures_.strobe_width.add(now - strobe_rise_);
         return;
@@ -72,6 +88,7 @@ void HandshakeChecker::on_valid() {
 
 void HandshakeChecker::on_busy() {
     const sc_time now = sc_time_stamp();
+    sample_pins();
     if (pin_35_busy.read()) {
         if (!start_seen_)
             errors_.error("busy-without-start", "35 rose at " + now.to_string() + " with no Start on 31");
@@ -80,6 +97,11 @@ void HandshakeChecker::on_busy() {
         return;
     }
     if (strobe_in_line_ && pin_33_reset_n.read()) figures_.last_strobe_to_idle.add(now - last_strobe_);
+    using coverage::BusyFall;
+    if (!pin_33_reset_n.read())
+        coverage::sample_busy_fall(strobe_in_line_ ? BusyFall::by_reset_mid_line : BusyFall::by_reset_before_strobe);
+    else if (!pin_34_valid.read())
+        coverage::sample_busy_fall(strobe_in_line_ ? BusyFall::after_last_strobe : BusyFall::without_strobe);
     strobe_in_line_ = false;
     start_seen_ = false;
 }

@@ -41,12 +41,16 @@ private:
     void on_reset_release();
     void on_valid();
     void on_busy();
+    void sample_pins();  // the functional coverage of (34, 35)
 
     std::optional<LineJob> job_;
     bool start_seen_ = false;
     long long strobes_ = 0;
     sc_core::sc_time start_time_, last_strobe_, strobe_rise_;
     bool strobe_in_line_ = false;
+    int pins_34_35_ = 0;  // 2 * 34 + 35 as last sampled
+    long long lines_begun_ = 0;
+    bool reset_since_line_ = false;
     HandshakeFigures figures_;
     ErrorLog errors_{"handshake"};
 };

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "coverage/line.hpp"
+
 namespace normgen::tb {
 
 namespace {
@@ -20,6 +22,7 @@ Scoreboard::Scoreboard(const DeviceConfig& config, bool keep_records, RowFilter 
 
 void Scoreboard::begin_line(const LineJob& job) {
     job_ = job;
+    coverage::sample_line(job.setup, config_.max_pixels());
     reference_ = std::make_unique<ref::ReferenceDatapath>(job.setup, config_.arith, /*track_wraps=*/true);
     if (!keep_records_) return;
     // Rows t = 0 and 1 as make_record makes them; the strobes' rows (or their summary) follow.

@@ -6,6 +6,9 @@
 
 #include <normgen/pin/device_trace.hpp>
 #include <normgen/ref/input_error.hpp>
+#include "coverage/configuration.hpp"
+#include "coverage/model.hpp"
+#include "coverage/timing.hpp"
 #include "sim/main_stack_bounds.hpp"
 
 namespace normgen::tb {
@@ -24,7 +27,9 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
       options_(checked(o)),
       pin_device_(o.model == DeviceModel::pin ? std::make_unique<pin::NormalsDevice>("device", o.config, o.delays)
                                               : nullptr),
-      rtl_device_(o.model == DeviceModel::rtl ? std::make_unique<rtl::VerilatedDevice>("device", o.config) : nullptr),
+      rtl_device_(o.model == DeviceModel::rtl
+                      ? std::make_unique<rtl::VerilatedDevice>("device", o.config, coverage::verilator_coverage_file())
+                      : nullptr),
       clock_("clock_32", o.clock_period),
       driver_("driver", o.clock_period, o.timing),
       monitor_("monitor"),
@@ -35,6 +40,8 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
     for (sc_core::sc_module* user : std::initializer_list<sc_core::sc_module*>{&driver_, &monitor_, &checker_, &protocol_checker_})
         pins_.bind(*user);
     clock_.clock(pins_.pin_32_clock);
+    coverage::sample_configuration(o.config, o.model == DeviceModel::rtl ? coverage::DeviceSlot::rtl : coverage::DeviceSlot::pin);
+    coverage::sample_delay_profile(o.delays, o.config.arith.width);
 
     driver_.set_clock(clock_);
     driver_.add_listener(scoreboard_);

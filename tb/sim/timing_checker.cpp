@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <normgen/ref/fixed_point.hpp>
+#include "coverage/timing.hpp"
 
 namespace normgen::tb {
 
@@ -146,6 +147,7 @@ void TimingChecker::finish_clock_edge() {
             else if (stored == pin)
                 outcome = Op10Outcome::pin_data;
             op10_.push_back({w->name, w->figure_register, e->time, outcome, w->mux_change, busy_fell_by_reset_});
+            coverage::sample_op10(op10_.back());
         }
         w->edges.clear();
     }

@@ -6,6 +6,8 @@
 #include <normgen/tlm/line_timing.hpp>
 #include <normgen/pin/process.hpp>
 #include <normgen/tlm/register_map.hpp>
+#include "coverage/line.hpp"
+#include "coverage/tlm.hpp"
 
 namespace normgen::tb {
 
@@ -21,6 +23,7 @@ LineInitiator::LineInitiator(sc_core::sc_module_name name, std::optional<sc_time
         keeper_.reset();
     }
     pin::spawn_thread(*this, &LineInitiator::run, "run");
+    coverage::sample_tlm_decoupling(decoupled_);
 }
 
 sc_time LineInitiator::now() const { return decoupled_ ? keeper_.get_current_time() : sc_core::sc_time_stamp(); }
@@ -51,6 +54,7 @@ tlm::tlm_response_status LineInitiator::access(tlm::tlm_command command, std::ui
     tx.set_data_length(4);
     tx.set_streaming_width(4);
     tx.set_byte_enable_ptr(nullptr);
+    coverage::sample_tlm_access(command == tlm::TLM_WRITE_COMMAND, address, value);
     transport(tx);
     value = std::uint32_t{data[0]} | std::uint32_t{data[1]} << 8 | std::uint32_t{data[2]} << 16 |
             std::uint32_t{data[3]} << 24;
@@ -89,6 +93,7 @@ tlm::tlm_response_status LineInitiator::write(std::uint32_t address, std::uint32
 
 void LineInitiator::run_line(const TlmLine& line, TlmLineOutcome& out) {
     const ref::LineSetup& s = line.setup;
+    coverage::sample_line(s, std::nullopt);
     auto write_64 = [this](std::uint32_t lo, ref::code_t code) {
         write(lo, static_cast<std::uint32_t>(code));
         write(lo + 4, static_cast<std::uint32_t>(static_cast<std::uint64_t>(code) >> 32));
@@ -102,6 +107,7 @@ void LineInitiator::run_line(const TlmLine& line, TlmLineOutcome& out) {
     advance_to_phase(line.start_phase);
     out.start_time = now();
     out.start_response = write(reg::control, tlm_model::control_bits::start);
+    coverage::sample_tlm_start(out.start_response != tlm::TLM_OK_RESPONSE);
     if (line.reset_after) {
         advance(*line.reset_after);
         advance_to_phase(line.reset_phase);
@@ -112,6 +118,7 @@ void LineInitiator::run_line(const TlmLine& line, TlmLineOutcome& out) {
                tlm_model::strobes_for_count(static_cast<std::uint32_t>(s.counter), counter_width_) <=
                    static_cast<long long>(fifo_depth_)) {
         out.strobes = read(reg::done);  // stalls until 35 falls: the whole line is in the FIFO
+        coverage::sample_tlm_fifo(out.strobes, false, fifo_depth_);
         read_blocks(out.strobes, out);
     } else {
         read_words(out);
@@ -119,6 +126,8 @@ void LineInitiator::run_line(const TlmLine& line, TlmLineOutcome& out) {
     }
     out.done_time = now();
     out.status = read(reg::status);
+    coverage::sample_tlm_fifo(out.status >> bits::fifo_level_shift, out.status & bits::fifo_overflow,
+                              fifo_depth_ ? std::optional<std::uint64_t>(fifo_depth_) : std::nullopt);
 }
 
 void LineInitiator::read_words(TlmLineOutcome& out) {
@@ -156,6 +165,8 @@ void LineInitiator::read_blocks(std::uint32_t count, TlmLineOutcome& out) {
         tx.set_data_length(k * reg::block_record);
         tx.set_streaming_width(k * reg::block_record);
         tx.set_byte_enable_ptr(nullptr);
+        coverage::sample_tlm_access(false, reg::result_block, 0);
+        coverage::sample_tlm_block(k);
         transport(tx);
         if (tx.is_response_error()) return;
         const sc_time done = now();  // every normal of the burst arrived with it

@@ -3,6 +3,7 @@
 #include "sim/main_stack_bounds.hpp"
 #include <normgen/tlm/normals_tlm_model.hpp>
 #include "tlm/pin_transactor.hpp"
+#include "coverage/configuration.hpp"
 
 namespace normgen::tb {
 
@@ -10,6 +11,7 @@ using sc_core::sc_time;
 
 TlmBench::TlmBench(sc_core::sc_module_name name, const TlmBenchOptions& o, const std::vector<TlmRun>& runs)
     : sc_module(name), options_(o) {
+    coverage::sample_configuration(o.config, coverage::DeviceSlot::tlm);
     for (const TlmRun& r : runs) {
         const bool model = r.target == TlmTarget::tlm_model;
         const std::string suffix = std::to_string(targets_.size());

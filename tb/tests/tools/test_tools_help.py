@@ -9,7 +9,7 @@ import unittest
 
 TOOLS = os.environ["NORMGEN_TOOLS"]
 COMMANDS = ["cluster_sweep.py", "plot_line.py", "render.py", "rtl_equivalence.py", "sweep_numpy_baseline.py",
-            "synth.py", "mutation.py", "bench/plot_bench.py", "plots/make_figures.py", "plots/plot_widths.py",
+            "synth.py", "mutation.py", "coverage.py", "bench/plot_bench.py", "plots/make_figures.py", "plots/plot_widths.py",
             "plots/widths_table.py", "vcd/edges.py", "vcd/fig5.py", "vcd/fig5_wavedrom.py"]
 MODULES = ["plots/plot_error_along_line.py", "plots/plot_error_vs_pixels.py", "plots/plot_forms_vs_width.py",
            "plots/plot_heatmap.py", "plots/plot_pareto.py", "plots/style.py", "plots/sweep_csv.py",

@@ -1,0 +1,99 @@
+// The monitors and checkers sample the coverage model as they see the events: a pin-level run
+// fills line, configuration and handshake; a faulty device that strobes 34 with 35 low hits the
+// illegal bin (each test its own process: SystemC elaborates once).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "coverage/model.hpp"
+#include "coverage/ucis_xml.hpp"
+#include "sim/handshake_checker.hpp"
+#include "sim/testbench.hpp"
+#include <normgen/pin/process.hpp>
+#include <normgen/ref/line_setup.hpp>
+
+using namespace normgen;
+using namespace normgen::coverage;
+
+namespace {
+long long count_of(const Covergroup& g, const std::string& coverpoint, const std::string& bin) {
+    for (const Coverpoint& cp : g.coverpoints())
+        if (cp.name() == coverpoint)
+            for (const Bin& b : cp.bins())
+                if (b.name == bin) return b.count;
+    ADD_FAILURE() << "no bin " << coverpoint << "." << bin;
+    return -1;
+}
+
+long long cross_count(const Covergroup& g, const std::string& bin) {
+    for (const auto& [name, count] : g.crosses()[0].bins)
+        if (name == bin) return count;
+    ADD_FAILURE() << "no cross bin " << bin;
+    return -1;
+}
+
+// Strobes 34 once while 35 stays low: what the handshake forbids.
+struct FaultyDevice : sc_core::sc_module, pin::DevicePorts {
+    explicit FaultyDevice(sc_core::sc_module_name name) : sc_module(name) { pin::spawn_thread(*this, &FaultyDevice::run, "run"); }
+    void run() {
+        wait(100, sc_core::SC_NS);
+        pin_34_valid.write(true);
+        wait(50, sc_core::SC_NS);
+        pin_34_valid.write(false);
+    }
+};
+}  // namespace
+
+TEST(CoverageSampling, APinLevelRunFillsLineConfigurationAndHandshakeFromTheCheckers) {
+    activate();
+    tb::TestbenchOptions o;
+    o.config = DeviceConfig::preset("corrected");
+    o.config.arith.width = o.config.arith.cos_width = 16;
+    tb::Testbench bench("bench", o);
+    const auto add = [&](ref::Vec3 na, ref::Vec3 nb, long long n) {
+        const ref::LineSetup s = ref::setup_line(na, nb, n, o.config);
+        bench.add_line({s, o.config.variant.strobes_per_line(n)});
+    };
+    add({0, 0, 1}, {0, 0, 1}, 3);      // psi 0
+    add({0, 0, 1}, {0.6, 0.8, 0}, 40);  // psi 90 degrees
+    ASSERT_EQ(bench.run().errors, 0);
+    const Model& m = model();
+    EXPECT_EQ(count_of(m.line, "psi", "zero"), 1);
+    EXPECT_EQ(count_of(m.line, "psi", "45_to_135deg"), 1);
+    EXPECT_EQ(count_of(m.line, "span", "9_to_64"), 1);
+    EXPECT_EQ(cross_count(m.line, "<zero,3>"), 1);
+    EXPECT_EQ(cross_count(m.line, "<45_to_135deg,9_to_64>"), 1);
+    EXPECT_EQ(count_of(m.configuration, "width", "16_to_32"), 1);
+    EXPECT_EQ(count_of(m.configuration, "variant", "corrected"), 1);
+    EXPECT_EQ(count_of(m.configuration, "model", "pin"), 1);
+    EXPECT_EQ(count_of(m.handshake, "transition_34_35", "idle_to_busy"), 2);
+    const long long strobes = o.config.variant.strobes_per_line(3) + o.config.variant.strobes_per_line(40);
+    EXPECT_EQ(count_of(m.handshake, "transition_34_35", "busy_to_strobe"), strobes);
+    EXPECT_EQ(count_of(m.handshake, "line_start", "first"), 1);
+    EXPECT_EQ(count_of(m.handshake, "line_start", "back_to_back"), 1);
+    EXPECT_EQ(count_of(m.handshake, "busy_fall", "after_last_strobe"), 2);
+    EXPECT_EQ(count_of(m.timing, "delay_profile", "zero"), 1);
+    for (const Covergroup* g : m.all()) EXPECT_TRUE(g->illegal_hits().empty()) << g->name();
+}
+
+// NORMGEN_FAULTY_COVERAGE=FILE: the database of this run goes to FILE (test_coverage_tool.py feeds
+// it to tools/coverage.py), never into a suite's NORMGEN_COVERAGE_DIR, whose report it would fail.
+TEST(CoverageSampling, AStrobeWhileIdleHitsTheIllegalBinAsTheCheckerReportsIt) {
+    unsetenv("NORMGEN_COVERAGE_DIR");
+    activate();
+    sc_core::sc_report_handler::set_actions(sc_core::SC_ERROR, sc_core::SC_DISPLAY | sc_core::SC_LOG);
+    pin::PinBundle pins;
+    FaultyDevice device("device");
+    tb::HandshakeChecker checker("checker");
+    pins.bind(device);
+    pins.bind(checker);
+    sc_core::sc_start(1, sc_core::SC_US);
+    EXPECT_EQ(checker.errors().count(), 2);  // strobe-while-idle, strobe-without-start
+    EXPECT_EQ(count_of(model().handshake, "transition_34_35", "strobe_while_idle"), 1);
+    EXPECT_EQ(count_of(model().handshake, "transition_34_35", "strobe_fall_after_busy"), 1);
+    ASSERT_EQ(model().handshake.illegal_hits().size(), 1u);
+    EXPECT_EQ(model().handshake.illegal_hits()[0], "handshake.transition_34_35.strobe_while_idle");
+    if (const char* file = std::getenv("NORMGEN_FAULTY_COVERAGE")) {
+        EXPECT_TRUE(write_ucis_file(model(), file, "faulty device"));
+    }
+}
