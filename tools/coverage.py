@@ -40,12 +40,12 @@ class InputProblem(Exception):
 
 def database_files(paths, out):
     """The *.xml and *.dat files of `paths` (files as given, directories searched, sorted; the
-    report's own directory `out` left out)."""
-    files, out = [], out.resolve()
+    report's own merged.xml in `out` left out)."""
+    files, merged = [], (out / "merged.xml").resolve()
     for p in map(pathlib.Path, paths):
         if p.is_dir():
             files += sorted(f for f in p.rglob("*") if f.suffix in (".xml", ".dat") and f.is_file()
-                            and out not in f.resolve().parents)
+                            and f.resolve() != merged)
         elif p.is_file():
             files.append(p)
         else:
@@ -127,14 +127,15 @@ def accepted_holes(plan_path, plan):
 
 
 def illegal_sources(files, dbs, goals):
-    """illegal bin -> the databases that hit it, by file name and their history node's test."""
+    """illegal bin -> [(database and its test, whether that run passed)] of the databases that hit it."""
     where = {}
     for f, db in zip(files, dbs):
         nodes = list(db.historyNodes(HistoryNodeKind.ALL))
         test = nodes[0].getLogicalName() if nodes else ""
+        passed = nodes[0].getTestStatus() if nodes else True
         for g, item, name, kind, count, _ in bins_of(db, goals):
             if kind == "illegal" and count > 0:
-                where.setdefault(f"{g}.{item}.{name}", []).append(f"{f.name} ({test})")
+                where.setdefault(f"{g}.{item}.{name}", []).append((f"{f.name} ({test})", passed))
     return where
 
 
@@ -145,7 +146,7 @@ def summarise(bins, code, holes_ok, plan, sources):
     for g in groups:
         ordinary = [b for b in bins if b[0] == g and b[3] == "bins"]
         holes = [f"{g}.{b[1]}.{b[2]}" for b in ordinary if b[4] < b[5]]
-        illegal += [f"{g}.{b[1]}.{b[2]} (hit {b[4]} times)" for b in bins if b[0] == g and b[3] == "illegal" and b[4] > 0]
+        illegal += [(f"{g}.{b[1]}.{b[2]}", b[4]) for b in bins if b[0] == g and b[3] == "illegal" and b[4] > 0]
         at_goal = len(ordinary) - len(holes)
         at_goal_all += at_goal
         total_all += len(ordinary)
@@ -156,9 +157,17 @@ def summarise(bins, code, holes_ok, plan, sources):
             if reason is None:
                 unexplained.append(h)
             lines.append(f"  hole {h}" + (f"  -- {reason}" if reason else "  -- UNEXPLAINED"))
-    for i in illegal:
-        lines.append(f"ILLEGAL bin hit: {i}")
-        lines += [f"  in {s}" for s in sources.get(i.split(" ")[0], [])]
+    # A hit in a run that failed on its own (a command's non-zero exit: its checkers reported the
+    # same fault) is listed; a hit in a passing run fails the report.
+    failing = []
+    for name, count in illegal:
+        runs = sources.get(name, [])
+        if any(passed for _, passed in runs):
+            failing.append(name)
+            lines.append(f"ILLEGAL bin hit: {name} (hit {count} times)")
+        else:
+            lines.append(f"illegal bin hit in failed runs only: {name} (hit {count} times)")
+        lines += [f"  in {s}" + ("" if passed else " [run failed]") for s, passed in runs]
     if code:
         lines.append("Verilog code coverage (Verilator): " +
                      ", ".join(f"{m} {h}/{t}" for m, (h, t) in code.items()))
@@ -166,8 +175,8 @@ def summarise(bins, code, holes_ok, plan, sources):
     code_text = ("; Verilog " + ", ".join(f"{m} {100.0 * h / t:.1f}%" for m, (h, t) in code.items())) if code else ""
     lines.append(f"coverage ({plan} plan): {at_goal_all}/{total_all} bins at goal ({pct:.1f}%), "
                  f"{holes_total - len(unexplained)} holes explained, {len(unexplained)} unexplained, "
-                 f"{len(illegal)} illegal bins hit{code_text}")
-    return lines, unexplained, illegal
+                 f"{len(failing)} illegal bins hit{code_text}")
+    return lines, unexplained, failing
 
 
 def main(argv=None):

@@ -13,6 +13,9 @@ namespace normgen::coverage {
 
 struct Model {
     Covergroup line, configuration, handshake, misuse, tlm, timing;
+    // The history node's testStatus: false once a command ended with a non-zero status (its
+    // checkers found errors, expected or not); a test binary's databases stay true.
+    bool passed = true;
     Model();
     std::vector<const Covergroup*> all() const { return {&line, &configuration, &handshake, &misuse, &tlm, &timing}; }
 };

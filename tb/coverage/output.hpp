@@ -10,8 +10,9 @@ namespace normgen::coverage {
 class CommandCoverage {
 public:
     explicit CommandCoverage(std::optional<std::string> path);
-    // Writes FILE (InputError, exit 2, when it cannot); returns the command's exit status, at
-    // least 1 after an illegal-bin hit.
+    // Records the command's status in the database (its testStatus), writes FILE (InputError,
+    // exit 2, when it cannot; without FILE a NORMGEN_COVERAGE_DIR database is written at exit);
+    // returns the command's exit status, at least 1 after an illegal-bin hit.
     int finish(int exit_status) const;
 
 private:

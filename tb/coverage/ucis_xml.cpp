@@ -80,7 +80,7 @@ void write_ucis(const Model& model, std::ostream& o, const std::string& test_nam
       << date << "\" ucisVersion=\"1.0\">\n"
       << "  <sourceFiles fileName=\"__null__file__\" id=\"1\"/>\n"
       << "  <historyNodes historyNodeId=\"0\" logicalName=\"" << escaped(test_name)
-      << "\" kind=\"1\" testStatus=\"true\" cmd=\"" << escaped(test_name) << "\" date=\"" << date
+      << "\" kind=\"1\" testStatus=\"" << (model.passed ? "true" : "false") << "\" cmd=\"" << escaped(test_name) << "\" date=\"" << date
       << "\" toolCategory=\"UCIS:simulator\" ucisVersion=\"1.0\" vendorId=\"normgen\" vendorTool=\"normgen\""
          " vendorToolVersion=\"1\"/>\n"
       << "  <instanceCoverages name=\"normgen_tb\" key=\"0\" instanceId=\"0\" moduleName=\"normgen_tb\">\n"

@@ -1,8 +1,9 @@
 # Functional coverage (docs/coverage.md): the covergroup mechanics and the UCIS writer (unit), the
 # checkers' sampling (integration), and the whole chain through pyucis and tools/coverage.py.
 add_executable(coverage_tests covergroup_test.cpp sampling_test.cpp)
-target_link_libraries(coverage_tests PRIVATE normgen_tb normgen_coverage normgen_sc_gtest_main)
-gtest_discover_tests(coverage_tests PROPERTIES LABELS "unit")
+target_link_libraries(coverage_tests PRIVATE normgen_tb normgen_tlm_tb normgen_coverage normgen_sc_gtest_main)
+gtest_discover_tests(coverage_tests TEST_FILTER "-Regression*" PROPERTIES LABELS "unit")
+gtest_discover_tests(coverage_tests TEST_FILTER "Regression*" PROPERTIES LABELS "regression")
 
 add_test(NAME coverage.tool
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python -m pytest -q -p no:cacheprovider

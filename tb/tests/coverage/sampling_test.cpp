@@ -9,6 +9,7 @@
 #include "coverage/ucis_xml.hpp"
 #include "sim/handshake_checker.hpp"
 #include "sim/testbench.hpp"
+#include "tlm/tlm_bench.hpp"
 #include <normgen/pin/process.hpp>
 #include <normgen/ref/line_setup.hpp>
 
@@ -96,4 +97,22 @@ TEST(CoverageSampling, AStrobeWhileIdleHitsTheIllegalBinAsTheCheckerReportsIt) {
     if (const char* file = std::getenv("NORMGEN_FAULTY_COVERAGE")) {
         EXPECT_TRUE(write_ucis_file(model(), file, "faulty device"));
     }
+}
+
+// Directed closure of tlm.fifo.full (regression): on the block path a line of exactly FIFO_DEPTH
+// normals is in the FIFO, full, when DONE returns; the line initiator samples it there.
+TEST(RegressionCoverageClosure, ALineOfFifoDepthNormalsFillsTheFifoOnTheBlockPath) {
+    activate();
+    tb::TlmBenchOptions o;
+    o.config = DeviceConfig::preset("corrected");
+    o.fifo_depth = 8;
+    tb::TlmBench bench("bench", o, {tb::TlmRun(tb::TlmTarget::tlm_model, tb::ReadPath::block)});
+    const long long n = 10;  // n - 2 = 8 strobes
+    ASSERT_EQ(o.config.variant.strobes_per_line(n), 8);
+    bench.add_line({ref::setup_line({0, 0, 1}, {0.6, 0.8, 0}, n, o.config), {}, {}, {}, {}});
+    ASSERT_TRUE(bench.run());
+    EXPECT_EQ(bench.initiator(0).outcomes().at(0).normals.size(), 8u);
+    EXPECT_EQ(count_of(model().tlm, "fifo", "full"), 1);
+    EXPECT_GE(count_of(model().tlm, "result_block_records", "2_to_127"), 1);
+    EXPECT_EQ(count_of(model().tlm, "read", "fifo_depth"), 1);
 }

@@ -66,6 +66,8 @@ def test_directed_runs_close_line_misuse_configuration_and_timing(tmp_path):
     runs.run("--pixels", 40, "--delays", "typical", "--width", 16, "--cos-width", 16, ok=(0, 1))
     runs.run("--pixels", 40, "--delay", "gate=5ns", ok=(0, 1))
     runs.run("--pixels", 40, "--model", "tlm", "--quantum-ns", 1000)
+    runs.run("--pixels", 40, "--model", "tlm", "--lines", 3, "--reset-after", 4)
+    runs.run("--pixels", 40, "--delays", "typical", "--width", 16, "--cos-width", 16, "--reset-after", 3, ok=(0, 1))
     # The generated Verilog with Verilator's line and toggle coverage, beside the run's own database.
     runs.run("--model", "rtl", "--pixels", 40, "--lines", 3, "--width", 16, "--cos-width", 16)
     vlt = dbs / f"run{runs.n:03d}-verilator.dat"
@@ -81,7 +83,7 @@ def test_directed_runs_close_line_misuse_configuration_and_timing(tmp_path):
     holes = [l.split()[1] for l in r.stdout.splitlines() if l.strip().startswith("hole ")]
     closed = ("line.", "misuse.kind_x_when.", "misuse.kind.", "configuration.width.", "configuration.cos_width.",
               "configuration.rounding_x_carry_in_x_variant.", "configuration.op", "configuration.counter_width.",
-              "timing.delay_profile.")
+              "timing.delay_profile.", "timing.op10_busy_fall.", "handshake.")
     assert [h for h in holes if h.startswith(closed)] == []
     assert "0 illegal bins hit" in r.stdout.splitlines()[-1]
     code = [l for l in r.stdout.splitlines() if l.startswith("Verilog code coverage (Verilator): ")]

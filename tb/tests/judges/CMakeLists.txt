@@ -5,7 +5,8 @@ add_executable(judge_tests scoreboard_test.cpp handshake_findings_test.cpp proto
                            timing_findings_test.cpp pin_script.cpp)
 target_include_directories(judge_tests PRIVATE ${PROJECT_SOURCE_DIR}/tb)
 target_link_libraries(judge_tests PRIVATE normgen_tb normgen_sc_gtest_main GTest::gtest)
-gtest_discover_tests(judge_tests NO_PRETTY_VALUES PROPERTIES LABELS "unit")
+# Its scripted devices break the protocol on purpose: no functional coverage (docs/coverage.md).
+gtest_discover_tests(judge_tests NO_PRETTY_VALUES PROPERTIES LABELS "unit" ENVIRONMENT "NORMGEN_COVERAGE_DIR=")
 
 add_executable(judge_device_tests judges_device_test.cpp)
 target_link_libraries(judge_device_tests PRIVATE normgen_test_support normgen_sc_gtest_main)
