@@ -77,6 +77,10 @@ void activate(const std::string& database) {
     model();
 }
 
+void mark_failed() {
+    if (active()) model().passed = false;
+}
+
 std::string verilator_coverage_file() {
     const std::string& db = command_database();
     if (!db.empty()) {

@@ -13,8 +13,8 @@ namespace normgen::coverage {
 
 struct Model {
     Covergroup line, configuration, handshake, misuse, tlm, timing;
-    // The history node's testStatus: false once a command ended with a non-zero status (its
-    // checkers found errors, expected or not); a test binary's databases stay true.
+    // The history node's testStatus: false once a testbench's checkers found errors (expected or
+    // not: a misuse run's too) or a command ended with a non-zero status.
     bool passed = true;
     Model();
     std::vector<const Covergroup*> all() const { return {&line, &configuration, &handshake, &misuse, &tlm, &timing}; }
@@ -24,6 +24,7 @@ bool active();         // the sampling hooks return at once when this is false
 // --coverage FILE (or a test, with an empty name): sample in this process.
 void activate(const std::string& database = "");
 Model& model();
+void mark_failed();  // a run of this process failed its checks (Model::passed)
 
 // Where a Verilated device with Verilator's coverage writes its coverage.dat: beside --coverage
 // FILE (FILE less .xml, then -verilator.dat); empty without --coverage. Not under

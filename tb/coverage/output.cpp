@@ -16,7 +16,7 @@ CommandCoverage::CommandCoverage(std::optional<std::string> path) : path_(std::m
 }
 
 int CommandCoverage::finish(int exit_status) const {
-    if (active()) model().passed = exit_status == 0;
+    if (exit_status != 0) mark_failed();
     if (!path_) return exit_status;
     if (!write_ucis_file(model(), *path_, command_line()))
         throw InputError("--coverage: cannot write '" + *path_ + "': " + std::strerror(errno));

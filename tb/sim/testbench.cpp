@@ -111,6 +111,7 @@ RunResult Testbench::run() {
         SC_REPORT_ERROR("normgen/testbench", "simulation time budget spent before the driver finished every line");
         ++r.errors;
     }
+    if (r.errors) coverage::mark_failed();
     return r;
 }
 

@@ -107,12 +107,27 @@ TEST(RegressionCoverageClosure, ALineOfFifoDepthNormalsFillsTheFifoOnTheBlockPat
     o.config = DeviceConfig::preset("corrected");
     o.fifo_depth = 8;
     tb::TlmBench bench("bench", o, {tb::TlmRun(tb::TlmTarget::tlm_model, tb::ReadPath::block)});
-    const long long n = 10;  // n - 2 = 8 strobes
-    ASSERT_EQ(o.config.variant.strobes_per_line(n), 8);
-    bench.add_line({ref::setup_line({0, 0, 1}, {0.6, 0.8, 0}, n, o.config), {}, {}, {}, {}});
+    ASSERT_EQ(o.config.variant.strobes_per_line(10), 8);
+    bench.add_line({ref::setup_line({0, 0, 1}, {0.6, 0.8, 0}, 10, o.config), {}, {}, {}, {}});
+    bench.add_line({ref::setup_line({0, 0, 1}, {0.6, 0.8, 0}, 3, o.config), {}, {}, {}, {}});  // one normal
     ASSERT_TRUE(bench.run());
     EXPECT_EQ(bench.initiator(0).outcomes().at(0).normals.size(), 8u);
     EXPECT_EQ(count_of(model().tlm, "fifo", "full"), 1);
-    EXPECT_GE(count_of(model().tlm, "result_block_records", "2_to_127"), 1);
+    EXPECT_EQ(count_of(model().tlm, "fifo", "partial"), 1);
+    EXPECT_EQ(count_of(model().tlm, "result_block_records", "2_to_127"), 1);
+    EXPECT_EQ(count_of(model().tlm, "result_block_records", "1"), 1);
     EXPECT_EQ(count_of(model().tlm, "read", "fifo_depth"), 1);
+}
+
+// And a line longer than one burst, read in bursts of 128 records and the rest.
+TEST(RegressionCoverageClosure, ALongLineIsReadInFullBurstsOnTheBlockPath) {
+    activate();
+    tb::TlmBenchOptions o;
+    o.config = DeviceConfig::preset("corrected");
+    tb::TlmBench bench("bench", o, {tb::TlmRun(tb::TlmTarget::tlm_model, tb::ReadPath::block)});
+    bench.add_line({ref::setup_line({0, 0, 1}, {0.6, 0.8, 0}, 300, o.config), {}, {}, {}, {}});  // 298 normals
+    ASSERT_TRUE(bench.run());
+    EXPECT_EQ(bench.initiator(0).outcomes().at(0).normals.size(), 298u);
+    EXPECT_EQ(count_of(model().tlm, "result_block_records", "128"), 2);
+    EXPECT_EQ(count_of(model().tlm, "result_block_records", "2_to_127"), 1);
 }

@@ -81,6 +81,15 @@ def test_an_illegal_bin_hit_fails_the_report(tmp_path):
     assert r.returncode == 1, r.stdout + r.stderr
     assert "ILLEGAL bin hit: handshake.transition_34_35.strobe_while_idle (hit 1 times)" in r.stdout
     assert ", 1 illegal bins hit" in r.stdout.splitlines()[-1]
+    # A device clocked past its delays breaks the handshake too, but that run failed on its own
+    # (its checkers report it, exit 1): its hit is listed, and fails nothing.
+    broken = tmp_path / "broken.xml"
+    r = normgen("run", "--rows", "0", "--quiet", "--delays", "typical", "--clock-ns", "10", "--coverage", str(broken))
+    assert r.returncode == 1 and "coverage: illegal bin hit: handshake.transition_34_35.strobe_while_idle" in r.stderr
+    r = report(clean, broken, out=tmp_path / "failed_run")
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "illegal bin hit in failed runs only: handshake.transition_34_35.strobe_while_idle" in r.stdout
+    assert "[run failed]" in r.stdout and ", 0 illegal bins hit" in r.stdout.splitlines()[-1]
 
 
 def unit(v):

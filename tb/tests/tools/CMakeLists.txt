@@ -22,8 +22,9 @@ add_test(NAME mutation
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/mutation.py --jobs 2 --fast)
 # Its scratch worktree in this build tree: under ccache's base_dir when the build is, so the
 # unmutated objects come from the cache.
+# Mutants break the device on purpose: their runs write no functional coverage (docs/coverage.md).
 set_tests_properties(mutation PROPERTIES LABELS "regression;mutation" TIMEOUT 14400
-  ENVIRONMENT TMPDIR=${CMAKE_CURRENT_BINARY_DIR})
+  ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR};NORMGEN_COVERAGE_DIR=")
 
 # Docs that run: every sh block of README.md and docs/*.md in a scratch directory against this
 # build, its shown output compared; blocks marked slow run under the regression label.
