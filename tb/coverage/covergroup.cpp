@@ -26,6 +26,14 @@ Coverpoint& Coverpoint::enumerated(const std::vector<std::string>& names) {
     return *this;
 }
 
+void Coverpoint::count(double v) {
+    bool ignored = false;
+    for (const Bin& b : bins_)
+        if (b.kind == BinKind::ignore && b.contains(v)) ignored = true;
+    for (Bin& b : bins_)
+        if ((b.kind != BinKind::bins || !ignored) && b.contains(v)) ++b.count;
+}
+
 std::vector<std::size_t> Coverpoint::sample(double v) {
     std::vector<std::size_t> hit;
     bool ignored = false;
@@ -93,6 +101,10 @@ void Covergroup::cross(const std::string& name, const std::vector<std::string>& 
 }
 
 void Covergroup::sample(std::initializer_list<std::pair<const char*, double>> values) {
+    if (crosses_.empty()) {
+        for (const auto& [name, v] : values) coverpoints_[index_of(name)].count(v);
+        return;
+    }
     std::vector<std::vector<std::size_t>> hits(coverpoints_.size());
     std::vector<bool> sampled(coverpoints_.size(), false);
     for (const auto& [name, v] : values) {

@@ -33,6 +33,7 @@ public:
 
     // Counts `v` in every bin that contains it; returns the indices of the ordinary bins hit.
     std::vector<std::size_t> sample(double v);
+    void count(double v);  // the same, for a coverpoint in no cross: nothing allocated (per-edge sampling)
 
     const std::string& name() const { return name_; }
     int at_least() const { return at_least_; }
