@@ -12,13 +12,18 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
-include(FindSystemCPkg)
+# The model layer and the Python module alone, without SystemC and the testbench: what
+# `pip install .` builds (pyproject.toml), in a minute rather than the whole project's build.
+option(NORMGEN_MODULE_ONLY "only the SystemC-free model libraries and the Python module" OFF)
 
-enable_testing()
-find_package(GTest REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)  # Debian nlohmann-json3-dev: the benchmark JSON
-include(GoogleTest)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+if(NOT NORMGEN_MODULE_ONLY)
+  include(FindSystemCPkg)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)  # Debian nlohmann-json3-dev: the benchmark JSON
+  include(GoogleTest)
+endif()
 
 # Model headers are included as <normgen/<layer>/x.hpp>, inside the project as after `cmake --install`:
 # the build tree's include root holds normgen -> model/.
@@ -28,4 +33,6 @@ file(MAKE_DIRECTORY ${NORMGEN_INCLUDE_ROOT})
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/model ${NORMGEN_INCLUDE_ROOT}/normgen SYMBOLIC)
 
 add_subdirectory(model)
-add_subdirectory(tb)
+if(NOT NORMGEN_MODULE_ONLY)
+  add_subdirectory(tb)
+endif()

@@ -28,6 +28,7 @@ add_library(normgen_explore STATIC
   sweep_shard.cpp
   width_chooser.cpp
   widths_csv.cpp
+  widths_query.cpp
   widths_table.cpp)
 # The lane engine: the vectoriser may evaluate both arms of its selects (it assumes no FP trap is
 # observed; every result is the same IEEE value), sqrt needs no errno (its argument is a sum of

@@ -87,7 +87,14 @@ public:
             done_.wait_for(lock, interval);
             if (options_.progress && !stop_ && units_finished_ < units_) {
                 lock.unlock();
-                options_.progress(progress(start));
+                try {
+                    options_.progress(progress(start));
+                } catch (...) {  // the caller stops the sweep (Ctrl-C in Python): the workers finish early
+                    lock.lock();
+                    if (!error_) error_ = std::current_exception();
+                    stop_ = true;
+                    return;
+                }
                 lock.lock();
             }
         }

@@ -30,7 +30,8 @@ struct SweepOptions {
     // each point's default); the lane engine takes only the exact set-up.
     int setup_guard_bits = ref::setup_exact;
     double progress_interval_s = 1.0;
-    std::function<void(const SweepProgress&)> progress;  // called from the calling thread
+    // Called from the calling thread; an exception it throws stops the workers and is rethrown.
+    std::function<void(const SweepProgress&)> progress;
 };
 
 // Results in CSV order: index = point * lines.size() + line. Rethrows the first exception a

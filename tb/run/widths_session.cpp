@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <map>
 #include <unistd.h>
 
 #include "run/field_text.hpp"
@@ -11,6 +10,7 @@
 #include <normgen/explore/list_parse.hpp>
 #include "output/output_set.hpp"
 #include <normgen/explore/widths_csv.hpp>
+#include <normgen/explore/widths_query.hpp>
 #include <normgen/explore/widths_table.hpp>
 
 namespace normgen::tb {
@@ -112,33 +112,21 @@ void widths_session(const WidthsJob& job, std::ostream& standard_output) {
     double total_work = 0;
     for (const long long n : job.pixels) total_work += static_cast<double>(n) * static_cast<double>(job.forms.size());
     Progress progress(job.progress, total_work);
-    const auto patent_form = explore::make_form("patent");
-    std::map<long long, std::vector<explore::Candidate>> patent_by_n;  // the reference of the share column
-    for (const auto& form : job.forms)
-        for (const long long n : job.pixels) {
-            progress.step(form->name() + " n=" + std::to_string(n), static_cast<double>(n));
-            explore::WidthQuery q;
-            q.form = form.get();
-            q.domain = {job.min_pixels, n, {job.psi_min_deg, job.psi_max_deg}, job.setup_error_lsb};
-            q.search.threads = job.threads;
-            q.search.seed = job.seed;
-            const std::vector<explore::Candidate> all = explore::candidates(*form, q.domain, true, job.threads);
-            auto reference_n = patent_by_n.find(n);
-            if (reference_n == patent_by_n.end())
-                reference_n = patent_by_n.emplace(n, form->name() == "patent" ? all : explore::candidates(*patent_form, q.domain, true, job.threads)).first;
-            const std::vector<explore::Candidate>& patent = reference_n->second;
-            for (const explore::WidthTarget& target : job.targets) {
-                q.target = target;
-                const auto reference = explore::cheapest_certified(patent, target);
-                for (const explore::WidthAnswer& a : explore::choose_widths(q, all)) {
-                    explore::WidthsRow row{form->name(), n, target, form.get(), a, q.domain, std::nullopt};
-                    if (reference) row.patent_total_cost_ge = reference->total_cost_ge;
-                    if (csv_out) explore::write_widths_row(*csv_out, row);
-                    table.rows.push_back(row);
-                }
-            }
-            if (csv_out) csv_out->flush();
-        }
+    explore::WidthsQuery query{{}, job.pixels, job.targets, job.min_pixels, {job.psi_min_deg, job.psi_max_deg},
+                               job.setup_error_lsb, job.threads, job.seed};
+    for (const auto& form : job.forms) query.forms.push_back(form.get());
+    explore::WidthsSteps steps;
+    steps.begin = [&](const explore::Form& form, long long n) {
+        progress.step(form.name() + " n=" + std::to_string(n), static_cast<double>(n));
+    };
+    steps.row = [&](const explore::WidthsRow& row) {
+        if (csv_out) explore::write_widths_row(*csv_out, row);
+        table.rows.push_back(row);
+    };
+    steps.end = [&] {
+        if (csv_out) csv_out->flush();
+    };
+    explore::widths_rows(query, steps);
     progress.finish();
     if (!job.csv_on_stdout) {
         explore::write_widths_table(standard_output, table);

@@ -13,6 +13,7 @@
 #include "run/run_session.hpp"
 #include "run/sweep_session.hpp"
 #include <normgen/explore/width_chooser.hpp>
+#include <normgen/explore/widths_query.hpp>
 
 namespace normgen::tb {
 
@@ -32,14 +33,10 @@ struct WidthsJob {
 };
 
 // The request as tb/cli's CLI11 binds widths' options.
-// Every form the sweep has, with the sweep's documented example parameters.
-const char* const default_forms =
-    "patent,feedback,reinsch,reinsch-scaled:12,restart:16,lyon,deering:256,linear-renorm,slerp";
-// The search tries about 3e4 lines of up to n pixels per configuration it searches in full.
-constexpr long long max_widths_pixels = 16384;
-// The work cap, like sweep's grid cap: the sum of n over --pixels times the forms (every form at
-// n = 16384 four times over, or 3..16384 refused at once rather than run for days).
-constexpr long long max_widths_work = 1LL << 20;
+// Its defaults and limits, the model's (explore/widths_query.hpp: the Python module has the same).
+const char* const default_forms = explore::default_widths_forms;
+constexpr long long max_widths_pixels = explore::max_widths_pixels;
+constexpr long long max_widths_work = explore::max_widths_work;
 
 struct WidthsRequest {
     std::string pixels, forms = default_forms, csv;

@@ -1,0 +1,53 @@
+# The Python package normgen (docs/python.md): pybind11 over the model layer, no SystemC. The
+# package is assembled in ${PROJECT_BINARY_DIR}/python/normgen (tests import it from there);
+# `pip install .` (scikit-build-core, pyproject.toml) installs it.
+option(NORMGEN_PYTHON "the Python module normgen (pybind11 from the Python that builds it, e.g. .venv)" ON)
+if(NOT NORMGEN_PYTHON)
+  return()
+endif()
+
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+  set(Python_EXECUTABLE ${PROJECT_SOURCE_DIR}/.venv/bin/python)  # tools/setup.sh's venv, which has pybind11
+endif()
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+if(NOT pybind11_DIR)
+  execute_process(COMMAND ${Python_EXECUTABLE} -m pybind11 --cmakedir OUTPUT_VARIABLE pybind11_cmakedir
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  set(pybind11_DIR ${pybind11_cmakedir})
+endif()
+find_package(pybind11 3 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(FATAL_ERROR "pybind11 not found for ${Python_EXECUTABLE}: run tools/setup.sh (pybind11 in tools/requirements.txt), "
+                      "or configure with -DNORMGEN_PYTHON=OFF to build without the Python module")
+endif()
+
+# The parsers of the command line's options (SystemC-free parts of tb/run) and the per-pixel line
+# record and CSV writer of tb/report, compiled in: the module reads its keywords through the same
+# code as the CLI and writes the same columns.
+set(tb_sources ${PROJECT_SOURCE_DIR}/tb/run/device_request.cpp ${PROJECT_SOURCE_DIR}/tb/run/field_text.cpp
+    ${PROJECT_SOURCE_DIR}/tb/run/option_values.cpp ${PROJECT_SOURCE_DIR}/tb/report/csv_writer.cpp
+    ${PROJECT_SOURCE_DIR}/tb/report/line_record.cpp)
+pybind11_add_module(_normgen MODULE module.cpp options.cpp columns.cpp bind_reference.cpp bind_sweep.cpp bind_widths.cpp
+  bind_render.cpp ${tb_sources})
+target_include_directories(_normgen PRIVATE ${PROJECT_SOURCE_DIR}/tb)
+target_link_libraries(_normgen PRIVATE normgen_render)
+target_compile_definitions(_normgen PRIVATE NORMGEN_VERSION="${PROJECT_VERSION}")
+# The static model libraries go into a shared object.
+set_target_properties(normgen_ref normgen_explore normgen_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+set(package_dir ${PROJECT_BINARY_DIR}/python/normgen)
+set_target_properties(_normgen PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+set(package_files __init__.py _normgen.pyi py.typed)
+foreach(file ${package_files})
+  add_custom_command(TARGET _normgen POST_BUILD
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/normgen/${file} ${package_dir}/${file})
+endforeach()
+# Where the package finds the normgen binary for run() when none is given: this build's.
+file(GENERATE OUTPUT ${package_dir}/_paths.py
+     CONTENT "# Written by CMake: the build this package came from.\nsource_dir = \"${PROJECT_SOURCE_DIR}\"\nbinary_dir = \"${PROJECT_BINARY_DIR}\"\n")
+
+if(SKBUILD)  # pip install . : the package into site-packages
+  install(TARGETS _normgen LIBRARY DESTINATION normgen)
+  list(TRANSFORM package_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/normgen/)
+  install(FILES ${package_files} ${package_dir}/_paths.py DESTINATION normgen)
+endif()

@@ -1,0 +1,93 @@
+// normgen.DeviceConfig and normgen.reference_line: `normgen ref`'s device and line options through
+// the CLI's parsers, the line through the reference arithmetic, its per-pixel CSV as columns.
+#include <sstream>
+
+#include <pybind11/pybind11.h>
+
+#include "columns.hpp"
+#include "options.hpp"
+#include <normgen/ref/reference_line.hpp>
+#include "report/csv_writer.hpp"
+#include "run/device_request.hpp"
+
+namespace py = pybind11;
+
+namespace normgen::python {
+
+namespace {
+#define NORMGEN_DEVICE_OPTIONS                                                                                      \
+    "--variant", "--width", "--cos-width", "--rounding", "--carry-in", "--counter-width", "--ff-set", "--ff41-d", \
+        "--mux-select", "--start-edge", "--pin27-wiring", "--counter-load"
+
+// The configuration's `# key=value` header, as the CSVs carry it, and the longest line it draws.
+py::dict device_config(const py::dict& given) {
+    const OptionMap o({NORMGEN_DEVICE_OPTIONS}, given);
+    const DeviceConfig config = tb::parse_device_config(o);
+    py::dict keys;
+    for (const auto& [key, value] : config.describe()) keys[py::str(key)] = py::str(value);
+    keys["max_pixels"] = py::str(std::to_string(config.max_pixels()));
+    return keys;
+}
+
+py::dict reference_line(const py::dict& given) {
+    const OptionMap o({NORMGEN_DEVICE_OPTIONS, "--na", "--nb", "--pixels", "--lines", "--setup", "--setup-guard-bits"}, given);
+    const DeviceConfig config = tb::parse_device_config(o);
+    const ref::LineSetup setup = tb::parse_line_setups(o, config).front();
+    report::LineRecord record;
+    {
+        py::gil_scoped_release unlocked;
+        const long long strobes = config.variant.strobes_per_line(setup.pixels);
+        record = report::make_record("ref", config, setup, ref::reference_line(setup, config.arith, strobes));
+    }
+    const std::size_t rows = record.rows.size();
+    const int w = config.arith.width;
+    std::vector<std::int64_t> t(rows), overflow(rows), in_line(rows);
+    std::vector<std::int64_t> code[3] = {std::vector<std::int64_t>(rows), std::vector<std::int64_t>(rows), std::vector<std::int64_t>(rows)};
+    std::vector<double> decoded[3] = {std::vector<double>(rows), std::vector<double>(rows), std::vector<double>(rows)};
+    std::vector<double> ideal[3] = {std::vector<double>(rows), std::vector<double>(rows), std::vector<double>(rows)};
+    std::vector<double> angle(rows), lsb(rows), norm(rows);
+    py::list blocks;
+    for (std::size_t k = 0; k < rows; ++k) {
+        const report::PixelRow& r = record.rows[k];
+        const ref::Vec3 v = ref::decode_normal(r.code, config.arith);
+        const double dv[3] = {v.x, v.y, v.z}, iv[3] = {r.ideal.x, r.ideal.y, r.ideal.z};
+        t[k] = r.t;
+        for (int i = 0; i < 3; ++i) {
+            code[i][k] = static_cast<std::int64_t>(ref::to_raw(r.code[i], w));  // W <= 48: fits
+            decoded[i][k] = dv[i];
+            ideal[i][k] = iv[i];
+        }
+        angle[k] = r.error.angle_deg;
+        lsb[k] = r.error.max_lsb;
+        norm[k] = r.error.norm_error;
+        overflow[k] = r.result_overflow ? 1 : 0;
+        in_line[k] = r.in_line ? 1 : 0;
+        blocks.append(py::str(report::overflow_blocks(r.overflow)));
+    }
+    // The CSV's columns, in its order (docs/csv-format.md).
+    py::dict columns;
+    columns["t"] = to_array(t);
+    const char* const axes[3] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) columns[py::str(std::string(axes[i]) + "_code")] = to_array(code[i]);
+    for (int i = 0; i < 3; ++i) columns[py::str(axes[i])] = to_array(decoded[i]);
+    for (int i = 0; i < 3; ++i) columns[py::str(std::string("ideal_") + axes[i])] = to_array(ideal[i]);
+    columns["angle_err_deg"] = to_array(angle);
+    columns["max_err_lsb"] = to_array(lsb);
+    columns["norm_err"] = to_array(norm);
+    columns["overflow"] = to_array(overflow);
+    columns["in_line"] = to_array(in_line);
+    columns["overflow_blocks"] = blocks;
+    // The header from the CSV writer itself, on the record without its rows.
+    record.rows.clear();
+    std::ostringstream header;
+    report::write_line_csv(header, record);
+    return py::dict(py::arg("columns") = columns, py::arg("header") = header_keys(header.str()));
+}
+}  // namespace
+
+void bind_reference(py::module_& m) {
+    m.def("_device_config", &device_config, "The checked configuration of `normgen ref`'s device options.");
+    m.def("_reference_line", &reference_line, "`normgen ref --csv` as columns and header keys.");
+}
+
+}  // namespace normgen::python

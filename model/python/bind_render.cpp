@@ -1,0 +1,128 @@
+// normgen.render: `normgen render --model ref`'s options read as tb/run/render_request.cpp reads them,
+// the image rasterised with the GIL released, every pixel's shades as size x size arrays (NaN, 0
+// where no span drew), and the figures of its summary.
+#include <cmath>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include "options.hpp"
+#include <normgen/explore/form_registry.hpp>
+#include <normgen/render/rasteriser.hpp>
+#include <normgen/render/render_summary.hpp>
+#include <normgen/render/scene.hpp>
+#include <normgen/render/shading.hpp>
+#include <normgen/render/span_device.hpp>
+
+namespace py = pybind11;
+
+namespace normgen::python {
+
+namespace {
+// make_form names the sweep's --forms; render's option is --form (as tb::render_command).
+std::unique_ptr<explore::Form> make_one_form(const std::string& spec) {
+    try {
+        return explore::make_form(spec);
+    } catch (const InputError& e) {
+        std::string message = e.what();
+        const std::string sweep_option = "--forms";
+        if (message.rfind(sweep_option, 0) == 0) message.erase(0, sweep_option.size());
+        throw InputError("--form" + message);
+    }
+}
+
+py::dict errors(const render::MethodErrors& e) { return py::dict(py::arg("max") = e.max, py::arg("mean") = e.mean); }
+
+py::dict render_image(const py::dict& given) {
+    const OptionMap o({"--surface", "--size", "--form", "--width", "--cos-width", "--rounding", "--carry-in", "--specular-exp"}, given);
+    if (!o.has("--surface")) throw InputError("--surface is required");
+    if (!o.has("--size")) throw InputError("--size is required");
+    const int size = static_cast<int>(o.integer("--size", 0, 8, 2048));
+    const double specular_exp = o.real("--specular-exp", 20, 1, 1000, tb::Lower::closed);
+    ref::ArithConfig arith{24, 24, ref::Rounding::nearest, 1};  // the corrected device at its default widths
+    const long long int_max = std::numeric_limits<int>::max(), int_min = std::numeric_limits<int>::min();
+    arith.width = static_cast<int>(o.integer("--width", arith.width, int_min, int_max));
+    arith.cos_width = static_cast<int>(o.integer("--cos-width", arith.cos_width, int_min, int_max));
+    arith.carry_in = static_cast<int>(o.integer("--carry-in", arith.carry_in, int_min, int_max));
+    arith.rounding = ref::parse_rounding(o.text("--rounding", "nearest"));
+    const render::SpanDevice device(make_one_form(o.text("--form", "patent")), arith);
+    const render::Scene scene = render::make_scene(*o.value("--surface"));
+    const render::Phong phong = render::make_phong(specular_exp);
+
+    render::RenderImage image;
+    render::RenderSummary summary;
+    const std::size_t pixels = static_cast<std::size_t>(size) * static_cast<std::size_t>(size);
+    py::array_t<bool> covered(pixels);
+    py::array_t<std::int64_t> span_pixels(pixels), span_t(pixels);
+    py::array_t<double> truth(pixels), exact(pixels), shade(pixels), renorm(pixels), gouraud(pixels), err(pixels), err_normal(pixels);
+    {
+        py::gil_scoped_release unlocked;
+        image = render::rasterise(scene, size, phong, device);
+        summary = render::summarize(image);
+        bool* c = covered.mutable_data();
+        std::int64_t *sp = span_pixels.mutable_data(), *st = span_t.mutable_data();
+        double *tr = truth.mutable_data(), *ex = exact.mutable_data(), *dv = shade.mutable_data(),
+               *lr = renorm.mutable_data(), *gr = gouraud.mutable_data(), *e = err.mutable_data(), *en = err_normal.mutable_data();
+        for (std::size_t k = 0; k < pixels; ++k) {
+            const render::PixelSample& p = image.pixels[k];
+            c[k] = p.covered;
+            sp[k] = p.covered ? p.span_pixels : 0;
+            st[k] = p.covered ? p.span_t : 0;
+            tr[k] = p.covered ? p.truth : NAN;
+            ex[k] = p.covered ? p.exact : NAN;
+            dv[k] = p.covered ? p.device : NAN;
+            lr[k] = p.covered ? p.linear_renorm : NAN;
+            gr[k] = p.covered ? p.gouraud : NAN;
+            e[k] = p.covered ? std::fabs(p.device - p.exact) : NAN;  // the CSV's err_shade8_lsb
+            en[k] = p.covered ? p.err_normal_shade8 : NAN;
+        }
+    }
+    const std::vector<py::ssize_t> shape{size, size};
+    py::dict images;
+    images["covered"] = covered.reshape(shape);
+    images["span_pixels"] = span_pixels.reshape(shape);
+    images["span_t"] = span_t.reshape(shape);
+    images["shade_truth"] = truth.reshape(shape);
+    images["shade_exact"] = exact.reshape(shape);
+    images["shade_device"] = shade.reshape(shape);
+    images["shade_linear_renorm"] = renorm.reshape(shape);
+    images["shade_gouraud"] = gouraud.reshape(shape);
+    images["err_shade8_lsb"] = err.reshape(shape);
+    images["err_normal_shade8_lsb"] = err_normal.reshape(shape);
+
+    const explore::Form& form = device.form();
+    py::dict info;
+    info["surface"] = scene.name;
+    info["size"] = size;
+    info["form"] = form.name();
+    info["width"] = arith.width;
+    info["cos_width"] = form.uses_cos_width() ? py::object(py::int_(arith.cos_width)) : py::object(py::none());
+    info["rounding"] = form.uses_rounding() ? py::object(py::str(ref::to_string(arith.rounding))) : py::object(py::none());
+    info["carry_in"] = form.uses_carry_in() ? py::object(py::int_(arith.carry_in)) : py::object(py::none());
+    info["specular_exp"] = phong.exponent;
+    info["covered_pixels"] = summary.covered_pixels;
+    info["triangles"] = image.stats.triangles;
+    info["spans"] = image.stats.spans;
+    info["short_spans"] = image.stats.short_spans;
+    info["antiparallel_triangles"] = image.stats.antiparallel_triangles;
+    info["antiparallel_spans"] = image.stats.antiparallel_spans;
+    info["longest_span"] = image.stats.longest_span;
+    info["has_truth"] = summary.has_truth;
+    info["device_vs_exact"] = errors(summary.device_vs_exact);
+    info["device_normal_vs_exact"] = errors(summary.device_normal_vs_exact);
+    if (summary.has_truth) {
+        info["exact_vs_truth"] = errors(summary.exact_vs_truth);
+        info["device_vs_truth"] = errors(summary.device_vs_truth);
+        info["linear_renorm_vs_truth"] = errors(summary.linear_renorm_vs_truth);
+        info["gouraud_vs_truth"] = errors(summary.gouraud_vs_truth);
+    }
+    return py::dict(py::arg("images") = images, py::arg("info") = info);
+}
+}  // namespace
+
+void bind_render(py::module_& m) {
+    m.def("_render", &render_image, "`normgen render --model ref` as arrays and its summary.");
+    m.def("_check_form", [](const std::string& spec) { make_one_form(spec); }, "ValueError unless `spec` is a form.");
+}
+
+}  // namespace normgen::python
