@@ -10,6 +10,7 @@ if(NOT DEFINED Python_EXECUTABLE AND EXISTS ${PROJECT_SOURCE_DIR}/.venv/bin/pyth
   set(Python_EXECUTABLE ${PROJECT_SOURCE_DIR}/.venv/bin/python)  # tools/setup.sh's venv, which has pybind11
 endif()
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+set(NORMGEN_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "the Python the module is built for (its tests run it)")
 if(NOT pybind11_DIR)
   execute_process(COMMAND ${Python_EXECUTABLE} -m pybind11 --cmakedir OUTPUT_VARIABLE pybind11_cmakedir
                   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
