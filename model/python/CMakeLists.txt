@@ -39,13 +39,23 @@ set_target_properties(normgen_ref normgen_explore normgen_render PROPERTIES POSI
 set(package_dir ${PROJECT_BINARY_DIR}/python/normgen)
 set_target_properties(_normgen PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 set(package_files __init__.py _normgen.pyi py.typed)
+set(copied)
 foreach(file ${package_files})
-  add_custom_command(TARGET _normgen POST_BUILD
-                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/normgen/${file} ${package_dir}/${file})
+  add_custom_command(OUTPUT ${package_dir}/${file}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/normgen/${file} ${package_dir}/${file}
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/normgen/${file})
+  list(APPEND copied ${package_dir}/${file})
 endforeach()
-# Where the package finds the normgen binary for run() when none is given: this build's.
+add_custom_target(normgen_python_files ALL DEPENDS ${copied})
+add_dependencies(_normgen normgen_python_files)
+# Where the package finds the normgen binary for run() when none is given: this build's (a pip
+# build's tree is temporary and has no binary: the source tree's build/ then).
+set(binary_dir ${PROJECT_BINARY_DIR})
+if(SKBUILD)
+  set(binary_dir "")
+endif()
 file(GENERATE OUTPUT ${package_dir}/_paths.py
-     CONTENT "# Written by CMake: the build this package came from.\nsource_dir = \"${PROJECT_SOURCE_DIR}\"\nbinary_dir = \"${PROJECT_BINARY_DIR}\"\n")
+     CONTENT "# Written by CMake: the build this package came from.\nsource_dir = \"${PROJECT_SOURCE_DIR}\"\nbinary_dir = \"${binary_dir}\"\n")
 
 if(SKBUILD)  # pip install . : the package into site-packages
   install(TARGETS _normgen LIBRARY DESTINATION normgen)

@@ -280,7 +280,9 @@ def _binary(binary):
     candidates = [binary, os.environ.get("NORMGEN_BINARY"), shutil.which("normgen")]
     try:
         from . import _paths
-        candidates += [os.path.join(_paths.binary_dir, "normgen"), os.path.join(_paths.source_dir, "build", "normgen")]
+        if _paths.binary_dir:
+            candidates.append(os.path.join(_paths.binary_dir, "normgen"))
+        candidates.append(os.path.join(_paths.source_dir, "build", "normgen"))
     except ImportError:
         pass
     for candidate in candidates:

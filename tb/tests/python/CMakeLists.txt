@@ -13,3 +13,9 @@ foreach(suite reference_line sweep_widths render errors run interrupt notebook)
   set_tests_properties(python.${suite} PROPERTIES LABELS "integration" TIMEOUT 300 ENVIRONMENT "${python_env}")
 endforeach()
 set_tests_properties(python.errors PROPERTIES LABELS "unit")
+# `pip install .` into a temporary directory: a build of the model layer, minutes.
+add_test(NAME python.pip_install
+         COMMAND ${NORMGEN_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-pip
+                 test_pip_install.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(python.pip_install PROPERTIES LABELS "regression" TIMEOUT 1800 ENVIRONMENT "${python_env}")

@@ -1,6 +1,9 @@
 """normgen.render against `normgen render --csv`: every covered pixel, every cell as the CSV
 writes it (six decimals), no pixel more or less."""
 import csv
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -52,3 +55,31 @@ def test_images_are_square_and_masked():
     assert covered.any() and not covered.all()
     assert np.isnan(result.images["shade_device"][~covered]).all()
     assert not np.isnan(result.images["shade_device"][covered]).any()
+
+
+TOOLS = os.path.join(os.path.dirname(__file__), "..", "..", "..", "tools")
+
+
+def test_render_tool_draws_from_the_module_what_it_draws_from_the_csv(tmp_path):
+    sys.path[:0] = [TOOLS, os.path.join(TOOLS, "plots")]
+    try:
+        import render as tool
+    finally:
+        del sys.path[:2]
+    path = tmp_path / "torus.csv"
+    cli("render", "--quiet", "--surface", "torus", "--size", 48, "--width", 16, "--cos-width", 14, "--csv", path)
+    csv_header, from_csv = tool.read_render_csv(path)
+    header, images = tool.render_module("torus", 48, "patent", 16, 14, "nearest", 1, 20.0)
+    for key in ("surface", "size", "form", "width", "cos_width", "rounding", "carry_in", "specular_exp"):
+        assert header[key] == csv_header[key], key
+    for name in ("shade_truth", "shade_exact", "shade_device", "shade_linear_renorm", "shade_gouraud", "err_shade8_lsb"):
+        assert (np.isnan(images[name]) == np.isnan(from_csv[name])).all(), name
+        assert np.nanmax(np.abs(images[name] - from_csv[name])) <= 5e-7, name  # the CSV's six decimals
+    png = tmp_path / "torus.png"
+    done = subprocess.run([sys.executable, os.path.join(TOOLS, "render.py"), "--surface", "torus", "--size", "48",
+                           "--width", "16,24", str(png)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    refused = subprocess.run([sys.executable, os.path.join(TOOLS, "render.py"), "--surface", "cube", str(png)],
+                             capture_output=True, text=True)
+    assert refused.returncode == 2 and "surface must be" in refused.stderr
