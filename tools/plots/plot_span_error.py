@@ -2,19 +2,19 @@
 """Worst error against span length m for certified configurations, the answer for lines of exactly
 n pixels beside the answer for every span of 3..n (docs/error-bound.md, "Every span up to n").
 
-Usage: plot_span_error.py NORMGEN OUT.png [--pixels N] [--pairs K]
+Usage: plot_span_error.py OUT.png [--pixels N] [--pairs K]
 
-Runs `normgen sweep` (K seeded random line pairs and the short-span line of the domain issue, at
-every length to 8 and then about 1.4 apart up to N) for each configuration in CONFIGS and draws the
-worst over the lines at each m.
+Sweeps through the module normgen (normgen.sweep, docs/python.md; no CSV in between) K seeded
+random line pairs and the short-span line of the domain issue, at every length to 8 and then about
+1.4 apart up to N, for each configuration in CONFIGS, and draws the worst over the lines at each m.
 """
 import argparse
 import os
-import subprocess
 import sys
 import tempfile
 
 import matplotlib.pyplot as plt
+import normgen
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import style  # noqa: E402
@@ -38,19 +38,11 @@ def lengths(n):
     return out + [n]
 
 
-def worst_by_length(normgen, form, w, c, n, pairs, lines_file):
-    pixels = ",".join(map(str, lengths(n)))
-    common = ["--forms", form, "--widths", str(w), "--cos-widths", str(c), "--rounding", "nearest", "--carry-in", "1",
-              "--pixels", pixels, "--no-progress"]
+def worst_by_length(form, w, c, n, pairs, lines_file):
+    common = dict(forms=form, widths=[w], cos_widths=[c], rounding="nearest", carry_in=[1], pixels=lengths(n))
     worst = {}
-    for source in (["--random-pairs", str(pairs)], ["--lines", lines_file]):
-        out = subprocess.run([normgen, "sweep", *common, *source], check=True, capture_output=True, text=True).stdout
-        with tempfile.NamedTemporaryFile("w", suffix=".csv", delete=False) as f:
-            f.write(out)
-        try:
-            rows = sweep_csv.read(f.name)
-        finally:
-            os.unlink(f.name)
+    for source in (dict(random_pairs=pairs), dict(lines=lines_file)):
+        rows = normgen.sweep(**common, **source)
         for m, err in rows.groupby("pixels")["max_err_shade8_lsb"].max().items():
             worst[int(m)] = max(worst.get(int(m), 0.0), float(err))
     return sorted(worst.items())
@@ -58,7 +50,6 @@ def worst_by_length(normgen, form, w, c, n, pairs, lines_file):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("normgen", help="the normgen binary")
     parser.add_argument("out", help="the PNG to write")
     parser.add_argument("--pixels", type=int, default=1024, help="the longest span n (default 1024)")
     parser.add_argument("--pairs", type=int, default=300, help="random line pairs per length (default 300)")
@@ -69,7 +60,7 @@ def main():
             f.write(ISSUE_LINE)
         fig, ax = plt.subplots(figsize=(8, 4.8))
         for label, form, w, c, linestyle in CONFIGS:
-            curve = worst_by_length(args.normgen, form, w, c, args.pixels, args.pairs, lines_file)
+            curve = worst_by_length(form, w, c, args.pixels, args.pairs, lines_file)
             ax.loglog([m for m, _ in curve], [sweep_csv.FLOOR + e for _, e in curve], marker="o", ms=3, label=label,
                       color=style.form_colour(form), ls=linestyle)
     ax.axhline(0.5, **style.TARGET_LINE)

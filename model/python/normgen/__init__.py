@@ -182,7 +182,7 @@ def reference_line(na=(0, 0, 1), nb=(1, 0, 0), pixels=16, config=None, *, setup=
 
 def sweep(*, forms="patent", variant="corrected", widths=None, cos_widths=None, rounding=None, carry_in=None,
           pixels=256, psi_deg=None, random_pairs=None, lines=None, seed=None, threshold_shade8=0.5, threads=None,
-          shard=None, setup="exact", setup_guard_bits=None, progress=None):
+          shard=None, setup="exact", setup_guard_bits=None, per_pixel=False, progress=None):
     """`normgen sweep`: accuracy and cost over a grid of forms x widths x lines (docs/exploration.md).
 
     Lists are Python lists or the command's text ('12..20', '12..24:4'). widths, cos_widths: W and C
@@ -190,13 +190,15 @@ def sweep(*, forms="patent", variant="corrected", widths=None, cos_widths=None, 
     with seed, or lines=FILE); threads: every core. progress: None or a callable
     ``progress(points_done, points_total, normals_done, seconds)``, called about 5 times a second.
     Returns the summary CSV's rows as a DataFrame (read as :func:`read_sweep_csv` reads the CSV),
-    its header keys in ``.attrs['header']``.
+    its header keys in ``.attrs['header']``; with per_pixel=True (`--per-pixel-csv`, at most 5e6
+    pixel rows) a pair (summary, per-pixel rows).
     """
     options = _options(forms=forms, variant=variant, widths=widths, cos_widths=cos_widths, rounding=rounding,
                        carry_in=carry_in, pixels=pixels, psi_deg=psi_deg, random_pairs=random_pairs,
                        lines=None if lines is None else os.fspath(lines), seed=seed, threshold_shade8=threshold_shade8,
                        threads=threads, shard=shard, setup=setup, setup_guard_bits=setup_guard_bits)
-    return read_sweep_csv(_normgen._sweep(options, _command("sweep", options), progress))
+    summary, pixels = _normgen._sweep(options, _command("sweep", options), bool(per_pixel), progress)
+    return (read_sweep_csv(summary), read_sweep_csv(pixels)) if per_pixel else read_sweep_csv(summary)
 
 
 def widths(*, pixels, target_shade8=0.5, target_deg=None, min_pixels=3, setup_error_lsb=0.5,

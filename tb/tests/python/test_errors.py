@@ -55,6 +55,13 @@ def test_bad_input_raises_the_commands_message(call, argv, keyword):
     assert keyword in message and "--" not in message
 
 
+def test_too_many_pixel_rows_name_per_pixel():
+    expected = cli_error("sweep", "--widths", "6..48", "--pixels", "1048576", "--per-pixel-csv", "/dev/null")
+    with pytest.raises(ValueError) as raised:
+        normgen.sweep(widths="6..48", pixels=[1 << 20], per_pixel=True)
+    assert str(raised.value) == expected.replace("per_pixel_csv", "per_pixel")  # the keyword of --per-pixel-csv
+
+
 def test_a_form_other_than_the_device_is_refused_by_reference_line():
     with pytest.raises(ValueError, match="form must be patent"):
         normgen.reference_line(config=normgen.DeviceConfig(form="reinsch"))

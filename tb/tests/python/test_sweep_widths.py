@@ -34,6 +34,17 @@ def test_sweep_equals_cli(tmp_path, keywords, options):
            {k: v for k, v in expected.attrs["header"].items() if k != "command"}
 
 
+def test_per_pixel_rows_equal_cli(tmp_path):
+    summary_path, pixel_path = tmp_path / "sweep.csv", tmp_path / "pixels.csv"
+    cli("sweep", "--forms", "patent,lyon", "--widths", "16,20", "--cos-widths", "40", "--pixels", "128", "--psi-deg", "45,120",
+        "--no-progress", "--csv", summary_path, "--per-pixel-csv", pixel_path)
+    summary, pixels = normgen.sweep(forms="patent,lyon", widths=[16, 20], cos_widths=[40], pixels=128, psi_deg=[45, 120],
+                                    per_pixel=True)
+    pd.testing.assert_frame_equal(summary, normgen.read_sweep_csv(summary_path), check_exact=True)
+    pd.testing.assert_frame_equal(pixels, normgen.read_sweep_csv(pixel_path), check_exact=True)
+    assert len(pixels) == 2 * 2 * 2 * 128 and pixels["x_code"].dtype == "Int64"
+
+
 def test_sweep_progress_and_dtypes():
     calls = []
     frame = normgen.sweep(widths="6..48", cos_widths="6..48:6", pixels=[4096], threads=2,
