@@ -65,33 +65,20 @@ def _command(name, options):
     return " ".join([f"normgen {name}"] + [f"{k} {v}" for k, v in options.items()])
 
 
-def _split_csv(text):
-    """(header keys, the CSV without its `# key=value` lines)."""
+def _frame(text, text_columns=(), int_columns=()):
+    """A command's CSV text as a DataFrame: its `# key=value` lines into .attrs['header'], the
+    text columns as strings, the integer columns nullable Int64 (an axis a form does not use is
+    empty: <NA>)."""
     header, rows = {}, []
     for line in text.splitlines(keepends=True):
-        if line.startswith("#"):
-            key, _, value = line[1:].strip().partition("=")
-            if value or _:
-                header[key] = value
-        else:
+        if not line.startswith("#"):
             rows.append(line)
-    return header, "".join(rows)
-
-
-# Columns of the sweep's CSV read as text, and its integer columns (nullable: an axis a form does
-# not use is empty), as tools/plots/sweep_csv.py reads them.
-_SWEEP_TEXT = ("form", "rounding", "na", "nb")
-_SWEEP_INT = ("width", "cos_width", "carry_in", "pixels", "pair_seed", "first_pixel_over_threshold", "overflow_count",
-              "multipliers", "adders", "register_bits", "table_bits", "pipeline_stages", "setup_normals", "t", "x_code",
-              "y_code", "z_code", "overflow")
-
-
-def _read_rows(text_or_path, text_columns=(), int_columns=()):
-    if isinstance(text_or_path, (str, os.PathLike)) and not str(text_or_path).count("\n"):
-        with open(text_or_path) as f:
-            text_or_path = f.read()
-    header, body = _split_csv(text_or_path)
-    frame = pd.read_csv(io.StringIO(body), dtype={c: "string" for c in text_columns}, keep_default_na=False,
+            continue
+        key, equals, value = line[2:].rstrip("\n").partition("=")
+        if equals:
+            header[key] = value
+    # Only an empty cell is missing: a note or a form name is never read as NaN.
+    frame = pd.read_csv(io.StringIO("".join(rows)), dtype={c: "string" for c in text_columns}, keep_default_na=False,
                         na_values=[""])
     for column in set(int_columns).intersection(frame.columns):
         frame[column] = frame[column].astype("Int64")
@@ -99,22 +86,36 @@ def _read_rows(text_or_path, text_columns=(), int_columns=()):
     return frame
 
 
-def read_sweep_csv(path_or_text):
-    """A `normgen sweep` CSV (a path, or the text) as :func:`sweep` returns it."""
-    return _read_rows(path_or_text, _SWEEP_TEXT, _SWEEP_INT)
+def _read(path):
+    with open(path) as f:
+        return f.read()
 
 
-_WIDTHS_TEXT = ("form", "kind", "rounding", "note", "worst_na", "worst_nb", "setup_unit")
+# The sweep's CSVs, as tools/plots/sweep_csv.py reads them.
+_SWEEP_TEXT = ("form", "rounding", "na", "nb")
+_SWEEP_INT = ("width", "cos_width", "carry_in", "pixels", "pair_seed", "first_pixel_over_threshold", "overflow_count",
+              "multipliers", "adders", "register_bits", "table_bits", "pipeline_stages", "setup_normals", "t", "x_code",
+              "y_code", "z_code", "overflow")
+# The widths CSV: its configuration's axes are empty where no configuration qualifies.
+_WIDTHS_TEXT = ("form", "kind", "rounding", "worst_na", "worst_nb", "note")
+_WIDTHS_INT = ("pixels", "width", "cos_width", "carry_in", "multipliers", "adders", "register_bits", "table_bits",
+               "lines_searched", "min_pixels", "worst_pixels", "bound_pixels", "setup_state_bits", "setup_coef_bits",
+               "setup_coef_exp_bits", "setup_guard_bits", "setup_units", "setup_clocks")
 
 
-def read_widths_csv(path_or_text):
-    """A `normgen widths` CSV (a path, or the text) as :func:`widths` returns it."""
-    return _read_rows(path_or_text, _WIDTHS_TEXT, ("width", "cos_width", "carry_in", "pixels", "min_pixels"))
+def read_sweep_csv(path):
+    """A `normgen sweep` CSV file (summary or per-pixel) as :func:`sweep` returns it."""
+    return _frame(_read(path), _SWEEP_TEXT, _SWEEP_INT)
 
 
-def read_line_csv(path_or_text):
-    """A per-pixel line CSV (`normgen ref --csv`, `normgen run --csv`) as :func:`reference_line` returns it."""
-    frame = _read_rows(path_or_text, ("overflow_blocks",))
+def read_widths_csv(path):
+    """A `normgen widths` CSV file as :func:`widths` returns it."""
+    return _frame(_read(path), _WIDTHS_TEXT, _WIDTHS_INT)
+
+
+def read_line_csv(path):
+    """A per-pixel line CSV file (`normgen ref --csv`, `normgen run --csv`) as :func:`reference_line` returns it."""
+    frame = _frame(_read(path), ("overflow_blocks",))
     frame["overflow_blocks"] = frame["overflow_blocks"].fillna("").astype(object)
     return frame
 
@@ -198,7 +199,9 @@ def sweep(*, forms="patent", variant="corrected", widths=None, cos_widths=None, 
                        lines=None if lines is None else os.fspath(lines), seed=seed, threshold_shade8=threshold_shade8,
                        threads=threads, shard=shard, setup=setup, setup_guard_bits=setup_guard_bits)
     summary, pixels = _normgen._sweep(options, _command("sweep", options), bool(per_pixel), progress)
-    return (read_sweep_csv(summary), read_sweep_csv(pixels)) if per_pixel else read_sweep_csv(summary)
+    if not per_pixel:
+        return _frame(summary, _SWEEP_TEXT, _SWEEP_INT)
+    return _frame(summary, _SWEEP_TEXT, _SWEEP_INT), _frame(pixels, _SWEEP_TEXT, _SWEEP_INT)
 
 
 def widths(*, pixels, target_shade8=0.5, target_deg=None, min_pixels=3, setup_error_lsb=0.5,
@@ -214,7 +217,7 @@ def widths(*, pixels, target_shade8=0.5, target_deg=None, min_pixels=3, setup_er
     options = _options(pixels=pixels, target_shade8=target_shade8, target_deg=target_deg, min_pixels=min_pixels,
                        setup_error_lsb=setup_error_lsb, forms=forms, psi_min_deg=psi_min_deg, psi_max_deg=psi_max_deg,
                        threads=threads, seed=seed)
-    return read_widths_csv(_normgen._widths(options, _command("widths", options), progress))
+    return _frame(_normgen._widths(options, _command("widths", options), progress), _WIDTHS_TEXT, _WIDTHS_INT)
 
 
 @dataclass
@@ -262,7 +265,7 @@ def _render_simulated(options, model, binary):
     with tempfile.TemporaryDirectory(prefix="normgen-render-") as scratch:
         path = os.path.join(scratch, "render.csv")
         _run_binary(binary, "render", dict(options, **{"--model": model, "--csv": path}), quiet=True)
-        frame = _read_rows(path)
+        frame = _frame(_read(path))
     size = int(frame.attrs["header"]["size"])
     px, py = frame["px"].to_numpy(), frame["py"].to_numpy()
     images = {"covered": np.zeros((size, size), dtype=bool)}
