@@ -35,4 +35,5 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/model ${NORMGEN_INCLUDE_ROOT}/normgen SYM
 add_subdirectory(model)
 if(NOT NORMGEN_MODULE_ONLY)
   add_subdirectory(tb)
+  include(NormgenInstall)
 endif()
