@@ -22,9 +22,11 @@ def test_pip_install_builds_the_module_alone(tmp_path):
                             f"--config-settings=build-dir={tmp_path / 'build'}", SOURCE],
                            capture_output=True, text=True)
     assert build.returncode == 0, build.stderr
-    cache = (tmp_path / "build" / "CMakeCache.txt").read_text()
-    assert "NORMGEN_MODULE_ONLY:BOOL=ON" in cache or "NORMGEN_MODULE_ONLY:STRING=ON" in cache
-    assert "SYSTEMC" not in cache.upper().replace("NORMGEN_MODULE_ONLY", "")  # SystemC never looked for
+    entries = [line.split("=", 1)[0] for line in (tmp_path / "build" / "CMakeCache.txt").read_text().splitlines()
+               if line and not line.startswith(("#", "//"))]
+    assert any(e.startswith("NORMGEN_MODULE_ONLY:") for e in entries)
+    looked_for = [e for e in entries if "SYSTEMC" in e.upper() or e.startswith(("GTest", "GTEST"))]
+    assert not looked_for, looked_for  # neither SystemC nor GoogleTest was looked for
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     installed = subprocess.run([sys.executable, "-c", CHECK, str(target)], capture_output=True, text=True,
                                env=dict(env, PYTHONPATH=str(target)), cwd=tmp_path)
