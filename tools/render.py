@@ -7,7 +7,10 @@ device at the CSV's configuration, Gouraud and linear interpolation + renormalis
 error maps in 8-bit shade LSB, the device against exact slerp, then every method against the
 truth, each with its maximum in the title.
 Several (CSVs, or --width/--cos-width lists: one surface at several widths): one column each, the
-device's shade above its error against exact slerp."""
+device's shade above its error against exact slerp.
+--panel NAME: one panel of one render alone at full resolution, one image pixel per rendered pixel
+(truth, exact, device, gouraud, linear-renorm; or error, the device against exact slerp, on the
+error colour map from 0 to max(worst, 0.5) LSB), with no axes or titles."""
 import argparse
 import os
 import sys
@@ -126,6 +129,24 @@ def draw_row(renders):
     return fig, axes
 
 
+# --panel NAME -> the image it shows
+PANELS = {"truth": "shade_truth", "exact": "shade_exact", "device": "shade_device", "gouraud": "shade_gouraud",
+          "linear-renorm": "shade_linear_renorm", "error": "err_shade8_lsb"}
+
+
+def save_panel(images, name, output):
+    """One panel at the render's own size: each rendered pixel one image pixel."""
+    column = PANELS[name]
+    if column not in images or np.all(np.isnan(images[column])):
+        raise ValueError(f"--panel {name}: the render has no {column} values (a mesh has no truth)")
+    image = images[column]
+    grey, heat = colour_maps()
+    if name == "error":
+        plt.imsave(output, image, cmap=heat, vmin=0, vmax=max(float(np.nanmax(image)), 0.5))
+    else:
+        plt.imsave(output, image, cmap=grey, vmin=0, vmax=255)
+
+
 def int_list(text):
     return [int(v) for v in text.split(",")]
 
@@ -134,6 +155,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("csv", nargs="*", help="per-pixel CSVs written by normgen render --csv (none with --surface)")
     parser.add_argument("output", help="image to write (.png or .svg)")
+    parser.add_argument("--panel", choices=sorted(PANELS), help="one panel of one render at full resolution, nothing else")
     module = parser.add_argument_group("rendered here through the module normgen (normgen render's options)")
     module.add_argument("--surface", help="sphere, torus, bulb or icosphere: render it here instead of reading CSVs")
     module.add_argument("--size", type=int, default=256, help="image width and height, pixels (default 256)")
@@ -146,6 +168,8 @@ def main(argv=None):
     args = parser.parse_args(argv)
     if bool(args.surface) == bool(args.csv):
         parser.error("give CSV files or --surface, not both or neither")
+    if args.panel and (len(args.csv) > 1 or len(args.width) > 1):
+        parser.error("--panel draws one render")
     style.use()
     try:
         if args.surface:
@@ -161,6 +185,14 @@ def main(argv=None):
     except (OSError, ValueError, KeyError) as e:
         print(f"render: error: {e}", file=sys.stderr)
         return 2
+    if args.panel:
+        try:
+            save_panel(renders[0][1], args.panel, args.output)
+        except ValueError as e:
+            print(f"render: error: {e}", file=sys.stderr)
+            return 2
+        print(f"render: wrote {args.output}")
+        return 0
     fig, axes = draw_methods(*renders[0]) if len(renders) == 1 else draw_row(renders)
     for axis in axes.flat:
         axis.set_xticks([])

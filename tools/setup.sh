@@ -4,7 +4,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(g++ cmake ninja-build pkg-config libsystemc-dev libgtest-dev libcli11-dev nlohmann-json3-dev libboost-dev python3-venv python3-dev gtkwave verilator iverilog yosys dpkg-dev file)  # dpkg-dev, file: the CPack .deb (docs/install.md)
+packages=(
+  g++ cmake ninja-build pkg-config libsystemc-dev libgtest-dev libcli11-dev nlohmann-json3-dev libboost-dev python3-venv python3-dev
+  gtkwave xvfb xauth librsvg2-bin  # GTKWave, its session checked under Xvfb; rsvg-convert: Fig. 5's PNG
+  verilator iverilog yosys
+  dpkg-dev file                    # the CPack .deb (docs/install.md)
+)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
