@@ -45,7 +45,7 @@ py::dict reference_line(const py::dict& given) {
     std::vector<std::int64_t> code[3] = {std::vector<std::int64_t>(rows), std::vector<std::int64_t>(rows), std::vector<std::int64_t>(rows)};
     std::vector<double> decoded[3] = {std::vector<double>(rows), std::vector<double>(rows), std::vector<double>(rows)};
     std::vector<double> ideal[3] = {std::vector<double>(rows), std::vector<double>(rows), std::vector<double>(rows)};
-    std::vector<double> angle(rows), lsb(rows), norm(rows);
+    std::vector<double> angle(rows), lsb(rows), norm(rows), shade8(rows);
     py::list blocks;
     for (std::size_t k = 0; k < rows; ++k) {
         const report::PixelRow& r = record.rows[k];
@@ -63,6 +63,7 @@ py::dict reference_line(const py::dict& given) {
         overflow[k] = r.result_overflow ? 1 : 0;
         in_line[k] = r.in_line ? 1 : 0;
         blocks.append(py::str(report::overflow_blocks(r.overflow)));
+        shade8[k] = r.shade8;
     }
     // The CSV's columns, in its order (docs/csv-format.md).
     py::dict columns;
@@ -77,11 +78,19 @@ py::dict reference_line(const py::dict& given) {
     columns["overflow"] = to_array(overflow);
     columns["in_line"] = to_array(in_line);
     columns["overflow_blocks"] = blocks;
-    // The header from the CSV writer itself, on the record without its rows.
+    columns["err_shade8_lsb"] = to_array(shade8);
+    // The header from the CSV writer itself, on the record without its rows; its column line must
+    // be these columns (a column the writer gains and this does not is an error, not a gap).
     record.rows.clear();
     std::ostringstream header;
     report::write_line_csv(header, record);
-    return py::dict(py::arg("columns") = columns, py::arg("header") = header_keys(header.str()));
+    std::string names;
+    for (const auto& [name, column] : columns) names += (names.empty() ? "" : ",") + py::cast<std::string>(name);
+    const std::string text = header.str();
+    const std::size_t last = text.rfind('\n', text.size() - 2);
+    if (text.substr(last + 1) != names + "\n")
+        throw std::logic_error("normgen.reference_line: the columns " + names + " are not the CSV writer's " + text.substr(last + 1));
+    return py::dict(py::arg("columns") = columns, py::arg("header") = header_keys(text));
 }
 }  // namespace
 

@@ -166,7 +166,8 @@ def reference_line(na=(0, 0, 1), nb=(1, 0, 0), pixels=16, config=None, *, setup=
     setup: 'exact' or 'device' (the set-up unit of docs/setup-unit.md) with setup_guard_bits.
     Returns a DataFrame with the columns of the per-pixel CSV (docs/csv-format.md), a row per t:
     codes as int64 (raw two's complement of W bits), decoded normal, ideal slerp, errors, overflow
-    flags; ``.attrs['header']`` holds its `# key=value` header. Equal to the CSV cell for cell.
+    flags and wrapped blocks, err_shade8_lsb; ``.attrs['header']`` holds its `# key=value` header.
+    Equal to the CSV cell for cell.
     """
     config = config if config is not None else DeviceConfig()
     if config.form != "patent":
