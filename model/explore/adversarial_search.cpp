@@ -1,8 +1,9 @@
 #include <normgen/explore/adversarial_search.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
-#include <mutex>
+#include <limits>
 #include <random>
 
 #include <normgen/explore/sweep_grid.hpp>
@@ -263,26 +264,31 @@ std::vector<long long> short_spans(long long min_pixels, long long pixels) {
 
 SearchResult worst_of(const Form& form, const ref::ArithConfig& arith, const std::vector<TestLine>& lines,
                       const SearchOptions& options) {
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> stop{false};
-    std::mutex mutex;
-    SearchResult result;
+    // The same answer on any number of threads: the lines are taken in order up to the first that
+    // breaks (stop_at_break) or to the last, and reduced in that order, so which thread measured a
+    // line, and what it measured past the first break, changes nothing.
+    constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+    std::vector<LineError> errors(lines.size());
+    std::atomic<std::size_t> next{0}, first_break{none};
+    std::atomic<bool> stop{false};  // an exception in one worker stops the others
     auto work = [&] {
-        SearchResult local;
-        for (std::size_t i; !stop && (i = next++) < lines.size();) {
-            const LineError e = measure_line(form, arith, lines[i]);
-            ++local.lines_tried;
-            if (local.lines_tried == 1 || options.target.badness(e) > options.target.badness(local.worst)) local.worst = e;
-            if (options.target.broken_by(e)) {
-                local.broken = true;
-                if (options.stop_at_break) stop = true;
+        for (std::size_t i; !stop && (i = next++) < lines.size() && i <= first_break;) {
+            errors[i] = measure_line(form, arith, lines[i]);
+            if (!options.stop_at_break || !options.target.broken_by(errors[i])) continue;
+            for (std::size_t seen = first_break; i < seen && !first_break.compare_exchange_weak(seen, i);) {
             }
         }
-        const std::lock_guard<std::mutex> lock(mutex);
-        merge_into(result, local, options.target);
     };
     const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(lines.size())));
     run_workers(threads, work, &stop);
+    SearchResult result;
+    const std::size_t end = first_break == none ? lines.size() : first_break + 1;
+    for (std::size_t i = 0; i < end; ++i) {
+        const LineError& e = errors[i];
+        if (i == 0 || options.target.badness(e) > options.target.badness(result.worst)) result.worst = e;
+        result.broken |= options.target.broken_by(e);
+    }
+    result.lines_tried = static_cast<long long>(end);
     return result;
 }
 
