@@ -230,6 +230,39 @@ TEST(AdversarialSearch, TriesTheShortSpans) {
     EXPECT_TRUE(std::all_of(lines.begin(), lines.end(), [&](const TestLine& l) { return l.pixels >= 3 && l.pixels <= 200; }));
 }
 
+// The search's answer does not depend on its threads: the same worst line, the same count of
+// lines tried and the same verdict on 1, 2 and 4 threads, run after run, whether it stops at the
+// first break (many lines break a 12-bit device) or tries every line.
+TEST(AdversarialSearch, SameAnswerOnAnyNumberOfThreads) {
+    const auto form = make_form("patent");
+    for (const bool stop_at_break : {true, false}) {
+        SearchOptions o;
+        o.psi = {10, 120};
+        o.min_pixels = 5;
+        o.seed = 3;
+        o.density = 0.05;
+        o.random_pairs = 200;
+        o.local_starts = 2;
+        o.local_evaluations = 40;
+        o.stop_at_break = stop_at_break;
+        o.target.shade8 = 0.5;
+        o.threads = 1;
+        const SearchResult one = adversarial_search(*form, arith(12, 12), 12, o);
+        ASSERT_TRUE(one.broken) << "a 12-bit device is expected to break the 0.5 target";
+        for (const int threads : {2, 4})
+            for (int run = 0; run < 5; ++run) {
+                o.threads = threads;
+                const SearchResult r = adversarial_search(*form, arith(12, 12), 12, o);
+                EXPECT_EQ(r.lines_tried, one.lines_tried) << threads << " threads, run " << run << ", stop " << stop_at_break;
+                EXPECT_EQ(r.broken, one.broken);
+                EXPECT_EQ(r.worst.shade8, one.worst.shade8) << threads << " threads, run " << run;
+                EXPECT_EQ(r.worst.line.pixels, one.worst.line.pixels);
+                EXPECT_EQ(r.worst.line.na.x, one.worst.line.na.x);
+                EXPECT_EQ(r.worst.line.nb.y, one.worst.line.nb.y);
+            }
+    }
+}
+
 // Where no cheaper configuration survives the search, the unbroken answer is the certified one
 // itself: the scan goes on through candidates as dear as the certified one.
 TEST(WidthChooser, UnbrokenMayBeTheCertifiedAnswer) {
