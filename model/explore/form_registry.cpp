@@ -52,6 +52,17 @@ std::unique_ptr<Form> make_form(const std::string& spec) {
     throw InputError("--forms: unknown form '" + spec + "' (one of " + form_names_help + ")");
 }
 
+std::unique_ptr<Form> make_form(const std::string& spec, const std::string& option) {
+    try {
+        return make_form(spec);
+    } catch (const InputError& e) {
+        std::string message = e.what();
+        const std::string list_option = "--forms";
+        if (message.rfind(list_option, 0) == 0) message.erase(0, list_option.size());
+        throw InputError(option + message);
+    }
+}
+
 std::vector<std::unique_ptr<Form>> parse_forms(const std::string& list) {
     std::vector<std::unique_ptr<Form>> forms;
     for (const std::string& spec : split_list(list, "--forms")) forms.push_back(make_form(spec));

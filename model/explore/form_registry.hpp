@@ -11,6 +11,8 @@ namespace normgen::explore {
 extern const char* const form_names_help;  // one line listing the accepted names
 
 std::unique_ptr<Form> make_form(const std::string& spec);  // throws InputError naming --forms
+// One form given by an option of its own (render's --form): its errors name that option.
+std::unique_ptr<Form> make_form(const std::string& spec, const std::string& option);
 std::vector<std::unique_ptr<Form>> parse_forms(const std::string& list);
 
 // Bounds of the form parameters.

@@ -26,7 +26,8 @@ endif()
 # record and CSV writer of tb/report, compiled in: the module reads its keywords through the same
 # code as the CLI and writes the same columns.
 set(tb_sources ${PROJECT_SOURCE_DIR}/tb/run/device_request.cpp ${PROJECT_SOURCE_DIR}/tb/run/field_text.cpp
-    ${PROJECT_SOURCE_DIR}/tb/run/option_values.cpp ${PROJECT_SOURCE_DIR}/tb/report/csv_writer.cpp
+    ${PROJECT_SOURCE_DIR}/tb/run/option_values.cpp ${PROJECT_SOURCE_DIR}/tb/run/sweep_grid_options.cpp
+    ${PROJECT_SOURCE_DIR}/tb/cli/error_line.cpp ${PROJECT_SOURCE_DIR}/tb/report/csv_writer.cpp
     ${PROJECT_SOURCE_DIR}/tb/report/line_record.cpp)
 pybind11_add_module(_normgen MODULE module.cpp options.cpp columns.cpp bind_reference.cpp bind_sweep.cpp bind_widths.cpp
   bind_render.cpp ${tb_sources})

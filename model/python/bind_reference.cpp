@@ -4,8 +4,8 @@
 
 #include <pybind11/pybind11.h>
 
-#include "columns.hpp"
-#include "options.hpp"
+#include <normgen/python/columns.hpp>
+#include <normgen/python/options.hpp>
 #include <normgen/ref/reference_line.hpp>
 #include "report/csv_writer.hpp"
 #include "run/device_request.hpp"

@@ -6,7 +6,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
-#include "options.hpp"
+#include <normgen/python/options.hpp>
 #include <normgen/explore/form_registry.hpp>
 #include <normgen/render/rasteriser.hpp>
 #include <normgen/render/render_summary.hpp>
@@ -19,18 +19,6 @@ namespace py = pybind11;
 namespace normgen::python {
 
 namespace {
-// make_form names the sweep's --forms; render's option is --form (as tb::render_command).
-std::unique_ptr<explore::Form> make_one_form(const std::string& spec) {
-    try {
-        return explore::make_form(spec);
-    } catch (const InputError& e) {
-        std::string message = e.what();
-        const std::string sweep_option = "--forms";
-        if (message.rfind(sweep_option, 0) == 0) message.erase(0, sweep_option.size());
-        throw InputError("--form" + message);
-    }
-}
-
 py::dict errors(const render::MethodErrors& e) { return py::dict(py::arg("max") = e.max, py::arg("mean") = e.mean); }
 
 py::dict render_image(const py::dict& given) {
@@ -45,7 +33,7 @@ py::dict render_image(const py::dict& given) {
     arith.cos_width = static_cast<int>(o.integer("--cos-width", arith.cos_width, int_min, int_max));
     arith.carry_in = static_cast<int>(o.integer("--carry-in", arith.carry_in, int_min, int_max));
     arith.rounding = ref::parse_rounding(o.text("--rounding", "nearest"));
-    const render::SpanDevice device(make_one_form(o.text("--form", "patent")), arith);
+    const render::SpanDevice device(explore::make_form(o.text("--form", "patent"), "--form"), arith);
     const render::Scene scene = render::make_scene(*o.value("--surface"));
     const render::Phong phong = render::make_phong(specular_exp);
 
@@ -122,7 +110,7 @@ py::dict render_image(const py::dict& given) {
 
 void bind_render(py::module_& m) {
     m.def("_render", &render_image, "`normgen render --model ref` as arrays and its summary.");
-    m.def("_check_form", [](const std::string& spec) { make_one_form(spec); }, "ValueError unless `spec` is a form.");
+    m.def("_check_form", [](const std::string& spec) { explore::make_form(spec, "--form"); }, "ValueError unless `spec` is a form.");
 }
 
 }  // namespace normgen::python

@@ -6,8 +6,8 @@
 #include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
 
-#include "options.hpp"
-#include "threads.hpp"
+#include <normgen/python/options.hpp>
+#include <normgen/python/threads.hpp>
 #include <normgen/explore/form_registry.hpp>
 #include <normgen/explore/list_parse.hpp>
 #include <normgen/explore/widths_query.hpp>

@@ -1,4 +1,4 @@
-#include "columns.hpp"
+#include <normgen/python/columns.hpp>
 
 #include <sstream>
 

@@ -2,7 +2,7 @@
 // normgen/__init__.py gives the public functions their keywords, defaults and DataFrames.
 #include <pybind11/pybind11.h>
 
-#include "options.hpp"
+#include <normgen/python/options.hpp>
 
 namespace py = pybind11;
 

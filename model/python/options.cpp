@@ -1,8 +1,8 @@
-#include "options.hpp"
+#include <normgen/python/options.hpp>
 
-#include <map>
 #include <regex>
 
+#include "cli/error_line.hpp"
 #include "output/one_line.hpp"
 
 namespace py = pybind11;
@@ -22,26 +22,8 @@ OptionMap::OptionMap(std::initializer_list<const char*> declared, const py::dict
     }
 }
 
-namespace {
-// tb/cli's option_of: the option that sets a model field.
-std::string option_of(const std::string& field) {
-    static const std::map<std::string, std::string> renamed = {{"flip_flop_set", "--ff-set"}, {"ff41_data", "--ff41-d"}};
-    if (const auto it = renamed.find(field); it != renamed.end()) return it->second;
-    std::string option = "--" + field;
-    for (char& c : option)
-        if (c == '_') c = '-';
-    return option;
-}
-}  // namespace
-
 std::string keyword_message(const InputError& error) {
-    std::string text = error.what();
-    if (const auto* fields = dynamic_cast<const FieldError*>(&error))
-        for (const std::string& field : fields->fields()) {
-            // As tb/cli: its first appearance as a whole word only; a value quoted later stays as given.
-            const std::regex whole("(^|[^A-Za-z0-9_-])" + field + "(?![A-Za-z0-9_-])");
-            text = std::regex_replace(text, whole, "$1" + option_of(field), std::regex_constants::format_first_only);
-        }
+    const std::string text = cli::option_message(error);  // the CLI's text, fields told as options
     // Every option as its keyword: --cos-width -> cos_width.
     std::string out;
     const std::regex option("(^|[^A-Za-z0-9_-])--([a-z][a-z0-9-]*)");

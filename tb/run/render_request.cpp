@@ -8,18 +8,6 @@
 namespace normgen::tb {
 
 namespace {
-// make_form names the sweep's --forms; here the option is --form.
-std::unique_ptr<explore::Form> make_one_form(const std::string& spec) {
-    try {
-        return explore::make_form(spec);
-    } catch (const InputError& e) {
-        std::string message = e.what();
-        const std::string sweep_option = "--forms";
-        if (message.rfind(sweep_option, 0) == 0) message.erase(0, sweep_option.size());
-        throw InputError("--form" + message);
-    }
-}
-
 // The device the SystemC models stand for: the corrected preset at the requested arithmetic.
 DeviceConfig simulated_config(const RenderRequest& r, const ref::ArithConfig& arith, const render::SpanDevice& device) {
     DeviceConfig config = DeviceConfig::preset("corrected");
@@ -41,7 +29,7 @@ DeviceConfig simulated_config(const RenderRequest& r, const ref::ArithConfig& ar
 void render_command(const RenderRequest& r, const std::string& command_line, std::ostream& out) {
     ref::ArithConfig arith = r.arith;
     arith.rounding = ref::parse_rounding(r.rounding);
-    const render::SpanDevice device(make_one_form(r.form), arith);
+    const render::SpanDevice device(explore::make_form(r.form, "--form"), arith);
     RenderJob job{command_line, r.surface, r.size, RenderModel::ref, simulated_config(r, arith, device),
                   r.rounding, r.specular_exp, r.csv, "--csv"};
     if (r.model != "ref") job.model = r.model == "pin" ? RenderModel::pin : RenderModel::tlm;
