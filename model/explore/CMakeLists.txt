@@ -1,4 +1,4 @@
-# Bit-width exploration (issue 5): the sweep engine, its metrics, the alternative recurrence
+# Bit-width exploration (docs/exploration.md): the sweep engine, its metrics, the alternative recurrence
 # forms and the prior-art models. Plain C++ on top of normgen_ref, no SystemC.
 add_library(normgen_explore STATIC
   adversarial_search.cpp

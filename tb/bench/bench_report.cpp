@@ -87,7 +87,7 @@ void print_targets(std::ostream& out, const BenchResults& r) {
     const double native = median("native"), tlm = median("tlm"), tlm_qk = median("tlm_qk");
     const double pin = median("pin"), vcd = median("pin_vcd");
     const double pin_cpu = throughput(r, "pin", "normals_per_cpu_s").median;
-    out << "targets (issue 8; reported, not asserted):\n"
+    out << "targets (docs/performance.md; reported, not asserted):\n"
         << std::scientific << std::setprecision(3) << "  pin-level >= 1e6 normals/s without VCD: " << pin
         << " (per CPU second " << pin_cpu << ") -> " << verdict(pin >= 1e6) << '\n'
         << std::fixed << std::setprecision(2) << "  VCD slowdown <= 5x: " << pin / vcd << "x -> "
@@ -98,11 +98,11 @@ void print_targets(std::ostream& out, const BenchResults& r) {
         << "; with quantum keeper " << tlm_qk / pin << "x -> " << verdict(tlm_qk >= 100 * pin) << '\n';
 }
 
-// Issue 14's targets, as ratios of medians of the same run.
+// The lane engine's targets (docs/performance.md), as ratios of medians of the same run.
 void print_ratios(std::ostream& out, const BenchResults& r) {
     const Fields f = ratios(r);
     const auto get = [&f](const char* key) { return number(f, key).value_or(NAN); };
-    out << std::fixed << std::setprecision(3) << "targets (issue 14; ratios of medians in this run, reported, not asserted):\n"
+    out << std::fixed << std::setprecision(3) << "targets (docs/performance.md; ratios of medians in this run, reported, not asserted):\n"
         << "  native >= 0.5 x limit: " << get("native_over_limit") << " -> " << verdict(get("native_over_limit") >= 0.5)
         << '\n'
         << std::setprecision(1) << "  tlm >= 100 x pin: " << get("tlm_over_pin") << " -> " << verdict(get("tlm_over_pin") >= 100)

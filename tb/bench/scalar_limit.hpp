@@ -1,5 +1,5 @@
 #pragma once
-// The scalar limit of sim_bench (issue 14): the device's recurrence as the plainest 64-bit loop
+// The scalar limit of sim_bench (docs/performance.md): the device's recurrence as the plainest 64-bit loop
 // this machine runs, with run-time W, C, rounding and carry-in like the reference, written here
 // without any project code, so that the native reference can be measured against it in the same
 // run. Data in, codes out: the lines' loaded codes are copied in before the clock starts.

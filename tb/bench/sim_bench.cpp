@@ -3,7 +3,7 @@
 // Every configuration runs in a child process of its own (this executable with --case), one
 // after another; the orchestrator collects the children's JSON lines and their peak memory,
 // writes sim_bench.json and sim_bench.csv and prints the ratios to the native baseline.
-// Targets are reported, never asserted (issue 8, docs/performance.md).
+// Targets are reported, never asserted (docs/performance.md).
 #include <unistd.h>
 
 #include <algorithm>

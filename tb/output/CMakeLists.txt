@@ -1,4 +1,4 @@
-# Output files of the command line (issue 17): checked targets, atomic files written through
+# Output files of the command line (docs/robustness.md): checked targets, atomic files written through
 # unique temporaries, cleanup on signals, checked standard output.
 add_library(normgen_output STATIC atomic_file.cpp fd_streambuf.cpp fst_convert.cpp output_set.cpp output_target.cpp
   standard_output.cpp)

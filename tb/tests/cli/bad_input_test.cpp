@@ -277,7 +277,7 @@ TEST(BadInput, BadInputAfterAGoodOutputPathLeavesNoFile) {
         EXPECT_FALSE(exists(path)) << path;
 }
 
-// Issue 17, classes 8-10.
+// docs/robustness.md, reliability round 2, classes 8-10.
 TEST(BadInput, MisuseTimingWithoutAMisuseIsNotIgnored) {
     expect_all_rejected({
         {"run --misuse-after 3", {"--misuse-after needs --misuse"}},

@@ -1,4 +1,4 @@
-// Delays long against the clock (issue 17, class 1): the timing checker once lost a register's
+// Delays long against the clock (docs/robustness.md, reliability round 2, class 1): the timing checker once lost a register's
 // write edge when the clock fell between the edge and the register storing (one delta later)
 // and wrote through a dangling reference. Such runs must end in exit 1 with the findings.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Output files under faults (issue 17, docs/robustness.md "Output files"): a full disk, stale
+// Output files under faults (docs/robustness.md, "Output files"): a full disk, stale
 // or hostile names where the temporaries used to go, the same file under two names, two runs
 // writing one file at once, a read-only target, a device as --vcd, a signal mid-run. Every case
 // ends in the documented outcome: exit 2 with one line and nothing written, or complete files.

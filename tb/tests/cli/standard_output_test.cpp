@@ -1,4 +1,4 @@
-// Standard output is checked like a file (issue 17, class 7): every command whose report, CSV or
+// Standard output is checked like a file (docs/robustness.md, reliability round 2, class 7): every command whose report, CSV or
 // help is lost to /dev/full exits 2 with one line saying so, never 0.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The forms of issue 12 against straightforward loops written here from their definitions
+// The cheaper forms (docs/exploration.md) against straightforward loops written here from their definitions
 // (floor divisions on 128-bit integers, no shared code but the set-up and k's scaling), code for
 // code; and error feedback's defining identity: the cuts' sum tracks the products' sum within
 // one residual.

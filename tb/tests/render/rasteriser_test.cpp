@@ -41,7 +41,7 @@ TEST(Rasteriser, ConvexObjectIsCoveredOnceWithoutGaps) {
     }
 }
 
-// Issue 13: at W = 32, C = 40 the device image is within 0.5 shade LSB of exact slerp everywhere.
+// docs/render.md: at W = 32, C = 40 the device image is within 0.5 shade LSB of exact slerp everywhere.
 TEST(Rasteriser, GenerousWidthsAreWithinHalfAShadeLsb) {
     for (const char* name : {"sphere", "torus", "bulb", "icosphere"}) {
         const RenderSummary summary = summarize(render(make_scene(name), 128, {32, 40, ref::Rounding::nearest, 1}));

@@ -112,7 +112,7 @@ TEST(RenderCli, MeshHasNoTruthAndUnusedAxesAreEmpty) {
     EXPECT_EQ(csv.header.at("truth"), "none (a mesh)");
 }
 
-// Issue 13: the reference arithmetic, the TLM model and the pin-level model give the same device
+// docs/render.md: the reference arithmetic, the TLM model and the pin-level model give the same device
 // shade at every pixel, at widths where the device's error is large (so a difference would show).
 TEST(RenderCli, ModelsGiveIdenticalDeviceShades) {
     for (const char* surface : {"torus", "bulb"}) {
