@@ -9,9 +9,8 @@
 //
 // The process is created through the kernel call SC_METHOD / SC_THREAD expand to, the member
 // function itself as the entry, rather than through sc_spawn: sc_spawn runs a functor behind a
-// virtual call, which cost 0.9 % of a pin-level run's instructions with the body a template
-// argument and 2.8 % with it a member pointer (callgrind, docs/performance.md). This header is
-// the one place to change should a kernel no longer offer that call.
+// virtual call on every activation (its measured cost: docs/performance.md, "Processes without
+// SC_HAS_PROCESS"). This header is the one place to change should a kernel no longer offer that call.
 #include <systemc>
 
 #include <initializer_list>

@@ -311,7 +311,7 @@ TEST(BadInput, AValueWithANewlineStillGivesOneLine) {
 }
 
 TEST(BadInput, LimitsAreCheckedBeforeAnythingIsBuilt) {
-    // Once built for 27 s and 1.3 GB before the grid cap, or ended in bad_alloc.
+    // Once built the whole grid before the cap, or ended in bad_alloc (docs/robustness.md, class 9).
     const auto start = std::chrono::steady_clock::now();
     expect_all_rejected({
         {"sweep --no-progress --carry-in 0,1 --random-pairs 100000 --pixels 3..1000:10", {"the grid has 20000000 points, more than 10000000"}},
