@@ -23,7 +23,7 @@ fi
 
 # The python3 on PATH may not be Debian's; the venv makes the tools independent of it.
 python=${PYTHON:-python3}
-if [[ ! -x .venv/bin/python ]] || ! .venv/bin/python -c "import matplotlib, vcdvcd, dask.distributed, pandas, wavedrom, pybind11, scikit_build_core, nbclient, ipykernel" 2>/dev/null; then
+if [[ ! -x .venv/bin/python ]] || ! .venv/bin/python -c "import matplotlib, vcdvcd, dask.distributed, pandas, wavedrom, pybind11, scikit_build_core, nbclient, ipykernel, clang_format, clang_tidy" 2>/dev/null; then
   echo "setup: creating or updating .venv"
   "$python" -m venv .venv
   .venv/bin/pip install -q --disable-pip-version-check -r tools/requirements.txt
