@@ -38,7 +38,7 @@ struct Names;
 #define NORMGEN_NAMES(E, A, a, B, b) \
     template <>                      \
     struct Names<E> {                \
-        static const char* name(E e) { return e == E::A ? a : b; } \
+        static const char* name(E e) { return e == E::A ? (a) : (b); } \
     };
 NORMGEN_NAMES(FlipFlopSet, grounded, "grounded", inactive, "inactive")
 NORMGEN_NAMES(Ff41Data, q_of_39, "q", inverted_q_of_39, "qn")
