@@ -1,9 +1,9 @@
 # Testbench sources include testbench headers relative to tb/ ("sim/scoreboard.hpp", "tests/cli/run_binary.hpp").
 include_directories(${PROJECT_SOURCE_DIR}/tb)
-add_subdirectory(report)
 add_subdirectory(trace)
 add_subdirectory(coverage)
 add_subdirectory(sim)
+add_subdirectory(report)
 add_subdirectory(output)
 add_subdirectory(tlm)
 add_subdirectory(run)

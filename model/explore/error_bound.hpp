@@ -52,7 +52,7 @@ struct ErrorBound {
     // Where the bound is reached: the phi interval (radians) and the longest span there.
     double phi_lo = 0, phi_hi = 0;
     long long span = 0;
-    double shade8() const { return shade8_levels * normal; }
+    double shade8() const { return ref::shade8_levels * normal; }
     double degrees() const;  // the angle to the ideal: asin(normal), or 180 when normal >= 1
 };
 

@@ -152,7 +152,7 @@ template <int L>
         s.first_over[l] = -1;
     }
     for (int l = count; l < L; ++l) copy_lane(s, 0, l);  // spare lanes repeat lane 0
-    const double threshold = (threshold_shade8 / shade8_levels) * (threshold_shade8 / shade8_levels);
+    const double threshold = (threshold_shade8 / ref::shade8_levels) * (threshold_shade8 / ref::shade8_levels);
     const IdealLine& ideal = line.ideal;
     decode(s, s.prev);  // N(0)
     measure(s, ideal[0], 0, threshold);

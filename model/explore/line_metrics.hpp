@@ -11,13 +11,10 @@
 
 #include <normgen/explore/angle_squared.hpp>
 #include <normgen/ref/fixed_point.hpp>
+#include <normgen/ref/reference_line.hpp>
 #include <normgen/explore/ideal_line.hpp>
 
 namespace normgen::explore {
-
-// One 8-bit shade LSB is 1/255 of the diffuse term N.L. A normal error vector dN changes N.L
-// by dN.L, at most |dN| for a unit light L, so the worst-case shade error is 255 |dN|.
-constexpr double shade8_levels = 255.0;
 
 struct LineSummary {
     double max_angle_deg = 0;

@@ -81,7 +81,7 @@ void write_widths_row(std::ostream& out, const WidthsRow& row) {
     out << ',';
     if (bounded) {
         const ErrorBound& b = *a.choice->bound;
-        out << shade8_levels * b.setup << ',' << shade8_levels * b.rounding << ',' << shade8_levels * b.coefficient;
+        out << ref::shade8_levels * b.setup << ',' << ref::shade8_levels * b.rounding << ',' << ref::shade8_levels * b.coefficient;
     } else {
         out << ",,";
     }

@@ -22,13 +22,12 @@ if(NOT pybind11_FOUND)
                       "or configure with -DNORMGEN_PYTHON=OFF to build without the Python module")
 endif()
 
-# The parsers of the command line's options (SystemC-free parts of tb/run) and the per-pixel line
-# record and CSV writer of tb/report, compiled in: the module reads its keywords through the same
-# code as the CLI and writes the same columns.
+# The parsers of the command line's options (SystemC-free parts of tb/run) and the per-pixel CSV
+# writer of tb/report, compiled in: the module reads its keywords through the same code as the CLI
+# and writes the same columns.
 set(tb_sources ${PROJECT_SOURCE_DIR}/tb/run/device_request.cpp ${PROJECT_SOURCE_DIR}/tb/run/field_text.cpp
     ${PROJECT_SOURCE_DIR}/tb/run/option_values.cpp ${PROJECT_SOURCE_DIR}/tb/run/sweep_grid_options.cpp
-    ${PROJECT_SOURCE_DIR}/tb/cli/error_line.cpp ${PROJECT_SOURCE_DIR}/tb/report/csv_writer.cpp
-    ${PROJECT_SOURCE_DIR}/tb/report/line_record.cpp)
+    ${PROJECT_SOURCE_DIR}/tb/cli/error_line.cpp ${PROJECT_SOURCE_DIR}/tb/report/csv_writer.cpp)
 pybind11_add_module(_normgen MODULE module.cpp options.cpp columns.cpp bind_reference.cpp bind_sweep.cpp bind_widths.cpp
   bind_render.cpp ${tb_sources})
 target_include_directories(_normgen PRIVATE ${PROJECT_SOURCE_DIR}/tb)

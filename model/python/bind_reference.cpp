@@ -33,11 +33,11 @@ py::dict reference_line(const py::dict& given) {
     const OptionMap o({NORMGEN_DEVICE_OPTIONS, "--na", "--nb", "--pixels", "--lines", "--setup", "--setup-guard-bits"}, given);
     const DeviceConfig config = tb::parse_device_config(o);
     const ref::LineSetup setup = tb::parse_line_setups(o, config).front();
-    report::LineRecord record;
+    ref::LineRecord record;
     {
         py::gil_scoped_release unlocked;
         const long long strobes = config.variant.strobes_per_line(setup.pixels);
-        record = report::make_record("ref", config, setup, ref::reference_line(setup, config.arith, strobes));
+        record = ref::make_record("ref", config, setup, ref::reference_line(setup, config.arith, strobes));
     }
     const std::size_t rows = record.rows.size();
     const int w = config.arith.width;
@@ -48,7 +48,7 @@ py::dict reference_line(const py::dict& given) {
     std::vector<double> angle(rows), lsb(rows), norm(rows), shade8(rows);
     py::list blocks;
     for (std::size_t k = 0; k < rows; ++k) {
-        const report::PixelRow& r = record.rows[k];
+        const ref::PixelRow& r = record.rows[k];
         const ref::Vec3 v = ref::decode_normal(r.code, config.arith);
         const double dv[3] = {v.x, v.y, v.z}, iv[3] = {r.ideal.x, r.ideal.y, r.ideal.z};
         t[k] = r.t;
@@ -62,7 +62,7 @@ py::dict reference_line(const py::dict& given) {
         norm[k] = r.error.norm_error;
         overflow[k] = r.result_overflow ? 1 : 0;
         in_line[k] = r.in_line ? 1 : 0;
-        blocks.append(py::str(report::overflow_blocks(r.overflow)));
+        blocks.append(py::str(ref::overflow_blocks(r.overflow)));
         shade8[k] = r.shade8;
     }
     // The CSV's columns, in its order (docs/csv-format.md).

@@ -3,6 +3,7 @@ add_library(normgen_ref STATIC
   device_config.cpp
   fixed_point.cpp
   cordic.cpp
+  line_record.cpp
   line_setup.cpp
   reference_line.cpp
   setup_unit.cpp

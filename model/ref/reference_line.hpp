@@ -102,6 +102,10 @@ private:
 // `count` strobes of one line (the variant decides how many the device gives; see Variant).
 std::vector<ReferenceNormal> reference_line(const LineSetup& setup, const ArithConfig& arith, long long count);
 
+// One 8-bit shade LSB is 1/255 of the diffuse term N.L; a normal off by dN moves N.L by at most
+// |dN| for a unit light, so 255 |dN| bounds the shade error (the unit `normgen widths` certifies in).
+constexpr double shade8_levels = 255.0;
+
 // Error of one fixed-point normal against the ideal slerp.
 struct NormalError {
     double angle_deg = 0;       // angle between decoded and ideal

@@ -4,7 +4,7 @@
 
 namespace normgen::report {
 
-void write_line_csv(std::ostream& out, const LineRecord& rec,
+void write_line_csv(std::ostream& out, const ref::LineRecord& rec,
                     const std::vector<std::pair<std::string, std::string>>& extra_keys) {
     const auto& s = rec.setup;
     const int w = rec.config.arith.width;
@@ -26,7 +26,7 @@ void write_line_csv(std::ostream& out, const LineRecord& rec,
         for (const auto c : r.code) out << ',' << ref::to_raw(c, w);
         out << ',' << v.x << ',' << v.y << ',' << v.z << ',' << r.ideal.x << ',' << r.ideal.y << ',' << r.ideal.z
             << ',' << r.error.angle_deg << ',' << r.error.max_lsb << ',' << r.error.norm_error << ','
-            << (r.result_overflow ? 1 : 0) << ',' << (r.in_line ? 1 : 0) << ',' << overflow_blocks(r.overflow) << ','
+            << (r.result_overflow ? 1 : 0) << ',' << (r.in_line ? 1 : 0) << ',' << ref::overflow_blocks(r.overflow) << ','
             << r.shade8 << '\n';
     }
 }

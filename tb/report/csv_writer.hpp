@@ -6,11 +6,11 @@
 #include <utility>
 #include <vector>
 
-#include "report/line_record.hpp"
+#include <normgen/ref/line_record.hpp>
 
 namespace normgen::report {
 
-void write_line_csv(std::ostream& out, const LineRecord& record,
+void write_line_csv(std::ostream& out, const ref::LineRecord& record,
                     const std::vector<std::pair<std::string, std::string>>& extra_keys = {});
 
 }  // namespace normgen::report

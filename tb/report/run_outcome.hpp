@@ -9,7 +9,7 @@
 
 #include "sim/error_log.hpp"
 #include "sim/handshake_checker.hpp"
-#include "report/line_record.hpp"
+#include <normgen/ref/line_record.hpp>
 #include "sim/scoreboard.hpp"
 #include "sim/timing_checker.hpp"
 #include "sim/timing_paths.hpp"
@@ -42,7 +42,7 @@ struct TlmFindings {
 
 struct RunOutcome {
     long long errors = 0;  // 0: every check held
-    std::vector<LineRecord> records;
+    std::vector<ref::LineRecord> records;
     std::optional<std::size_t> shown;  // the record printed in full and written as CSV
     sc_core::sc_time end_time, clock_period;
     std::optional<PinFindings> pin;

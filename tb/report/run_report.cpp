@@ -46,7 +46,7 @@ void print_run_preamble(std::ostream& out, const DeviceConfig& config, const pin
 
 void print_run_report(std::ostream& out, const DeviceConfig& config, const RunOutcome& o, const RunReportLayout& layout) {
     if (o.shown) {
-        const LineRecord& record = o.records[*o.shown];
+        const ref::LineRecord& record = o.records[*o.shown];
         print_setup(out, record);
         if (layout.rows > 0) print_normals(out, record, layout.rows);
         print_accuracy(out, record);

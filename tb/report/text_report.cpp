@@ -19,7 +19,7 @@ std::string format(const char* fmt, ...) {
 }
 }  // namespace
 
-void print_setup(std::ostream& out, const LineRecord& rec) {
+void print_setup(std::ostream& out, const ref::LineRecord& rec) {
     const auto& c = rec.config;
     const auto& s = rec.setup;
     out << "normgen " << rec.model << ": variant " << c.variant.name << ", W=" << c.arith.width << " (Q1."
@@ -34,7 +34,7 @@ void print_setup(std::ostream& out, const LineRecord& rec) {
             << " guard bits)\n";
 }
 
-void print_normals(std::ostream& out, const LineRecord& rec, std::size_t max_rows) {
+void print_normals(std::ostream& out, const ref::LineRecord& rec, std::size_t max_rows) {
     out << "    t      x_code      y_code      z_code          x          y          z   err_deg  shade8  reg_lsb\n";
     const std::size_t n = rec.rows.size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -42,7 +42,7 @@ void print_normals(std::ostream& out, const LineRecord& rec, std::size_t max_row
         if (n > max_rows && i >= max_rows / 2 && i < n - max_rows / 2) continue;
         const auto& r = rec.rows[i];
         const ref::Vec3 v = ref::decode_normal(r.code, rec.config.arith);
-        const std::string blocks = overflow_blocks(r.overflow, ',');
+        const std::string blocks = ref::overflow_blocks(r.overflow, ',');
         const std::string wrapped = blocks.empty() ? "" : (r.result_overflow ? "  OVERFLOW " : "  wrap ") + blocks;
         out << format("%5lld %11lld %11lld %11lld %10.6f %10.6f %10.6f %9.2e %7.3g %8.2f%s%s\n", r.t,
                       static_cast<long long>(r.code[0]), static_cast<long long>(r.code[1]),
@@ -51,7 +51,7 @@ void print_normals(std::ostream& out, const LineRecord& rec, std::size_t max_row
     }
 }
 
-void print_accuracy(std::ostream& out, const LineRecord& rec) {
+void print_accuracy(std::ostream& out, const ref::LineRecord& rec) {
     const long long at = rec.max_shade8_t();
     out << format("accuracy vs ideal slerp (t = 2..n-1): max %.3g shade LSB (8-bit)%s, max %.3e deg, rms %.3e deg, "
                   "max ||N|-1| %.3e, overflows %lld; register: max %.2f LSB of W=%d\n",
@@ -59,11 +59,11 @@ void print_accuracy(std::ostream& out, const LineRecord& rec) {
                   rec.rms_angle_deg(), rec.max_norm_error(), rec.overflow_count(), rec.max_lsb(), rec.config.arith.width);
 }
 
-void print_line_table(std::ostream& out, const std::vector<LineRecord>& records) {
+void print_line_table(std::ostream& out, const std::vector<ref::LineRecord>& records) {
     out << "lines: " << records.size()
         << "\n  line  psi_deg      max_shade8  max_angle_deg  reg_lsb    N_A -> N_B\n";
     for (std::size_t k = 0; k < records.size(); ++k) {
-        const LineRecord& r = records[k];
+        const ref::LineRecord& r = records[k];
         const ref::Vec3 a = r.setup.na, b = r.setup.nb;
         out << format("  %-5zu %-12.6g %-11.3g %-14.3e %-10.2f %.6g,%.6g,%.6g -> %.6g,%.6g,%.6g\n", k + 1,
                       r.setup.psi * 180 / M_PI, r.max_shade8(), r.max_angle_deg(), r.max_lsb(), a.x, a.y, a.z, b.x,
@@ -71,8 +71,8 @@ void print_line_table(std::ostream& out, const std::vector<LineRecord>& records)
     }
 }
 
-void print_verdict(std::ostream& out, const std::vector<LineRecord>& records, double target_shade8) {
-    const LineRecord* worst = nullptr;
+void print_verdict(std::ostream& out, const std::vector<ref::LineRecord>& records, double target_shade8) {
+    const ref::LineRecord* worst = nullptr;
     std::size_t worst_line = 0;
     for (std::size_t k = 0; k < records.size(); ++k)
         if (records[k].max_shade8_t() >= 0 && (!worst || records[k].max_shade8() > worst->max_shade8()))

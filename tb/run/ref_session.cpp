@@ -29,10 +29,10 @@ void ref_session(const RefJob& job, std::ostream& out) {
     const std::optional<NamedFile>& csv_file = job.csv;
     output::OutputSet outputs;
     output::AtomicFile* csv = csv_file ? &outputs.add(csv_file->path, csv_file->name) : nullptr;
-    std::vector<report::LineRecord> records;
+    std::vector<ref::LineRecord> records;
     for (const ref::LineSetup& setup : lines) {
         const long long strobes = config.variant.strobes_per_line(setup.pixels);
-        records.push_back(report::make_record("ref", config, setup, ref::reference_line(setup, config.arith, strobes)));
+        records.push_back(ref::make_record("ref", config, setup, ref::reference_line(setup, config.arith, strobes)));
     }
     report::print_setup(out, records.front());
     if (layout.rows > 0) report::print_normals(out, records.front(), layout.rows);

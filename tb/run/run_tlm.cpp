@@ -76,7 +76,7 @@ report::RunOutcome run_tlm(const RunRequest& r) {
         const LineJob& job = *clean[std::min(next++, clean.size() - 1)];
         const long long expected = job.expected_strobes;
         const auto reference = ref::reference_line(job.setup, r.config.arith, expected);
-        o.records.push_back(report::make_record("tlm", r.config, job.setup, as_strobes(line, reference)));
+        o.records.push_back(ref::make_record("tlm", r.config, job.setup, as_strobes(line, reference)));
         t.normals += static_cast<long long>(line.normals.size());
         if (static_cast<long long>(line.normals.size()) != expected || line.strobes != line.normals.size()) ++t.wrong_counts;
         for (std::size_t k = 0; k < line.normals.size() && k < reference.size(); ++k)

@@ -15,4 +15,4 @@ add_library(normgen_tb STATIC
   timing_checker.cpp
   timing_paths.cpp)
 target_include_directories(normgen_tb PUBLIC ${PROJECT_SOURCE_DIR}/tb)
-target_link_libraries(normgen_tb PUBLIC normgen_pin normgen_rtl normgen_report normgen_trace normgen_coverage)
+target_link_libraries(normgen_tb PUBLIC normgen_pin normgen_rtl normgen_trace normgen_coverage)

@@ -26,7 +26,7 @@ void Scoreboard::begin_line(const LineJob& job) {
     reference_ = std::make_unique<ref::ReferenceDatapath>(job.setup, config_.arith, /*track_wraps=*/true);
     if (!keep_records_) return;
     // Rows t = 0 and 1 as make_record makes them; the strobes' rows (or their summary) follow.
-    current_ = report::make_record(model_, config_, job.setup, {});
+    current_ = ref::make_record(model_, config_, job.setup, {});
     current_.summarised = keep_rows_ && !keep_rows_(static_cast<long long>(records_.size()));
     if (current_.summarised) current_.rows = {};
 }
@@ -34,7 +34,7 @@ void Scoreboard::begin_line(const LineJob& job) {
 // The model keeps the hardware's wrap (the pin model and the reference wrap alike, so no
 // mismatch); the wrap itself is reported here, with the pixel and every block that wrapped.
 void Scoreboard::check_overflow(const ref::ReferenceNormal& expected) {
-    const std::string blocks = report::overflow_blocks(expected.overflow, ',');
+    const std::string blocks = ref::overflow_blocks(expected.overflow, ',');
     if (blocks.empty()) return;
     std::string wrong;
     for (int i = 0; i < 3; ++i) {
@@ -82,7 +82,7 @@ void Scoreboard::on_strobe(const Strobe& strobe) {
     reference_->clock();
     // The strobe's row, as make_record would make it: the error against the slerp, computed once
     // for the summary and the record.
-    const report::PixelRow row = report::make_row(config_, job_->setup, got);
+    const ref::PixelRow row = ref::make_row(config_, job_->setup, got);
     if (row.in_line) {
         summary_.max_angle_deg = std::max(summary_.max_angle_deg, row.error.angle_deg);
         summary_.max_lsb = std::max(summary_.max_lsb, row.error.max_lsb);

@@ -9,7 +9,7 @@
 
 #include "sim/error_log.hpp"
 #include "sim/line_job.hpp"
-#include "report/line_record.hpp"
+#include <normgen/ref/line_record.hpp>
 
 namespace normgen::tb {
 
@@ -39,9 +39,9 @@ public:
     void on_strobe(const Strobe& strobe) override;
 
     const ScoreboardSummary& summary() const { return summary_; }
-    const std::vector<report::LineRecord>& records() const { return records_; }
+    const std::vector<ref::LineRecord>& records() const { return records_; }
     // The records moved out, once the run is over (a run at the normal cap keeps one copy, not two).
-    std::vector<report::LineRecord> take_records() { return std::move(records_); }
+    std::vector<ref::LineRecord> take_records() { return std::move(records_); }
     const ErrorLog& errors() const { return errors_; }
 
 private:
@@ -53,8 +53,8 @@ private:
     std::optional<LineJob> job_;
     RowFilter keep_rows_;
     std::unique_ptr<ref::ReferenceDatapath> reference_;
-    report::LineRecord current_;  // the running line's record, rows or summary
-    std::vector<report::LineRecord> records_;
+    ref::LineRecord current_;  // the running line's record, rows or summary
+    std::vector<ref::LineRecord> records_;
     ScoreboardSummary summary_;
     ErrorLog errors_{"scoreboard"};
 };

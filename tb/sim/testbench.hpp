@@ -57,7 +57,7 @@ public:
     const rtl::VerilatedDevice* rtl_device() const { return rtl_device_.get(); }
     const pin::PinBundle& pins() const { return pins_; }
     const Scoreboard& scoreboard() const { return scoreboard_; }
-    std::vector<report::LineRecord> take_records() { return scoreboard_.take_records(); }  // after run()
+    std::vector<ref::LineRecord> take_records() { return scoreboard_.take_records(); }  // after run()
     const HandshakeChecker& checker() const { return checker_; }
     const ProtocolChecker& protocol_checker() const { return protocol_checker_; }
     const LineDriver& driver() const { return driver_; }

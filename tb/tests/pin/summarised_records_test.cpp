@@ -18,9 +18,9 @@ TEST(SummarisedRecords, OnlyChosenLinesKeepRowsAndTheSummariesAreExact) {
     const auto& records = run.scoreboard().records();
     ASSERT_EQ(records.size(), jobs.size());
     for (std::size_t k = 0; k < jobs.size(); ++k) {
-        const report::LineRecord& got = records[k];
+        const ref::LineRecord& got = records[k];
         // What every row would be: the reference's normals, which the scoreboard checked the pins against.
-        const report::LineRecord full = report::make_record(
+        const ref::LineRecord full = ref::make_record(
             "pin", config, jobs[k].setup, ref::reference_line(jobs[k].setup, config.arith, jobs[k].expected_strobes));
         EXPECT_EQ(got.summarised, k != 1) << "line " << k;
         EXPECT_EQ(got.rows.size(), k == 1 ? full.rows.size() : 0u) << "line " << k;

@@ -1,18 +1,18 @@
-#include "report/line_record.hpp"
+#include <normgen/ref/line_record.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-namespace normgen::report {
+namespace normgen::ref {
 
 namespace {
-PixelRow row(long long t, const std::array<ref::code_t, 3>& code, const DeviceConfig& c, const ref::LineSetup& s) {
+PixelRow row(long long t, const std::array<code_t, 3>& code, const DeviceConfig& c, const LineSetup& s) {
     PixelRow r;
     r.t = t;
     r.code = code;
     r.ideal = s.ideal(t);
-    r.error = ref::measure_error(code, r.ideal, c.arith);
-    r.shade8 = shade8_levels * ref::norm(ref::decode_normal(code, c.arith) - r.ideal);
+    r.error = measure_error(code, r.ideal, c.arith);
+    r.shade8 = shade8_levels * norm(decode_normal(code, c.arith) - r.ideal);
     r.in_line = t < s.pixels;
     return r;
 }
@@ -26,7 +26,7 @@ double max_over(const LineRecord& rec, F f) {
 }
 }  // namespace
 
-std::string overflow_blocks(const std::array<ref::OverflowFlags, 3>& flags, char separator) {
+std::string overflow_blocks(const std::array<OverflowFlags, 3>& flags, char separator) {
     static const char* const multipliers[3] = {"multiplier_2", "multiplier_6", "multiplier_10"};
     static const char* const adders[3] = {"adder_1", "adder_5", "adder_9"};
     std::string blocks;
@@ -41,8 +41,8 @@ std::string overflow_blocks(const std::array<ref::OverflowFlags, 3>& flags, char
     return blocks;
 }
 
-LineRecord make_record(const std::string& model, const DeviceConfig& config, const ref::LineSetup& setup,
-                       const std::vector<ref::ReferenceNormal>& strobes) {
+LineRecord make_record(const std::string& model, const DeviceConfig& config, const LineSetup& setup,
+                       const std::vector<ReferenceNormal>& strobes) {
     LineRecord rec{model, config, setup, {}, false, {}};
     rec.rows.reserve(strobes.size() + 2);
     rec.rows.push_back(row(0, setup.n0, config, setup));
@@ -51,7 +51,7 @@ LineRecord make_record(const std::string& model, const DeviceConfig& config, con
     return rec;
 }
 
-PixelRow make_row(const DeviceConfig& config, const ref::LineSetup& setup, const ref::ReferenceNormal& s) {
+PixelRow make_row(const DeviceConfig& config, const LineSetup& setup, const ReferenceNormal& s) {
     PixelRow r = row(s.t, s.code, config, setup);
     r.overflow = s.overflow;
     for (const auto& f : s.overflow) r.result_overflow |= f.result;
@@ -106,4 +106,4 @@ long long LineRecord::overflow_count() const {
     return std::count_if(rows.begin(), rows.end(), [](const PixelRow& r) { return r.result_overflow; });
 }
 
-}  // namespace normgen::report
+}  // namespace normgen::ref

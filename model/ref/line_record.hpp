@@ -8,19 +8,15 @@
 #include <normgen/ref/device_config.hpp>
 #include <normgen/ref/reference_line.hpp>
 
-namespace normgen::report {
-
-// One 8-bit shade LSB is 1/255 of the diffuse term N.L; a normal off by dN moves N.L by at most
-// |dN| for a unit light, so 255 |dN| bounds the shade error (the unit `normgen widths` certifies in).
-constexpr double shade8_levels = 255.0;
+namespace normgen::ref {
 
 struct PixelRow {
     long long t = 0;
-    std::array<ref::code_t, 3> code{};   // signed register codes
-    ref::Vec3 ideal;
-    ref::NormalError error;
+    std::array<code_t, 3> code{};        // signed register codes
+    Vec3 ideal;
+    NormalError error;
     double shade8 = 0;                   // 255 |decoded - ideal|: the worst 8-bit shade step it can cause
-    std::array<ref::OverflowFlags, 3> overflow{};  // per slice X, Y, Z: which blocks wrapped
+    std::array<OverflowFlags, 3> overflow{};  // per slice X, Y, Z: which blocks wrapped
     bool result_overflow = false;        // any slice's normal wrapped
     bool in_line = true;                 // false for strobes past pixel n-1 (literal counter)
 };
@@ -38,7 +34,7 @@ struct LineStats {
 struct LineRecord {
     std::string model;                   // "ref", "pin", "tlm", "rtl"
     DeviceConfig config;
-    ref::LineSetup setup;
+    LineSetup setup;
     std::vector<PixelRow> rows;          // t = 0, 1 (loaded), then one per strobe
     // Summarised: rows dropped (a line that is neither printed nor written), the summary kept.
     bool summarised = false;
@@ -57,13 +53,13 @@ struct LineRecord {
 // The blocks that wrapped, in slice order X, Y, Z and data-flow order multiplier then adder:
 // "multiplier_2;adder_1;adder_9"; empty when none did. A multiplier wrap the adder's wrap undoes
 // leaves the normal right (result_overflow false); the blocks are named all the same.
-std::string overflow_blocks(const std::array<ref::OverflowFlags, 3>& flags, char separator = ';');
+std::string overflow_blocks(const std::array<OverflowFlags, 3>& flags, char separator = ';');
 
 // One strobe's row as make_record makes it (the error against the ideal slerp, the flags).
-PixelRow make_row(const DeviceConfig& config, const ref::LineSetup& setup, const ref::ReferenceNormal& strobe);
+PixelRow make_row(const DeviceConfig& config, const LineSetup& setup, const ReferenceNormal& strobe);
 
 // Rows t = 0 and 1 from the set-up, then `strobes` as given.
-LineRecord make_record(const std::string& model, const DeviceConfig& config, const ref::LineSetup& setup,
-                       const std::vector<ref::ReferenceNormal>& strobes);
+LineRecord make_record(const std::string& model, const DeviceConfig& config, const LineSetup& setup,
+                       const std::vector<ReferenceNormal>& strobes);
 
-}  // namespace normgen::report
+}  // namespace normgen::ref
