@@ -15,10 +15,29 @@
 
 namespace normgen::explore {
 
-const char* const form_names_help =
-    "patent, feedback, reinsch, reinsch-scaled:G, restart:K, lookahead:K, lyon, deering:T, linear-renorm, slerp";
-
 namespace {
+template <typename F>
+std::unique_ptr<Form> plain(long long) {
+    return std::make_unique<F>();
+}
+
+std::unique_ptr<Form> deering(long long size) {
+    if (size & (size - 1)) throw InputError("--forms: the deering table size must be a power of two, got " + std::to_string(size));
+    return std::make_unique<DeeringForm>(static_cast<int>(size));
+}
+
+// `name` or `name:example` of each form (listed forms only, if asked), joined by `separator`.
+std::string names(const char* separator, bool listed_only, bool examples) {
+    std::string text;
+    for (const FormEntry& e : form_table()) {
+        if (listed_only && !e.listed) continue;
+        if (!text.empty()) text += separator;
+        text += e.name;
+        if (e.parameter) text += std::string(":") + (examples ? e.example : e.parameter);
+    }
+    return text;
+}
+
 long long parameter(const std::string& spec, const std::string& form, const std::string& what, long long min,
                     long long max) {
     const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
@@ -30,24 +49,38 @@ long long parameter(const std::string& spec, const std::string& form, const std:
 }
 }  // namespace
 
+const std::vector<FormEntry>& form_table() {
+    static const std::vector<FormEntry> table = {
+        {"patent", nullptr, nullptr, 0, 0, nullptr, true, plain<PatentForm>},
+        {"feedback", nullptr, nullptr, 0, 0, nullptr, true, plain<FeedbackForm>},
+        {"reinsch", nullptr, nullptr, 0, 0, nullptr, true, plain<ReinschForm>},
+        {"reinsch-scaled", "G", "guard bits G", 0, max_reinsch_guard_bits, "12", true,
+         [](long long g) -> std::unique_ptr<Form> { return std::make_unique<ReinschScaledForm>(static_cast<int>(g)); }},
+        {"restart", "K", "period K", min_restart_period, max_restart_period, "16", true,
+         [](long long k) -> std::unique_ptr<Form> { return std::make_unique<RestartForm>(k); }},
+        {"lookahead", "K", "look-ahead K", 1, max_lookahead, "2", false,
+         [](long long k) -> std::unique_ptr<Form> { return std::make_unique<LookaheadForm>(static_cast<int>(k)); }},
+        {"lyon", nullptr, nullptr, 0, 0, nullptr, true, plain<LyonForm>},
+        {"deering", "T", "table size T", 2, DeeringForm::max_table_size, "256", true, deering},
+        {"linear-renorm", nullptr, nullptr, 0, 0, nullptr, true, plain<LinearRenormForm>},
+        {"slerp", nullptr, nullptr, 0, 0, nullptr, true, plain<SlerpForm>},
+    };
+    return table;
+}
+
+const std::string form_names_help = names(", ", false, false);
+const std::string listed_forms_help = names(", ", true, false);
+const std::string default_widths_forms = names(",", true, true);
+const std::string default_sweep_forms = form_table().front().name;
+
 std::unique_ptr<Form> make_form(const std::string& spec) {
-    if (spec == "patent") return std::make_unique<PatentForm>();
-    if (spec == "reinsch") return std::make_unique<ReinschForm>();
-    if (spec == "feedback") return std::make_unique<FeedbackForm>();
-    if (spec.rfind("reinsch-scaled", 0) == 0 && (spec.size() == 14 || spec[14] == ':'))
-        return std::make_unique<ReinschScaledForm>(
-            static_cast<int>(parameter(spec, "reinsch-scaled", "guard bits G", 0, max_reinsch_guard_bits)));
-    if (spec == "lyon") return std::make_unique<LyonForm>();
-    if (spec == "linear-renorm") return std::make_unique<LinearRenormForm>();
-    if (spec == "slerp") return std::make_unique<SlerpForm>();
-    if (spec.rfind("restart", 0) == 0 && (spec.size() == 7 || spec[7] == ':'))
-        return std::make_unique<RestartForm>(parameter(spec, "restart", "period K", min_restart_period, max_restart_period));
-    if (spec.rfind("lookahead", 0) == 0 && (spec.size() == 9 || spec[9] == ':'))
-        return std::make_unique<LookaheadForm>(static_cast<int>(parameter(spec, "lookahead", "look-ahead K", 1, max_lookahead)));
-    if (spec.rfind("deering", 0) == 0 && (spec.size() == 7 || spec[7] == ':')) {
-        const long long size = parameter(spec, "deering", "table size T", 2, DeeringForm::max_table_size);
-        if (size & (size - 1)) throw InputError("--forms: the deering table size must be a power of two, got " + std::to_string(size));
-        return std::make_unique<DeeringForm>(static_cast<int>(size));
+    for (const FormEntry& e : form_table()) {
+        const std::string name = e.name;
+        if (!e.parameter) {
+            if (spec == name) return e.make(0);
+        } else if (spec.rfind(name, 0) == 0 && (spec.size() == name.size() || spec[name.size()] == ':')) {
+            return e.make(parameter(spec, name, e.what, e.min, e.max));
+        }
     }
     throw InputError("--forms: unknown form '" + spec + "' (one of " + form_names_help + ")");
 }

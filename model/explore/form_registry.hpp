@@ -1,5 +1,6 @@
 #pragma once
-// `--forms` names to Form objects: patent, reinsch, restart:K, lookahead:K, lyon, deering:T, linear-renorm, slerp.
+// `--forms` names to Form objects, from one table of the forms: the lists of the help texts and
+// the default forms of sweep and widths are read from it.
 #include <memory>
 #include <string>
 #include <vector>
@@ -8,7 +9,24 @@
 
 namespace normgen::explore {
 
-extern const char* const form_names_help;  // one line listing the accepted names
+// One form of the table: `name`, or `name:P` for a form with a parameter.
+struct FormEntry {
+    const char* name;
+    const char* parameter = nullptr;  // its letter in the help (G, K, T); none: the form takes none
+    const char* what = nullptr;       // the parameter in error texts ("period K")
+    long long min = 0, max = 0;       // the parameter's range
+    const char* example = nullptr;    // the documented example parameter (widths runs the listed forms with it)
+    bool listed = true;               // in sweep's --forms help and widths' default forms
+    std::unique_ptr<Form> (*make)(long long parameter);
+};
+
+// Every form, in the order the help lists them.
+const std::vector<FormEntry>& form_table();
+
+extern const std::string form_names_help;      // every form: "patent, feedback, ..., reinsch-scaled:G, ..."
+extern const std::string listed_forms_help;    // the listed forms, so
+extern const std::string default_widths_forms; // the listed forms with their example parameters, comma-separated
+extern const std::string default_sweep_forms;  // the patent's own form, the table's first
 
 std::unique_ptr<Form> make_form(const std::string& spec);  // throws InputError naming --forms
 // One form given by an option of its own (render's --form): its errors name that option.

@@ -6,14 +6,12 @@
 #include <functional>
 #include <vector>
 
+#include <normgen/explore/form_registry.hpp>
 #include <normgen/explore/width_chooser.hpp>
 #include <normgen/explore/widths_csv.hpp>
 
 namespace normgen::explore {
 
-// Every form the sweep has, with the sweep's documented example parameters.
-const char* const default_widths_forms =
-    "patent,feedback,reinsch,reinsch-scaled:12,restart:16,lyon,deering:256,linear-renorm,slerp";
 // The search tries about 3e4 lines of up to n pixels per configuration it searches in full.
 constexpr long long max_widths_pixels = 16384;
 // The work cap, like sweep's grid cap: the sum of n over the pixel counts times the forms and

@@ -2,6 +2,7 @@
 // normgen/__init__.py gives the public functions their keywords, defaults and DataFrames.
 #include <pybind11/pybind11.h>
 
+#include <normgen/explore/form_registry.hpp>
 #include <normgen/python/options.hpp>
 
 namespace py = pybind11;
@@ -29,4 +30,5 @@ PYBIND11_MODULE(_normgen, m) {
     python::bind_widths(m);
     python::bind_render(m);
     m.attr("__version__") = NORMGEN_VERSION;
+    m.attr("default_widths_forms") = explore::default_widths_forms;
 }

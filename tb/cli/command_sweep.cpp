@@ -1,7 +1,8 @@
-// `normgen sweep`: the bit-width exploration of issue 5 (docs/exploration.md). Runs a grid of
+// `normgen sweep`: the bit-width exploration (docs/exploration.md). Runs a grid of
 // forms x widths x lines through the reference arithmetic, no simulation kernel, on all cores.
 #include <iostream>
 
+#include <normgen/explore/form_registry.hpp>
 #include "cli/command_line.hpp"
 #include "cli/device_options.hpp"
 #include "run/sweep_session.hpp"
@@ -10,7 +11,7 @@ namespace normgen::cli {
 
 namespace {
 void add_options(CommandLine& c) {
-    c.value("--forms", "LIST", "patent, feedback, reinsch, reinsch-scaled:G, restart:K, lyon, deering:T, linear-renorm, slerp (default patent)");
+    c.value("--forms", "LIST", explore::listed_forms_help + " (default " + explore::default_sweep_forms + ")");
     c.value("--variant", "V", "corrected or patent: the defaults of --rounding and --carry-in, as in run (default corrected: nearest, 1; patent: truncate, 0)");
     c.value("--widths", "LIST", "W, normal registers, bits, 6..48 (default 24, as run)");
     c.value("--cos-widths", "LIST", "C, register 13 / k register / table entries, bits, 6..48 (default 24)");

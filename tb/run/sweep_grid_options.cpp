@@ -19,7 +19,7 @@ std::vector<T> int_list(const OptionValues& o, const std::string& name, const st
 
 explore::SweepGrid sweep_grid_of(const OptionValues& o) {
     explore::SweepGrid g;
-    g.forms = explore::parse_forms(o.text("--forms", "patent"));
+    g.forms = explore::parse_forms(o.text("--forms", explore::default_sweep_forms));
     // The same defaults as run: the variant's preset (DeviceConfig::preset).
     const std::string variant = o.text("--variant", "corrected");
     if (variant != "corrected" && variant != "patent")

@@ -35,7 +35,7 @@ struct WidthsJob {
 
 // The request as tb/cli's CLI11 binds widths' options.
 // Its defaults and limits, the model's (explore/widths_query.hpp: the Python module has the same).
-const char* const default_forms = explore::default_widths_forms;
+inline const std::string& default_forms = explore::default_widths_forms;
 constexpr long long max_widths_pixels = explore::max_widths_pixels;
 constexpr long long max_widths_work = explore::max_widths_work;
 

@@ -34,8 +34,8 @@ from ._normgen import __version__
 __all__ = ["DeviceConfig", "reference_line", "sweep", "widths", "render", "RenderResult", "run", "RunResult",
            "read_sweep_csv", "read_widths_csv", "read_line_csv", "DEFAULT_WIDTHS_FORMS"]
 
-# `normgen widths --forms` by default: every form of the sweep with its documented parameters.
-DEFAULT_WIDTHS_FORMS = "patent,feedback,reinsch,reinsch-scaled:12,restart:16,lyon,deering:256,linear-renorm,slerp"
+# `normgen widths --forms` by default: the listed forms of the sweep with their documented parameters.
+DEFAULT_WIDTHS_FORMS = _normgen.default_widths_forms
 _DEVICE_KEYWORDS = ("variant", "width", "cos_width", "rounding", "carry_in", "counter_width", "ff_set", "ff41_d",
                     "mux_select", "start_edge", "pin27_wiring", "counter_load")
 

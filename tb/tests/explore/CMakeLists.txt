@@ -1,5 +1,6 @@
 add_executable(explore_tests
   angle_squared_test.cpp
+  form_registry_test.cpp
   forms_accuracy_test.cpp
   lane_engine_test.cpp
   line_metrics_test.cpp
