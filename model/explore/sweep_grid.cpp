@@ -53,28 +53,33 @@ std::vector<LinePoint> make_lines(const SweepGrid& grid) {
     return lines;
 }
 
-std::vector<FormPoint> make_form_points(const SweepGrid& grid) {
-    std::vector<FormPoint> points;
+std::vector<ref::ArithConfig> form_configurations(const Form& form, const ConfigAxes& axes) {
     const std::vector<int> placeholder_cos{16}, placeholder_carry{1};
     const std::vector<ref::Rounding> placeholder_rounding{ref::Rounding::nearest};
-    for (const auto& form : grid.forms) {
-        const auto& cos_widths = form->uses_cos_width() ? grid.cos_widths : placeholder_cos;
-        const auto& roundings = form->uses_rounding() ? grid.roundings : placeholder_rounding;
-        const auto& carry_ins = form->uses_carry_in() ? grid.carry_ins : placeholder_carry;
-        for (const int w : grid.widths)
-            for (const int c : cos_widths)
-                for (const ref::Rounding r : roundings)
-                    for (const int cin : carry_ins) {
-                        FormPoint p;
-                        p.form = form.get();
-                        p.arith.width = w;
-                        p.arith.cos_width = c;
-                        p.arith.rounding = r;
-                        p.arith.carry_in = cin;
-                        p.arith.validate();
-                        points.push_back(p);
-                    }
-    }
+    const auto& cos_widths = form.uses_cos_width() ? axes.cos_widths : placeholder_cos;
+    const auto& roundings = form.uses_rounding() ? axes.roundings : placeholder_rounding;
+    const auto& carry_ins = form.uses_carry_in() ? axes.carry_ins : placeholder_carry;
+    std::vector<ref::ArithConfig> configs;
+    for (const int w : axes.widths)
+        for (const int c : cos_widths)
+            for (const ref::Rounding r : roundings)
+                for (const int cin : carry_ins) {
+                    ref::ArithConfig a;
+                    a.width = w;
+                    a.cos_width = c;
+                    a.rounding = r;
+                    a.carry_in = cin;
+                    a.validate();
+                    configs.push_back(a);
+                }
+    return configs;
+}
+
+std::vector<FormPoint> make_form_points(const SweepGrid& grid) {
+    std::vector<FormPoint> points;
+    const ConfigAxes axes{grid.widths, grid.cos_widths, grid.roundings, grid.carry_ins};
+    for (const auto& form : grid.forms)
+        for (const ref::ArithConfig& arith : form_configurations(*form, axes)) points.push_back({form.get(), arith});
     return points;
 }
 

@@ -42,6 +42,18 @@ struct FormPoint {
     ref::ArithConfig arith;  // axes the form does not use hold a fixed placeholder
 };
 
+// The axes of arithmetic configurations: W x C x rounding x carry-in.
+struct ConfigAxes {
+    std::vector<int> widths, cos_widths;
+    std::vector<ref::Rounding> roundings;
+    std::vector<int> carry_ins;
+};
+
+// The configurations of `form` over `axes`, validated, in CSV order W, C, rounding, carry-in. An
+// axis the form does not use holds one placeholder (C = 16, nearest, carry-in 1), which the CSVs
+// leave empty: the sweep's grid and the chooser's candidates alike.
+std::vector<ref::ArithConfig> form_configurations(const Form& form, const ConfigAxes& axes);
+
 // Lines in CSV order: pixel counts, then angles or pairs. Pair k uses seed + k.
 std::vector<LinePoint> make_lines(const SweepGrid& grid);
 // Configurations in CSV order: form, W, C, rounding, carry-in.

@@ -56,31 +56,20 @@ std::pair<std::optional<SetupUnitPrice>, BoundDomain> priced_domain(const std::o
 
 std::vector<Candidate> candidates(const Form& form, const BoundDomain& domain, bool with_bounds, int threads) {
     std::vector<Candidate> all;
-    const std::vector<int> widths = [] {
-        std::vector<int> w;
-        for (int b = ref::min_width; b <= ref::max_width; ++b) w.push_back(b);
-        return w;
-    }();
-    // The sweep's placeholders for an axis a form does not use (make_form_points).
-    const std::vector<int> cos_widths = form.uses_cos_width() ? widths : std::vector<int>{16};
-    const std::vector<ref::Rounding> roundings =
-        form.uses_rounding() ? std::vector<ref::Rounding>{ref::Rounding::truncate, ref::Rounding::nearest}
-                             : std::vector<ref::Rounding>{ref::Rounding::nearest};
-    const std::vector<int> carry_ins = form.uses_carry_in() ? std::vector<int>{0, 1} : std::vector<int>{1};
-    for (const int w : widths)
-        for (const int c : cos_widths)
-            for (const ref::Rounding r : roundings)
-                for (const int cin : carry_ins) {
-                    Candidate k;
-                    k.arith.width = w;
-                    k.arith.cos_width = c;
-                    k.arith.rounding = r;
-                    k.arith.carry_in = cin;
-                    k.cost = form.cost(k.arith, domain.pixels);
-                    k.cost_ge = cost_ge(k.cost);
-                    k.total_cost_ge = k.cost_ge;
-                    all.push_back(k);
-                }
+    ConfigAxes axes{{}, {}, {ref::Rounding::truncate, ref::Rounding::nearest}, {0, 1}};
+    for (int b = ref::min_width; b <= ref::max_width; ++b) axes.widths.push_back(b);
+    axes.cos_widths = axes.widths;
+    std::vector<int> cos_widths;  // the candidates' C, each once
+    for (const ref::ArithConfig& arith : form_configurations(form, axes)) {
+        Candidate k;
+        k.arith = arith;
+        k.cost = form.cost(k.arith, domain.pixels);
+        k.cost_ge = cost_ge(k.cost);
+        k.total_cost_ge = k.cost_ge;
+        all.push_back(k);
+        if (std::find(cos_widths.begin(), cos_widths.end(), arith.cos_width) == cos_widths.end())
+            cos_widths.push_back(arith.cos_width);
+    }
     // One C at a time per thread: the candidates of one C share the unit's price per W and the
     // bound's interval terms.
     std::atomic<std::size_t> next{0};
