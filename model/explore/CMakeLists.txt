@@ -2,6 +2,7 @@
 # forms and the prior-art models. Plain C++ on top of normgen_ref, no SystemC.
 add_library(normgen_explore STATIC
   adversarial_search.cpp
+  csv_cells.cpp
   deering_form.cpp
   depth_model.cpp
   error_bound.cpp

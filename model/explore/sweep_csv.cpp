@@ -19,27 +19,11 @@ const std::vector<std::string> per_pixel_columns = {
     "form",  "width",  "cos_width", "rounding", "carry_in",  "pixels",         "psi_deg",  "pair_seed", "t",
     "x_code", "y_code", "z_code",   "angle_deg", "err_lsb", "err_shade8_lsb", "norm_err", "overflow"};
 
-void write_vector(std::ostream& out, const ref::Vec3& v) {
-    out << std::setprecision(17) << v.x << ';' << v.y << ';' << v.z << std::setprecision(10);
-}
-
 namespace {
-void write_header(std::ostream& out, const char* kind, const std::vector<std::string>& columns, const HeaderKeys& keys) {
-    out << "# normgen sweep " << kind << " csv\n# csv_version=" << csv_version << '\n';
-    for (const auto& [key, value] : keys) out << "# " << key << '=' << value << '\n';
-    for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
-    out << '\n';
-}
-
 // The grid coordinates of a row; an axis the form does not use is left empty.
 void write_point(std::ostream& out, const LinePoint& line, const FormPoint& point) {
-    const Form& f = *point.form;
-    out << f.name() << ',' << point.arith.width << ',';
-    if (f.uses_cos_width()) out << point.arith.cos_width;
-    out << ',';
-    if (f.uses_rounding()) out << ref::to_string(point.arith.rounding);
-    out << ',';
-    if (f.uses_carry_in()) out << point.arith.carry_in;
+    out << point.form->name() << ',';
+    write_config_cells(out, *point.form, point.arith);
     out << ',' << line.pixels << ',' << line.psi_deg << ',';
     if (line.pair_seed) out << *line.pair_seed;
 }
@@ -56,7 +40,7 @@ void for_each_row(const std::vector<LinePoint>& lines, const std::vector<FormPoi
 
 void write_summary_csv(std::ostream& out, const std::vector<LinePoint>& lines, const std::vector<FormPoint>& points,
                        const std::vector<SweepResult>& results, const HeaderKeys& keys, long long first_index) {
-    write_header(out, "summary", summary_columns, keys);
+    write_csv_header(out, "normgen sweep summary csv", csv_version, keys, summary_columns);
     out << std::setprecision(10);
     for_each_row(lines, points, results, first_index, [&](const LinePoint& line, const FormPoint& point, const SweepResult& r) {
         const LineSummary& s = r.summary;
@@ -76,7 +60,7 @@ void write_summary_csv(std::ostream& out, const std::vector<LinePoint>& lines, c
 
 void write_per_pixel_csv(std::ostream& out, const std::vector<LinePoint>& lines, const std::vector<FormPoint>& points,
                          const std::vector<SweepResult>& results, const HeaderKeys& keys, long long first_index) {
-    write_header(out, "per-pixel", per_pixel_columns, keys);
+    write_csv_header(out, "normgen sweep per-pixel csv", csv_version, keys, per_pixel_columns);
     out << std::setprecision(10);
     for_each_row(lines, points, results, first_index, [&](const LinePoint& line, const FormPoint& point, const SweepResult& r) {
         for (const PixelTrace& px : r.trace) {

@@ -3,9 +3,9 @@
 // extend only by appending columns and raising csv_version).
 #include <ostream>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include <normgen/explore/csv_cells.hpp>
 #include <normgen/explore/sweep.hpp>
 
 namespace normgen::explore {
@@ -13,11 +13,6 @@ namespace normgen::explore {
 constexpr int csv_version = 3;  // 2: cost_ge, na, nb appended; 3: depth_levels, clock_mhz, normals_per_s
 extern const std::vector<std::string> summary_columns;    // one row per grid point
 extern const std::vector<std::string> per_pixel_columns;  // one row per pixel of every grid point
-
-using HeaderKeys = std::vector<std::pair<std::string, std::string>>;  // written as `# key=value`
-
-// A vector field as x;y;z with every digit: a row replays exactly through --lines or --na/--nb.
-void write_vector(std::ostream& out, const ref::Vec3& v);
 
 // results[k] is the row of grid index first_index + k (CSV order): all rows, or one shard's.
 void write_summary_csv(std::ostream& out, const std::vector<LinePoint>& lines, const std::vector<FormPoint>& points,

@@ -30,26 +30,16 @@ void write_text(std::ostream& out, const std::string& text) {
 }  // namespace
 
 void write_widths_header(std::ostream& out, const HeaderKeys& keys) {
-    out << "# normgen widths csv\n# csv_version=2\n";  // 2: depth_levels, clock_mhz, normals_per_s
-    for (const auto& [key, value] : keys) out << "# " << key << '=' << value << '\n';
-    for (std::size_t i = 0; i < widths_columns.size(); ++i) out << (i ? "," : "") << widths_columns[i];
-    out << '\n';
+    write_csv_header(out, "normgen widths csv", 2, keys, widths_columns);  // 2: depth_levels, clock_mhz, normals_per_s
 }
 
 void write_widths_row(std::ostream& out, const WidthsRow& row) {
     const WidthAnswer& a = row.answer;
-    const Form& f = *row.form_model;
     out << std::setprecision(10) << row.form << ',' << row.pixels << ',' << a.kind << ',';
     const bool chosen = a.choice.has_value();
     const bool searched = a.search.lines_tried > 0;
     if (chosen) {
-        const ref::ArithConfig& c = a.choice->arith;
-        out << c.width << ',';
-        if (f.uses_cos_width()) out << c.cos_width;
-        out << ',';
-        if (f.uses_rounding()) out << ref::to_string(c.rounding);
-        out << ',';
-        if (f.uses_carry_in()) out << c.carry_in;
+        write_config_cells(out, *row.form_model, a.choice->arith);
     } else {
         out << ",,,";
     }

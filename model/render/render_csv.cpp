@@ -15,10 +15,9 @@ void put(std::ostream& out, double value) {
 }  // namespace
 
 void write_render_csv(std::ostream& out, const RenderImage& image, const HeaderKeys& keys) {
-    out << "# csv_version=" << render_csv_version << '\n';
-    for (const auto& [key, value] : keys) out << "# " << key << '=' << value << '\n';
-    out << "px,py,span_pixels,span_t,shade_truth,shade_exact,shade_device,shade_linear_renorm,shade_gouraud,"
-           "err_shade8_lsb,err_normal_shade8_lsb\n";
+    explore::write_csv_header(out, "", render_csv_version, keys,
+                              {"px", "py", "span_pixels", "span_t", "shade_truth", "shade_exact", "shade_device",
+                               "shade_linear_renorm", "shade_gouraud", "err_shade8_lsb", "err_normal_shade8_lsb"});
     for (int y = 0; y < image.size; ++y)
         for (int x = 0; x < image.size; ++x) {
             const PixelSample& p = image.at(x, y);

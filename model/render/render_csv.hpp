@@ -3,17 +3,15 @@
 // lines, then one row per covered pixel, top row first, left to right. New columns are appended
 // and csv_version raised.
 #include <ostream>
-#include <string>
-#include <utility>
-#include <vector>
 
+#include <normgen/explore/csv_cells.hpp>
 #include <normgen/render/render_image.hpp>
 
 namespace normgen::render {
 
 constexpr int render_csv_version = 1;
 
-using HeaderKeys = std::vector<std::pair<std::string, std::string>>;
+using HeaderKeys = explore::HeaderKeys;
 
 void write_render_csv(std::ostream& out, const RenderImage& image, const HeaderKeys& keys);
 
