@@ -4,6 +4,7 @@
 
 #include <normgen/ref/line_setup.hpp>
 #include <normgen/ref/reference_line.hpp>
+#include <normgen/tlm/line_setup_writes.hpp>
 #include <normgen/tlm/register_map.hpp>
 
 #include "bus.hpp"
@@ -44,16 +45,7 @@ std::uint32_t Cpu::read_word(std::uint64_t address) {
 bool Cpu::draw(const LineRequest& request, std::uint64_t ram_address) {
     const normgen::ref::LineSetup line = normgen::ref::setup_line(request.na, request.nb, request.pixels, config_);
     const std::uint64_t device = Bus::normgen_base;
-    auto write_code = [&](std::uint32_t lo_address, std::int64_t code) {  // codes are up to 48 bits: LO, HI
-        write_word(device + lo_address, static_cast<std::uint32_t>(code));
-        write_word(device + lo_address + 4, static_cast<std::uint32_t>(static_cast<std::uint64_t>(code) >> 32));
-    };
-    for (int axis = 0; axis < 3; ++axis) {
-        write_code(reg::lo(reg::n0_base, axis), line.n0[axis]);
-        write_code(reg::lo(reg::n1_base, axis), line.n1[axis]);
-    }
-    write_code(reg::cos_lo, line.cos_code);
-    write_word(device + reg::count, static_cast<std::uint32_t>(line.counter));
+    normgen::tlm_model::write_line_setup(line, [&](std::uint32_t offset, std::uint32_t value) { write_word(device + offset, value); });
     write_word(device + reg::control, control::start);
 
     const std::uint32_t strobes = read_word(device + reg::done);  // stalls until pin 35 falls

@@ -13,6 +13,7 @@
 
 #include <normgen/ref/line_setup.hpp>
 #include <normgen/tlm/normals_tlm_model.hpp>
+#include <normgen/tlm/line_setup_writes.hpp>
 #include <normgen/tlm/register_map.hpp>
 
 namespace reg = normgen::tlm_model::reg;
@@ -66,15 +67,7 @@ struct ExampleInitiator : sc_core::sc_module {
     }
 
     void load_and_start() {
-        for (int axis = 0; axis < 3; ++axis) {  // the codes are at most 48 bits: LO/HI pairs
-            write(reg::lo(reg::n0_base, axis), static_cast<std::uint32_t>(line.n0[axis]));
-            write(reg::lo(reg::n0_base, axis) + 4, static_cast<std::uint32_t>(static_cast<std::uint64_t>(line.n0[axis]) >> 32));
-            write(reg::lo(reg::n1_base, axis), static_cast<std::uint32_t>(line.n1[axis]));
-            write(reg::lo(reg::n1_base, axis) + 4, static_cast<std::uint32_t>(static_cast<std::uint64_t>(line.n1[axis]) >> 32));
-        }
-        write(reg::cos_lo, static_cast<std::uint32_t>(line.cos_code));
-        write(reg::cos_hi, static_cast<std::uint32_t>(line.cos_code >> 32));
-        write(reg::count, static_cast<std::uint32_t>(line.counter));
+        normgen::tlm_model::write_line_setup(line, [this](std::uint32_t offset, std::uint32_t value) { write(offset, value); });
         write(reg::control, control::start);
     }
 

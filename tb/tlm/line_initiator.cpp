@@ -5,6 +5,7 @@
 
 #include <normgen/tlm/line_timing.hpp>
 #include <normgen/pin/process.hpp>
+#include <normgen/tlm/line_setup_writes.hpp>
 #include <normgen/tlm/register_map.hpp>
 #include "coverage/line.hpp"
 #include "coverage/tlm.hpp"
@@ -94,16 +95,7 @@ tlm::tlm_response_status LineInitiator::write(std::uint32_t address, std::uint32
 void LineInitiator::run_line(const TlmLine& line, TlmLineOutcome& out) {
     const ref::LineSetup& s = line.setup;
     coverage::sample_line(s, std::nullopt);
-    auto write_64 = [this](std::uint32_t lo, ref::code_t code) {
-        write(lo, static_cast<std::uint32_t>(code));
-        write(lo + 4, static_cast<std::uint32_t>(static_cast<std::uint64_t>(code) >> 32));
-    };
-    for (int i = 0; i < 3; ++i) {
-        write_64(reg::lo(reg::n0_base, i), s.n0[i]);
-        write_64(reg::lo(reg::n1_base, i), s.n1[i]);
-    }
-    write_64(reg::cos_lo, s.cos_code);
-    write(reg::count, static_cast<std::uint32_t>(s.counter));
+    tlm_model::write_line_setup(s, [this](std::uint32_t offset, std::uint32_t value) { write(offset, value); });
     advance_to_phase(line.start_phase);
     out.start_time = now();
     out.start_response = write(reg::control, tlm_model::control_bits::start);

@@ -1,5 +1,5 @@
 add_executable(tlm_tests block_test.cpp control_test.cpp equivalence_test.cpp fuzz_test.cpp fuzzer.cpp pin_timing_test.cpp probe.cpp protocol_test.cpp
-                         result_fifo_test.cpp sticky_status_test.cpp)
+                         line_setup_writes_test.cpp result_fifo_test.cpp sticky_status_test.cpp)
 target_link_libraries(tlm_tests PRIVATE normgen_tlm_tb normgen_test_support normgen_sc_gtest_main)
 gtest_discover_tests(tlm_tests NO_PRETTY_VALUES TEST_FILTER "-Regression*" PROPERTIES LABELS "integration")
 gtest_discover_tests(tlm_tests NO_PRETTY_VALUES TEST_FILTER "Regression*" PROPERTIES LABELS "regression")

@@ -17,6 +17,7 @@
 #include <normgen/tlm/normals_tlm_model.hpp>
 #include "tlm/pin_transactor.hpp"
 #include <normgen/pin/process.hpp>
+#include <normgen/tlm/line_setup_writes.hpp>
 #include <normgen/ref/reference_line.hpp>
 #include <normgen/tlm/supported_config.hpp>
 
@@ -253,16 +254,7 @@ private:
         if (unsupported_) return;
         write(reg::control, ctl::reset);
         const ref::LineSetup line = ref::setup_line({0, 0.6, 0.8}, {0.8, 0, -0.6}, 16, options_.config);
-        auto write_64 = [this](std::uint32_t lo, ref::code_t code) {
-            write(lo, static_cast<std::uint32_t>(code));
-            write(lo + 4, static_cast<std::uint32_t>(static_cast<std::uint64_t>(code) >> 32));
-        };
-        for (int i = 0; i < 3; ++i) {
-            write_64(reg::lo(reg::n0_base, i), line.n0[i]);
-            write_64(reg::lo(reg::n1_base, i), line.n1[i]);
-        }
-        write_64(reg::cos_lo, line.cos_code);
-        write(reg::count, static_cast<std::uint32_t>(line.counter));
+        tlm_model::write_line_setup(line, [this](std::uint32_t offset, std::uint32_t value) { write(offset, value); });
         write(reg::control, ctl::start);
         const long long strobes = options_.config.variant.strobes_per_line(line.pixels);
         const auto expected = ref::reference_line(line, options_.config.arith, strobes);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <normgen/pin/process.hpp>
+#include <normgen/tlm/line_setup_writes.hpp>
 
 namespace normgen::test {
 
@@ -73,17 +74,7 @@ std::uint32_t Probe::debug_read(std::uint32_t address) {
 }
 
 void Probe::write_line(const ref::LineSetup& s) {
-    namespace reg = tlm_model::reg;
-    auto write_64 = [this](std::uint32_t lo, ref::code_t code) {
-        write(lo, static_cast<std::uint32_t>(code));
-        write(lo + 4, static_cast<std::uint32_t>(static_cast<std::uint64_t>(code) >> 32));
-    };
-    for (int i = 0; i < 3; ++i) {
-        write_64(reg::lo(reg::n0_base, i), s.n0[i]);
-        write_64(reg::lo(reg::n1_base, i), s.n1[i]);
-    }
-    write_64(reg::cos_lo, s.cos_code);
-    write(reg::count, static_cast<std::uint32_t>(s.counter));
+    tlm_model::write_line_setup(s, [this](std::uint32_t offset, std::uint32_t value) { write(offset, value); });
 }
 
 namespace {
