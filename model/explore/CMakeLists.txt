@@ -1,5 +1,5 @@
-# Bit-width exploration (issue 5): the sweep engine, its metrics, the alternative recurrence
-# forms and the prior-art models. Plain C++ on top of normgen_ref, no SystemC.
+# Bit-width exploration (docs/exploration.md): the sweep engine, its metrics, the alternative
+# recurrence forms and the prior-art models. Plain C++ on top of normgen_ref, no SystemC.
 add_library(normgen_explore STATIC
   adversarial_search.cpp
   csv_cells.cpp

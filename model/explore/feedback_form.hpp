@@ -1,5 +1,5 @@
 #pragma once
-// The patent's recurrence with error-feedback (noise-shaped) rounding (issue 12): the C-1 low
+// The patent's recurrence with error-feedback (noise-shaped) rounding (docs/error-bound.md): the C-1 low
 // bits that multiplier 2/6/10's cut drops are kept in a residual register per component and added
 // to the next product of the same component before its cut,
 //   P'(t) = 2 c_code N(t) + r(t-1),  N(t+1) = cut(P'(t)) - N(t-1) - 1 + cin,  r(t) = P'(t) - cut(P'(t)) 2^(C-1).

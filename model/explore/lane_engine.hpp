@@ -1,5 +1,5 @@
 #pragma once
-// The sweep's lane engine (issue 14): the patent's recurrence for up to lane_count
+// The sweep's lane engine (docs/performance.md): the patent's recurrence for up to lane_count
 // configurations of one line at once, the lanes side by side in arrays (SoA) so that the
 // compiler vectorises the metrics across them. Bit-exact to PatentForm::run into LineMetrics
 // (test LaneEngine.*): the same 64-bit step as ref::CodeStep, the same floating-point

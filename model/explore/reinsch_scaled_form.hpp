@@ -1,5 +1,5 @@
 #pragma once
-// Reinsch's difference form with D carried on G guard bits below N's LSB (issue 12):
+// Reinsch's difference form with D carried on G guard bits below N's LSB (docs/exploration.md):
 //   D(t+1) = D(t) - k N(t)               (k N cut to D's LSB, 2^-(W-2+G))
 //   N(t+1) = N(t) + D(t+1) rounded to N's format.
 // The cut of k N now injects 2^-G LSB per step, which still grows as t^2 through U_m; the

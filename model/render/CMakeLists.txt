@@ -1,4 +1,4 @@
-# The scanline renderer of issue 13 (docs/render.md): procedural surfaces, Phong shading, spans
+# The scanline renderer (docs/render.md): procedural surfaces, Phong shading, spans
 # through the device's reference arithmetic. Plain C++ on top of normgen_explore, no SystemC.
 add_library(normgen_render STATIC
   icosphere.cpp

@@ -27,7 +27,7 @@ struct ResultEntry {
 };
 
 // The result FIFO: a vector read from a moving head, so a push is a store and a pop an increment
-// (a std::deque cost about 40 instructions a push). The read part is dropped when the FIFO
+// (cheaper than a std::deque: docs/performance.md). The read part is dropped when the FIFO
 // empties, or compacted once it is most of the storage, so the storage stays within twice the
 // largest level.
 class ResultFifo {
@@ -110,7 +110,6 @@ protected:
         }
         strobes_ += count;
     }
-    long long strobes_in_line() const { return strobes_; }
     bool fifo_empty() const { return fifo_.empty(); }
 
 private:
