@@ -1,7 +1,8 @@
-# Bit-width exploration (docs/exploration.md): the sweep engine, its metrics, the alternative recurrence
-# forms and the prior-art models. Plain C++ on top of normgen_ref, no SystemC.
+# Bit-width exploration (docs/exploration.md): the sweep engine, its metrics, the alternative
+# recurrence forms and the prior-art models. Plain C++ on top of normgen_ref, no SystemC.
 add_library(normgen_explore STATIC
   adversarial_search.cpp
+  csv_cells.cpp
   deering_form.cpp
   depth_model.cpp
   error_bound.cpp
