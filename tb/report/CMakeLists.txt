@@ -1,4 +1,4 @@
-add_library(normgen_report STATIC csv_writer.cpp gtkw_writer.cpp line_record.cpp literal_notes.cpp text_report.cpp
+add_library(normgen_report STATIC bus_format.cpp csv_writer.cpp gtkw_writer.cpp line_record.cpp literal_notes.cpp text_report.cpp
                            vcd_landmarks.cpp)
 target_include_directories(normgen_report PUBLIC ${PROJECT_SOURCE_DIR}/tb)
 target_link_libraries(normgen_report PUBLIC normgen_ref)

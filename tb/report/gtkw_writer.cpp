@@ -5,16 +5,15 @@
 #include <cstdint>
 #include <sstream>
 
+#include "report/bus_format.hpp"
+
 namespace normgen::report {
 
 namespace {
 // GTKWave trace flags (the TR_* bits of gtkwave's analyzer.h).
 constexpr std::uint64_t tr_dec = 1u << 2, tr_bin = 1u << 3, tr_rjustify = 1u << 5, tr_blank = 1u << 9,
                         tr_signed = 1u << 10, tr_analog_step = 1u << 15, tr_analog_blank_stretch = 1u << 17,
-                        tr_grp_begin = 1u << 23, tr_grp_end = 1u << 24,
-                        tr_fpdecshift = 1u << 30;
-// GTKWave 3.3 builds the fraction mask as the int 1 << shift: wider fractions would show garbage.
-constexpr int max_fraction_bits = 30;
+                        tr_grp_begin = 1u << 23, tr_grp_end = 1u << 24;
 // Analog traces get this many extra rows of height.
 constexpr int analog_rows = 4;
 // Window layout written below; the zoom fits the run into the wave pane that remains (about 800
@@ -23,19 +22,12 @@ constexpr int window_width = 1600, sst_width = 200, signals_width = 440, wave_pa
 // GTKWave draws 2^-zoom time units in a frame of 200 pixels (calczoom's pixelsperframe).
 constexpr double pixels_per_frame = 200;
 
-// How a bus's code reads (docs/number-formats.md): a count, or fixed point with `fraction` bits.
-struct Format {
-    bool is_signed;
-    int fraction;  // 0: an integer
-};
-
 // The names device_trace.cpp gives, under the VCD's top scope "SystemC", each shown under an
 // alias that says which patent block and quantity it is (without dots: GTKWave would show only
 // what follows the last one).
 class Session {
 public:
     explicit Session(const DeviceConfig& c) : config_(c) {}
-    Format normal() const { return {true, config_.arith.width - 2}; }
     void group(const std::string& name) {  // open: a closed group reads as empty at first sight
         flags(tr_grp_begin | tr_blank);
         text_ << '-' << name << '\n';
@@ -48,15 +40,25 @@ public:
         flags(tr_bin | tr_rjustify);
         trace(name, alias);
     }
-    void bus(const std::string& name, const std::string& alias, int width, Format f, bool analog = false) {
-        const bool fixed = f.fraction > 0 && f.fraction <= max_fraction_bits;
-        flags(tr_dec | tr_rjustify | (f.is_signed ? tr_signed : 0) | (fixed ? tr_fpdecshift : 0) |
-              (analog ? tr_analog_step : 0));
-        if (fixed) text_ << "[fpshift_count] " << f.fraction << '\n';
-        trace(name + '[' + std::to_string(width - 1) + ":0]", alias);
+    // A fixed-point bus as its decimal copy (GTKWave prints a real as %.16g, so the copy's few
+    // decimals; its own fixed-point shift would print all 16 digits), a count in decimal.
+    void bus(const std::string& name, const std::string& alias, int width, bool analog = false) {
+        const BusFormat f = bus_format("device." + name, config_);
+        if (f.fraction > 0) {
+            flags(tr_rjustify | (analog ? tr_analog_step : 0));  // GTKWave adds its real flag itself
+            trace(name + decimal_copy_suffix, alias);
+        } else {
+            code(name, alias, width, analog);
+        }
         if (!analog) return;
         flags(tr_analog_blank_stretch);
         for (int i = 0; i < analog_rows; ++i) text_ << "-\n";
+    }
+    // The bus's raw code in decimal, for a bit-accurate reading.
+    void code(const std::string& name, const std::string& alias, int width, bool analog = false) {
+        flags(tr_dec | tr_rjustify | (bus_format("device." + name, config_).is_signed ? tr_signed : 0) |
+              (analog ? tr_analog_step : 0));
+        trace(name + '[' + std::to_string(width - 1) + ":0]", alias);
     }
     void slice(char axis, int first_number, int pin_n0, int pin_out);
     std::string str() const { return text_.str(); }
@@ -85,20 +87,19 @@ void Session::slice(char axis, int first, int pin_n0, int pin_out) {
     const std::string x = std::string(" ") + axis;
     const std::string upper(1, static_cast<char>(axis - 'a' + 'A'));
     group(upper + " slice: adder " + number(first) + ", multiplier " + mul + ", registers " + prev + "/" + cur);
-    bus("pin_" + number(pin_n0) + "_" + axis + "_n0", number(pin_n0) + " N(0)" + x, w, normal());
-    bus("pin_" + number(pin_n0 + 1) + "_" + axis + "_n1", number(pin_n0 + 1) + " N(1)" + x, w, normal());
-    bus(reg_prev + ".mux_44.out", "mux 44 of " + prev, w, normal());
+    bus("pin_" + number(pin_n0) + "_" + axis + "_n0", number(pin_n0) + " N(0)" + x, w);
+    bus("pin_" + number(pin_n0 + 1) + "_" + axis + "_n1", number(pin_n0 + 1) + " N(1)" + x, w);
+    bus(reg_prev + ".mux_44.out", "mux 44 of " + prev, w);
     wire(reg_prev + ".and_45.out", "AND 45 of " + prev + " (write)");
-    bus(reg_prev + ".register_46.stored", "register 46 of " + prev + ": N(t-1)" + x, w, normal());
-    bus(reg_prev + ".out_n", "register " + prev + " /Q: ~N(t-1)" + x, w, normal());
-    bus(reg_cur + ".mux_47.out", "mux 47 of " + cur, w, normal());
+    bus(reg_prev + ".register_46.stored", "register 46 of " + prev + ": N(t-1)" + x, w);
+    bus(reg_prev + ".out_n", "register " + prev + " /Q: ~N(t-1)" + x, w);
+    bus(reg_cur + ".mux_47.out", "mux 47 of " + cur, w);
     wire(reg_cur + ".and_48.out", "AND 48 of " + cur + " (write)");
-    bus(reg_cur + ".register_49.stored", "register 49 of " + cur + ": N(t)" + x, w, normal());
-    bus(reg_cur + ".out", "register " + cur + " Q: N(t)" + x, w, normal());
-    bus(scope + "shift_wiring_" + mul + ".out", "x2 wiring: 2 N(t)" + x, w + 1, normal());
-    bus(scope + "multiplier_" + mul + ".out", "multiplier " + mul + ": 2 cos phi N(t)" + x, w, normal());
-    bus("pin_" + number(pin_out) + "_" + axis, number(pin_out) + " adder " + number(first) + ": N(t+1)" + x, w,
-        normal());
+    bus(reg_cur + ".register_49.stored", "register 49 of " + cur + ": N(t)" + x, w);
+    bus(reg_cur + ".out", "register " + cur + " Q: N(t)" + x, w);
+    bus(scope + "shift_wiring_" + mul + ".out", "x2 wiring: 2 N(t)" + x, w + 1);
+    bus(scope + "multiplier_" + mul + ".out", "multiplier " + mul + ": 2 cos phi N(t)" + x, w);
+    bus("pin_" + number(pin_out) + "_" + axis, number(pin_out) + " adder " + number(first) + ": N(t+1)" + x, w);
     end_group(upper + " slice");
 }
 
@@ -144,7 +145,6 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
                          TracedSignals traced, const FirstLine& first, GtkwView view) {
     const bool blocks = traced == TracedSignals::pins_and_blocks;
     const std::string vcd = vcd_path_for(vcd_path);
-    const Format count{false, 0}, cos_phi{false, config.arith.cos_width - 1};
     const int w = config.arith.width, k = config.counter_width;
     Session s(config);
     s.group("Pins 31-35 (Fig. 1: Start, clock, reset, data valid, End)");
@@ -159,8 +159,8 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
     s.wire("pin_28_write_n1", "28 write N(1)");
     s.wire("pin_29_write_cos", "29 write cos phi");
     s.wire("pin_30_load_n", "30 load counter 14 (low)");
-    s.bus("pin_22_cos", "22 cos phi", config.arith.cos_width, cos_phi);
-    s.bus("pin_23_count", "23 pixel count", k, count);
+    s.bus("pin_22_cos", "22 cos phi", config.arith.cos_width);
+    s.bus("pin_23_count", "23 pixel count", k);
     s.end_group("Load pins");
     if (blocks) {
         s.group("Control unit 15 (Fig. 2) and counter 14");
@@ -171,21 +171,21 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
         s.wire("pin_34_valid", "34 AND 42 (data valid)");
         s.wire("net_36", "36 inverter 43 (write)");
         s.wire("net_37", "37 borrow of counter 14");
-        s.bus("counter_14.count", "counter 14 count", k, count);
+        s.bus("counter_14.count", "counter 14 count", k);
         s.end_group("Control unit 15");
         s.group("Register 13 (cos phi)");
-        s.bus("register_13.out", "register 13 Q: cos phi", config.arith.cos_width, cos_phi);
+        s.bus("register_13.out", "register 13 Q: cos phi", config.arith.cos_width);
         s.end_group("Register 13");
     }
     s.group("Outputs 24-26");
-    s.bus("pin_24_x", "24 N(t+1) x", w, s.normal());
-    s.bus("pin_25_y", "25 N(t+1) y", w, s.normal());
-    s.bus("pin_26_z", "26 N(t+1) z", w, s.normal());
+    s.bus("pin_24_x", "24 N(t+1) x", w);
+    s.bus("pin_25_y", "25 N(t+1) y", w);
+    s.bus("pin_26_z", "26 N(t+1) z", w);
     s.end_group("Outputs 24-26");
     s.group("Outputs 24-26, analog");
-    s.bus("pin_24_x", "24 N(t+1) x analog", w, s.normal(), true);
-    s.bus("pin_25_y", "25 N(t+1) y analog", w, s.normal(), true);
-    s.bus("pin_26_z", "26 N(t+1) z analog", w, s.normal(), true);
+    s.bus("pin_24_x", "24 N(t+1) x analog", w, true);
+    s.bus("pin_25_y", "25 N(t+1) y analog", w, true);
+    s.bus("pin_26_z", "26 N(t+1) z analog", w, true);
     s.end_group("Outputs 24-26, analog");
     if (blocks) {
         s.slice('x', 1, 16, 24);
@@ -196,11 +196,25 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
         for (int axis = 0; axis < 3; ++axis) {
             const std::string a(1, static_cast<char>('x' + axis)), n0 = std::to_string(16 + 2 * axis);
             const std::string n1 = std::to_string(17 + 2 * axis);
-            s.bus("pin_" + n0 + "_" + a + "_n0", n0 + " N(0) " + a, w, s.normal());
-            s.bus("pin_" + n1 + "_" + a + "_n1", n1 + " N(1) " + a, w, s.normal());
+            s.bus("pin_" + n0 + "_" + a + "_n0", n0 + " N(0) " + a, w);
+            s.bus("pin_" + n1 + "_" + a + "_n1", n1 + " N(1) " + a, w);
         }
         s.end_group("Load pins 16-21");
     }
+    s.group("Codes (raw, bit-accurate): pins 16-26" + std::string(blocks ? ", register 13" : ""));
+    for (int axis = 0; axis < 3; ++axis) {
+        const std::string a(1, static_cast<char>('x' + axis)), n0 = std::to_string(16 + 2 * axis);
+        const std::string n1 = std::to_string(17 + 2 * axis);
+        s.code("pin_" + n0 + "_" + a + "_n0", n0 + " N(0) " + a + " code", w);
+        s.code("pin_" + n1 + "_" + a + "_n1", n1 + " N(1) " + a + " code", w);
+    }
+    s.code("pin_22_cos", "22 cos phi code", config.arith.cos_width);
+    if (blocks) s.code("register_13.out", "register 13 Q: cos phi code", config.arith.cos_width);
+    for (int axis = 0; axis < 3; ++axis) {
+        const std::string a(1, static_cast<char>('x' + axis)), pin = std::to_string(24 + axis);
+        s.code("pin_" + pin + "_" + a, pin + " N(t+1) " + a + " code", w);
+    }
+    s.end_group("Codes");
 
     const TimeWindow window = opening_window(first, end_ps, view);
     const auto marker = [](const std::optional<std::uint64_t>& t) { return t ? std::to_string(*t) : std::string("-1"); };

@@ -1,8 +1,9 @@
 #pragma once
 // A GTKWave save file for the VCD of `normgen run --vcd`: the signals grouped as in Fig. 1 and
 // Fig. 2 (pins, control unit 15 with counter 14, register 13, the X / Y / Z slices) under aliases
-// with the patent's names, normals and cos phi in fixed point, pins 24-26 also as analog traces,
-// every group open, so `gtkwave run.vcd run.gtkw` opens a ready review: on the first line's load
+// with the patent's names, normals and cos phi as the VCD's decimal copies (report/bus_format.hpp),
+// the raw codes of pins 16-26 and register 13 in a group of their own, pins 24-26 also as analog
+// traces, every group open, so `gtkwave run.vcd run.gtkw` opens a ready review: on the first line's load
 // pulses, Start and first strobes (the marker at Start, marker A at 35's fall), or on the whole run.
 #include <cstdint>
 #include <string>

@@ -9,6 +9,7 @@
 #include "coverage/configuration.hpp"
 #include "coverage/model.hpp"
 #include "coverage/timing.hpp"
+#include "report/bus_format.hpp"
 #include "sim/main_stack_bounds.hpp"
 
 namespace normgen::tb {
@@ -62,6 +63,9 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
             pin::trace_device(vcd_.get(), *pin_device_, pins_);
         else
             pin::trace_pins(vcd_.get(), o.config, pins_);
+        if (o.vcd_decimal_copies)
+            vcd_->add_decimal_copies([&o](const std::string& name) { return report::bus_format(name, o.config).fraction; },
+                                     report::decimal_copy_suffix);
     }
 }
 

@@ -31,6 +31,7 @@ struct TestbenchOptions {
     pin::DelayProfile delays;
     std::string vcd_path;        // the VCD into this file (".vcd" appended if missing); or
     std::ostream* vcd_stream = nullptr;  // into this stream, whose owner checks the writes; neither: no VCD
+    bool vcd_decimal_copies = true;  // beside every fixed-point bus its decimal copy (report/bus_format.hpp)
     bool keep_records = true;    // per-pixel records for CSV / print (off for long benchmarks)
     Scoreboard::RowFilter keep_rows;  // with keep_records: the lines that keep their rows (empty: all);
                                       // the others are summarised (LineRecord::summarised)

@@ -91,8 +91,23 @@ void VcdWriter::add(const void* object, Kind kind, int width, const std::string&
         return;
     }
     const std::string id = identifier(traces_.size());
-    traces_.push_back({object, kind, width, 0, name, (width == 1 ? id : " " + id) + "\n"});
+    traces_.push_back({object, kind, width, 0, name, (width == 1 ? id : " " + id) + "\n", {}});
     traces_.back().old = value_of(traces_.back());
+}
+
+void VcdWriter::add_decimal_copies(const std::function<int(const std::string&)>& fraction_of, const std::string& suffix) {
+    if (initialized_) {
+        SC_REPORT_ERROR(report_type, "no decimal copies can be added once the simulation has started");
+        return;
+    }
+    const std::size_t buses = traces_.size();
+    for (std::size_t i = 0; i < buses; ++i) {
+        const Trace bus = traces_[i];  // a copy: push_back may move the vector
+        const int fraction = bus.kind == Kind::bit || bus.decimal.fraction > 0 ? 0 : fraction_of(bus.name);
+        if (fraction <= 0 || fraction > 63) continue;
+        traces_.push_back({bus.object, bus.kind, bus.width, bus.old, bus.name + suffix,
+                           " " + identifier(traces_.size()) + "\n", decimal_format(fraction)});
+    }
 }
 
 void VcdWriter::untraced(const std::string& name) {
@@ -167,7 +182,9 @@ void VcdWriter::write_header() {
             const Trace& t = traces_[index];
             const std::string id = identifier(index);
             char line[512];
-            const int size = t.width == 1
+            const int size = t.decimal.fraction > 0
+                                 ? std::snprintf(line, sizeof line, "$var real  % 3d  %s  %s       $end\n", 1, id.c_str(), leaf.c_str())
+                             : t.width == 1
                                  ? std::snprintf(line, sizeof line, "$var wire  % 3d  %s  %s       $end\n", t.width, id.c_str(), leaf.c_str())
                                  : std::snprintf(line, sizeof line, "$var wire  % 3d  %s  %s [%d:0]  $end\n", t.width, id.c_str(),
                                                  leaf.c_str(), t.width - 1);
@@ -192,14 +209,28 @@ void VcdWriter::write_header() {
     put("$end\n\n");
 }
 
+// Whether the value fits the width, as a signed or unsigned number.
+bool VcdWriter::fits(const Trace& t) {
+    const unsigned long u = t.old;
+    const int rem = 64 - t.width;
+    return t.kind == Kind::bit || (t.kind == Kind::signed_bus ? (static_cast<long>(u << rem) >> rem) == static_cast<long>(u)
+                                                              : ((u << rem) >> rem) == u);
+}
+
 // "1aaaal" for a bit; "b1011 aaaab" for a bus, leading zeros dropped as SystemC does; all x
-// when the value does not fit the width (as a signed or unsigned number).
+// when the value does not fit the width; "r0.392 aaaac" for a decimal copy.
 void VcdWriter::write_value(const Trace& t) {
     const unsigned long u = t.old;
     const int rem = 64 - t.width;
-    const bool fits = t.kind == Kind::bit ||
-                      (t.kind == Kind::signed_bus ? (static_cast<long>(u << rem) >> rem) == static_cast<long>(u)
-                                                  : ((u << rem) >> rem) == u);
+    const bool fits = VcdWriter::fits(t);
+    if (t.decimal.fraction > 0) {  // "r0.3919079 aaaab"
+        char text[48] = {'r', 'n', 'a', 'n'};
+        const std::size_t size =
+            fits ? 1 + write_decimal(static_cast<long>(u), t.decimal, text + 1) : 4;
+        put(text, size);
+        put(t.id);
+        return;
+    }
     if (t.width == 1) {  // a bit, or a one-bit bus: no 'b', no space
         put(!fits ? "x" : (u & 1) ? "1" : "0", 1);
         put(t.id);

@@ -7,13 +7,18 @@
 // to a stream in large blocks. The stream's owner checks the writes (an AtomicFile's does).
 //
 // It traces what the model carries: bool, the 64-bit buses (long) and counts (unsigned long) at
-// a given width; any other type is a reported error. Delta-cycle tracing is not offered.
+// a given width; any other type is a reported error. Delta-cycle tracing is not offered. Beside a
+// fixed-point bus it can trace a decimal copy, a real variable (trace/decimal_copy.hpp): GTKWave
+// shows it short; the bus keeps the raw code.
 #include <systemc>
 
 #include <cstdint>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include "trace/decimal_copy.hpp"
 
 namespace normgen::trace {
 
@@ -32,6 +37,10 @@ public:
     void trace(const bool& object, const std::string& name) override;
     void trace(const long& object, const std::string& name, int width) override;
     void trace(const unsigned long& object, const std::string& name, int width) override;
+    // Beside every bus traced so far whose fraction_of(name) is f > 0: a real variable
+    // `name + suffix` holding decimal_text(code, f), written whenever the bus changes (nan when
+    // the code does not fit the bus, where the bus shows x).
+    void add_decimal_copies(const std::function<int(const std::string& name)>& fraction_of, const std::string& suffix);
     void set_time_unit(double v, sc_core::sc_time_unit tu) override;
     void write_comment(const std::string& comment) override;
     void delta_cycles(bool flag) override;
@@ -81,7 +90,8 @@ private:
         int width;
         unsigned long old;
         std::string name;  // the dotted name as given
-        std::string id;    // " aaaab\n" for buses, "aaaab\n" for bits
+        std::string id;    // " aaaab\n" for buses and decimal copies, "aaaab\n" for bits
+        DecimalFormat decimal;  // fraction > 0: the decimal copy of the bus at `object`
     };
 
     void add(const void* object, Kind kind, int width, const std::string& name);
@@ -89,6 +99,7 @@ private:
     void untraced(const std::string& name);
     void write_header();
     void write_value(const Trace& t);
+    static bool fits(const Trace& t);
     void write_time_stamp();
     std::uint64_t now_in_units() const;
     void put(const char* text, std::size_t size);

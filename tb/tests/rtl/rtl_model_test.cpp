@@ -61,7 +61,7 @@ TEST(RtlLockStepNegative, AnotherRoundingDiffersFromThePinModel) {
 }
 
 // The rtl device in the testbench's slot: the scoreboard, handshake, protocol and timing checkers
-// pass as for the pin model, and the VCD has the 20 pins.
+// pass as for the pin model, and the VCD has the 20 pins (and the decimal copies of the fixed-point ones).
 TEST(RtlTestbench, ScoreboardAndCheckersPassWithAVcdOfThePins) {
     const DeviceConfig config = DeviceConfig::preset("corrected");
     tb::TestbenchOptions options;
@@ -87,9 +87,13 @@ TEST(RtlTestbench, ScoreboardAndCheckersPassWithAVcdOfThePins) {
     run.bench.reset();  // closes the VCD
     std::ifstream vcd(options.vcd_path + ".vcd");
     const std::string text((std::istreambuf_iterator<char>(vcd)), std::istreambuf_iterator<char>());
-    std::size_t vars = 0;
-    for (std::size_t at = text.find("$var"); at != std::string::npos; at = text.find("$var", at + 1)) ++vars;
-    EXPECT_EQ(vars, 20u);
+    const auto count = [&text](const std::string& what) {
+        std::size_t n = 0;
+        for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+        return n;
+    };
+    EXPECT_EQ(count("$var wire"), 20u);
+    EXPECT_EQ(count("$var real"), 10u);  // the decimal copies of pins 16-22 and 24-26
     EXPECT_NE(text.find("pin_35_busy"), std::string::npos);
     std::filesystem::remove(options.vcd_path + ".vcd");
 }

@@ -3,8 +3,11 @@ session under Xvfb and reports, through its Tcl interface, the time window on sc
 every trace and its value at the marker. The first-line view holds the first load pulse, Start and
 the first four strobes (on a 64-pixel line, where the whole run would squeeze them into the left
 edge), the marker sits at Start and marker A at 35's fall, every group is open with every trace
-visible, and register 13 shows the loaded cos phi; --gtkw-view whole shows the whole run."""
+visible, and register 13 shows the loaded cos phi; every fixed-point value shows the decimals its
+width resolves (W = 20: 6, not the 16 digits of GTKWave's own fixed-point display), the code it
+came from and the raw codes beside; --gtkw-view whole shows the whole run."""
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -27,6 +30,26 @@ for {set i 0} {$i < [gtkwave::getTotalNumTraces]} {incr i} {
 }
 gtkwave::/File/Quit
 """
+
+
+def decimals(fraction):
+    """The fewest decimals that tell codes with this many fraction bits apart: 10^-d < 2^-f."""
+    d = 0
+    while 10**d < 2**fraction:
+        d += 1
+    return d
+
+
+def significant_digits(text):
+    """1 in "0.5", 7 in "-0.3919079" and in "3.919079e-05"."""
+    mantissa = text.lstrip("-").split("e")[0].replace(".", "")
+    return len(mantissa.strip("0")) or 1
+
+
+def session_names(gtkw):
+    """alias -> VCD name relative to the device scope, from the session file."""
+    with open(gtkw) as f:
+        return {alias: name for alias, name in re.findall(r"^\+\{(.+)\} SystemC\.device\.(\S+)$", f.read(), re.M)}
 
 
 def shown_by_gtkwave(vcd, gtkw, work):
@@ -63,6 +86,60 @@ class GtkwaveShowsTheSession(unittest.TestCase):
         cls.vcd = DeviceVcd(cls.base + ".vcd")
         cls.edges = handshake_edges(cls.vcd)
         cls.shown = shown_by_gtkwave(cls.base + ".vcd", cls.base + ".gtkw", cls.work)
+
+    def fixed_point_values_are_short_and_exact(self, base, shown):
+        """Every decimal copy GTKWave shows: code / 2^f rounded to decimals(f), read back to the code
+        of the raw bus at the marker; every raw code as the VCD has it. Returns how many copies a
+        16-digit display would have shown longer."""
+        with open(base + ".csv") as f:
+            header = dict(l[2:].strip().split("=", 1) for l in f if l.startswith("# ") and "=" in l)
+        width, cos_width = int(header["width"]), int(header["cos_width"])
+        names, vcd, marker = session_names(base + ".gtkw"), DeviceVcd(base + ".vcd"), shown["markers"][0]
+        copies = longer = codes = 0
+        for _, alias, value in shown["traces"]:
+            name = names.get(alias)
+            if name is None:
+                continue
+            if name.endswith("_decimal"):
+                bus = name[: -len("_decimal")]
+                is_cos = bus in ("pin_22_cos", "register_13.out")
+                fraction = cos_width - 1 if is_cos else width - 2
+                code = vcd.value_at(bus, marker, signed=not is_cos)
+                exact = code / 2**fraction
+                rounded = "%.*f" % (decimals(fraction), exact)
+                self.assertEqual(float(value), float(rounded), alias)
+                self.assertLessEqual(significant_digits(value), significant_digits(rounded), alias)
+                self.assertEqual(round(float(value) * 2**fraction), code, alias)
+                copies += 1
+                longer += significant_digits("%.16g" % exact) > significant_digits(value)
+            elif "[" in name:
+                bus, _, _ = name.partition("[")
+                if bus in ("pin_23_count", "counter_14.count"):
+                    continue
+                self.assertTrue(alias.endswith(" code"), alias)
+                self.assertEqual(int(value), vcd.value_at(bus, marker, signed=bus != "pin_22_cos" and
+                                                          bus != "register_13.out"), alias)
+                codes += 1
+        self.assertGreaterEqual(codes, 11)  # pins 16-22, 24-26 and register 13
+        self.assertGreaterEqual(copies, 40)
+        return longer
+
+    def test_fixed_point_values_show_the_decimals_their_width_resolves(self):
+        self.assertEqual(decimals(20 - 2), 6)
+        longer = self.fixed_point_values_are_short_and_exact(self.base, self.shown)
+        self.assertGreater(longer, 10)  # where GTKWave's own shift showed up to 16 digits
+        for _, alias, value in self.shown["traces"]:
+            if alias == "24 N(t+1) x":  # 7840 / 2^18 = 0.0299072265625 reads 0.029907
+                self.assertEqual(value, "0.029907")
+
+    def test_fixed_point_over_30_fraction_bits_too(self):
+        # GTKWave 3.3's own fixed-point shift stops at 30 bits; the decimal copies do not.
+        base = os.path.join(self.work, "wide")
+        subprocess.run([os.environ["NORMGEN"], "run", "--na", "0,0,1", "--nb", "0.6,0.8,0", "--pixels", "16",
+                        "--width", "44", "--cos-width", "46", "--vcd", base, "--csv", base + ".csv", "--rows", "0",
+                        "--quiet"], check=True)
+        shown = shown_by_gtkwave(base + ".vcd", base + ".gtkw", self.work)
+        self.assertGreater(self.fixed_point_values_are_short_and_exact(base, shown), 10)
 
     @classmethod
     def tearDownClass(cls):
@@ -104,7 +181,7 @@ class GtkwaveShowsTheSession(unittest.TestCase):
         with open(self.base + ".csv") as f:
             header = dict(l[2:].strip().split("=", 1) for l in f if l.startswith("# ") and "=" in l)
         cos = int(header["cos_code"]) / 2 ** (int(header["cos_width"]) - 1)
-        reg13 = [v for flags, name, v in traces if name.startswith("register 13 Q")]
+        reg13 = [v for flags, name, v in traces if name == "register 13 Q: cos phi"]
         self.assertEqual(len(reg13), 1)
         self.assertAlmostEqual(float(reg13[0]), cos, places=6)
 

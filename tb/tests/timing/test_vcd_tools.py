@@ -122,13 +122,26 @@ class VcdTools(unittest.TestCase):
     def test_gtkw_session_shows_normals_in_fixed_point_and_analog(self):
         with open(self.gtkw_path) as f:
             text = f.read()
-        fraction = int(self.header["width"]) - 2
-        # signed decimal with GTKWave's fixed-point shift (flag 0x40000424), W - 2 fraction bits
-        self.assertRegex(text, r"@40000424\n\[fpshift_count\] %d\n\+\{16 N\(0\) x\} SystemC\.device\.pin_16_x_n0\[" % fraction)
+        # right-justified (0x20) decimal copies, GTKWave adds its real flag; the raw codes in signed decimal (0x424)
+        self.assertRegex(text, r"@20\n\+\{16 N\(0\) x\} SystemC\.device\.pin_16_x_n0_decimal\n")
+        self.assertRegex(text, r"@424\n\+\{16 N\(0\) x code\} SystemC\.device\.pin_16_x_n0\[23:0\]\n")
         for pin, axis in (("24", "x"), ("25", "y"), ("26", "z")):
             # analog step (0x8000) and the blank-stretch rows (0x20000) that give it height
-            self.assertRegex(text, r"@40008424\n\[fpshift_count\] %d\n\+\{%s N\(t\+1\) %s analog\} "
-                                   r"SystemC\.device\.pin_%s_%s\[[^\n]*\n@20000\n-\n" % (fraction, pin, axis, pin, axis))
+            self.assertRegex(text, r"@8020\n\+\{%s N\(t\+1\) %s analog\} SystemC\.device\.pin_%s_%s_decimal\n@20000\n-\n"
+                             % (pin, axis, pin, axis))
+
+    def test_vcd_decimal_copies_follow_the_codes(self):
+        # W = 24: 22 fraction bits, 7 decimals (10^-7 < 2^-22 < 10^-6); every change of the code
+        # comes with its copy, code / 2^22 rounded to 7 decimals, trailing zeros dropped.
+        fraction = int(self.header["width"]) - 2
+        self.assertEqual(fraction, 22)
+        for bus in ("pin_24_x", "pin_16_x_n0", "slice_z.register_12.register_49.stored", "slice_y.multiplier_6.out"):
+            codes = self.vcd.changes(bus, signed=True)
+            copies = self.vcd.vcd[self.vcd.full_name(bus + "_decimal")].tv
+            self.assertEqual([t for t, _ in codes], [tick * self.vcd.ps_per_tick for tick, _ in copies], bus)
+            for (_, code), (_, text) in zip(codes, copies):
+                self.assertEqual(text, ("%.7f" % (code / 2**fraction)).rstrip("0").rstrip("."), bus)
+                self.assertEqual(round(float(text) * 2**fraction), code, bus)
 
     def test_gtkw_session_opens_on_the_first_line(self):
         with open(self.gtkw_path) as f:
