@@ -31,6 +31,10 @@ forms=patent,reinsch,restart:16,restart:64,lyon,deering:256,deering:4096,linear-
 # Which widths: certified by the bound, unbroken by the adversarial search (docs/error-bound.md).
 "$normgen" widths --pixels 64,256,1024,4096 --csv docs/figures/widths.csv
 "$python" tools/plots/plot_widths.py docs/figures/widths.csv docs/figures/widths_bound_vs_n.png docs/figures/widths_cost_vs_n.png
+# Certified error against total GE at seven targets: a front per form and one across forms (pareto.png).
+"$normgen" widths --pixels 256,1024 --forms patent,feedback,reinsch,reinsch-scaled:12,restart:16,slerp \
+  --target-shade8 0.125,0.25,0.5,1,2,4,8 --csv docs/figures/pareto_widths.csv
+"$python" tools/plots/plot_widths.py docs/figures/pareto_widths.csv "$data/pareto_bound_vs_n.png" --pareto docs/figures/pareto.png
 # Small angles, where interpolate-and-normalise prior art is meant to work.
 "$normgen" widths --pixels 64,256,1024 --forms patent,reinsch-scaled:12,lyon,deering:256,linear-renorm --psi-max-deg 10 \
   --csv docs/figures/widths_small_angles.csv

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Regenerates the exploration figures of docs/exploration.md from `normgen sweep` CSVs
 (tools/plots/make_all.sh runs the sweeps first): error_along_line.png, heatmap_w_c.png,
-error_vs_pixels.png, literal_corrected_reinsch.png and pareto.png, in the shared plot style
+error_vs_pixels.png and literal_corrected_reinsch.png, in the shared plot style
 (style.py: one colour per form in every figure)."""
 import argparse
 import os
@@ -15,7 +15,6 @@ import plot_error_along_line  # noqa: E402
 import plot_error_vs_pixels  # noqa: E402
 import plot_forms_vs_width  # noqa: E402
 import plot_heatmap  # noqa: E402
-import plot_pareto  # noqa: E402
 import sweep_csv  # noqa: E402
 
 
@@ -38,7 +37,6 @@ def main():
                       psi=args.heatmap_psi)
     plot_error_vs_pixels.plot(sweep_csv.read(args.lengths), out("error_vs_pixels.png"))
     plot_forms_vs_width.plot(main_rows, out("literal_corrected_reinsch.png"), pixels=args.width_pixels)
-    plot_pareto.plot(main_rows, out("pareto.png"))
     print("figures written to " + args.out)
 
 

@@ -1,63 +1,77 @@
-"""Accuracy against cost, the datapath's gate equivalents (cost_ge, what `normgen widths` ranks
-by with its set-up unit): each form's own Pareto front over a grey cloud of every configuration,
-each front labelled at its cheapest point under the 0.5 shade LSB target. Slerp is left out: its
-per-pixel sin/cos unit has no price in cost_ge, so it would sit far left at no real cost. A module
-of make_figures.py."""
+"""Accuracy against cost as `normgen widths` ranks and certifies it: for each n, every form's
+certified answers at several targets (one `widths` run with `--target-shade8 T1,T2,...`) as
+(total_cost_ge, proven bound) points joined into that form's front, and the front across forms
+drawn under them, each of its points labelled with its form and widths: the cheapest device
+that is certified to a given error. Forms without a certified answer (no proven bound, or none
+over the domain) are named in the title. A module of plot_widths.py (--pareto)."""
 import sys
 
 import matplotlib.pyplot as plt
+from matplotlib import ticker
 from matplotlib.lines import Line2D
 
 import style
-import sweep_csv
 
 
 def pareto_front(points):
-    """The (cost, error) points no other point beats on both."""
+    """The (cost, error) points no other point beats on both, by cost."""
     front, best = [], float("inf")
-    for cost, err in sorted(points):
-        if err < best:
-            front.append((cost, err))
-            best = err
+    for point in sorted(points):
+        if point[1] < best:
+            front.append(point)
+            best = point[1]
     return front
 
 
-def plot(rows, out_path, pixel_counts=(64, 256, 1024, 4096)):
-    fig, axes = plt.subplots(2, 2, figsize=(11, 8.5), sharey=True)
-    rows = rows[rows["form"] != "slerp"]  # the reference, unpriced (see above)
+def widths_label(row):
+    label = f"W {int(row['width'])}"
+    if row["cos_width"] == row["cos_width"]:  # not NaN: the form has a C
+        label += f" C {int(row['cos_width'])}"
+    return label
+
+
+def plot(rows, out_path):
+    """rows: a widths CSV (all kinds) as pandas reads it."""
+    every_form = list(dict.fromkeys(rows["form"]))
+    rows = rows[(rows["kind"] == "certified") & rows["bound_shade8_lsb"].notna() & rows["total_cost_ge"].notna()]
     forms = list(dict.fromkeys(rows["form"]))
+    pixel_counts = sorted(set(int(n) for n in rows["pixels"]))
+    fig, axes = plt.subplots(1, len(pixel_counts), figsize=(6.2 * len(pixel_counts), 5.6), sharey=True, squeeze=False)
     for ax, n in zip(axes.flat, pixel_counts):
-        configs = sweep_csv.worst_over_lines(rows, pixels=n)
-        configs = configs[configs["overflow_count"] == 0]
-        cost = configs["cost_ge"]
-        error = sweep_csv.floored(configs["max_err_shade8_lsb"])
-        # Every configuration as a small grey dot: where the fronts sit in the space.
-        ax.scatter(cost, error, s=3, color="0.8", rasterized=True, zorder=1)
+        mine_n = rows[rows["pixels"].astype(int) == n]
+        points = [(r["total_cost_ge"], r["bound_shade8_lsb"], r["form"], widths_label(r)) for _, r in mine_n.iterrows()]
+        across = pareto_front(points)
+        # Steps: at a cost, the best bound any cheaper answer gives.
+        ax.plot([p[0] for p in across], [p[1] for p in across], color="0.75", lw=6, drawstyle="steps-post", zorder=1)
         for form in forms:
-            mine = configs["form"] == form
-            front = pareto_front(zip(cost[mine], error[mine]))
+            front = pareto_front(p for p in points if p[2] == form)
             if front:
-                ax.step(*zip(*front), where="post", marker="o", ms=2.5, lw=1.2, color=style.form_colour(form),
-                        zorder=2)
-                # Where the form first meets the target: the cost a designer would pay for it.
-                met = [(c, e) for c, e in front if e <= 0.5]
-                if met:
-                    ax.annotate(form, met[0], xytext=(4, -10), textcoords="offset points", fontsize=7,
-                                color=style.form_colour(form))
+                ax.plot([p[0] for p in front], [p[1] for p in front], marker="o", ms=4, lw=1.2, drawstyle="steps-post",
+                        color=style.form_colour(form), zorder=2)
+        for cost, bound, form, label in across:
+            ax.annotate(f"{form} {label}", (cost, bound), xytext=(5, 3), textcoords="offset points", fontsize=7,
+                        color=style.form_colour(form), zorder=3)
         ax.axhline(0.5, **style.TARGET_LINE)
-        ax.set(xscale="log", yscale="log", title=f"n = {n}", xlabel="datapath cost, gate equivalents (cost_ge)",
-               ylabel="max error, 8-bit shade LSB")
+        ax.set(xscale="log", yscale="log", title=f"n = {n} (every span 3..n)",
+               xlabel="total_cost_ge: datapath + set-up unit, gate equivalents")
+        ax.xaxis.set_major_locator(ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+        ax.xaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v / 1000:g}k"))
+        ax.xaxis.set_minor_formatter(ticker.NullFormatter())
         ax.grid(True, which="both")
-    handles = [Line2D([], [], color=style.form_colour(f), marker="o", ms=4, label=f"{f}: its Pareto front") for f in forms]
-    handles += [Line2D([], [], color="0.8", marker="o", ls="", label="every configuration"),
+    axes.flat[0].set_ylabel("proven bound, 8-bit shade LSB (certified)")
+    handles = [Line2D([], [], color=style.form_colour(f), marker="o", ms=4, label=f) for f in forms]
+    handles += [Line2D([], [], color="0.75", lw=6, label="front across forms (labelled)"),
                 Line2D([], [], **style.TARGET_LINE, label="0.5 shade LSB")]
-    fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=9, frameon=False)
-    fig.suptitle("accuracy against gate cost, one front per form (measured: worst over the sweep's lines; "
-                 "configurations with overflows left out)")
-    fig.tight_layout(rect=(0, 0.1, 1, 1))
+    fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 5), fontsize=9, frameon=False)
+    without = [f for f in every_form if f not in forms]
+    title = "certified error against total GE, what normgen widths ranks by: one front per form, one across forms"
+    if without:
+        title += "\nno certified answer: " + ", ".join(without)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
     fig.savefig(out_path)
     plt.close(fig)
 
 
 if __name__ == "__main__":
-    sys.exit("plot_pareto.py is a module of make_figures.py, not a command: see make_figures.py --help")
+    sys.exit("plot_pareto.py is a module of plot_widths.py (--pareto), not a command: see plot_widths.py --help")

@@ -5,7 +5,9 @@ BOUND.png: each form's certified configuration drawn twice against n, its proven
 and the worst error the adversarial search found on it (dashed); the gap is how tight the bound
 is. COST.png: the cost of each form's certified configuration against n: the datapath and its
 set-up unit (total_cost_ge, solid) and the datapath alone (cost_ge, dotted); CSVs without
-total_cost_ge give cost_ge alone.
+total_cost_ge give cost_ge alone. With several targets these two draw the first; --pareto PNG
+draws every target's certified answers against total_cost_ge, a front per form and one across
+forms (plot_pareto.py).
 """
 import argparse
 import os
@@ -15,14 +17,20 @@ import matplotlib.pyplot as plt
 import pandas as pd
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_pareto  # noqa: E402
 import style  # noqa: E402
 
 
 def certified(path):
     """The certified rows with a bound, in the CSV's form order, by n."""
-    rows = pd.read_csv(path, comment="#", dtype={"form": "string", "kind": "string"})
+    rows = read(path)
     rows = rows[(rows["kind"] == "certified") & rows["bound_shade8_lsb"].notna()]
+    rows = rows[rows["target_shade8_lsb"] == rows["target_shade8_lsb"].iloc[0]] if not rows.empty else rows
     return rows.sort_values("pixels", kind="stable")
+
+
+def read(path):
+    return pd.read_csv(path, comment="#", dtype={"form": "string", "kind": "string"})
 
 
 def by_form(rows):
@@ -73,6 +81,7 @@ def main(argv=None):
     parser.add_argument("csv", help="the CSV normgen widths --csv wrote")
     parser.add_argument("bound_png", metavar="BOUND.png", help="bound and worst line found against n")
     parser.add_argument("cost_png", metavar="COST.png", nargs="?", help="cost_ge against n (optional)")
+    parser.add_argument("--pareto", metavar="PNG", help="certified bound against total_cost_ge over every target (optional)")
     args = parser.parse_args(argv)
     style.use()
     rows = certified(args.csv)
@@ -82,6 +91,8 @@ def main(argv=None):
     if args.cost_png:
         plot_cost(rows, args.cost_png)
     plot_bound(rows, args.bound_png)
+    if args.pareto:
+        plot_pareto.plot(read(args.csv), args.pareto)
     return 0
 
 

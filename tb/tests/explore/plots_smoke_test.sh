@@ -12,13 +12,15 @@ rm -rf "$work" && mkdir -p "$work"
   --pixels 16,64 --psi-deg 10 --csv "$work/lengths.csv"
 "$python" "$plots/make_figures.py" --main "$work/main.csv" --heatmap "$work/main.csv" --line-pixels "$work/line.pixels.csv" \
   --lengths "$work/lengths.csv" --out "$work/figures"
-for png in error_along_line heatmap_w_c error_vs_pixels literal_corrected_reinsch pareto; do
+for png in error_along_line heatmap_w_c error_vs_pixels literal_corrected_reinsch; do
   [[ -s "$work/figures/$png.png" ]] || { echo "missing figure $png.png"; exit 1; }
   [[ $(head -c 8 "$work/figures/$png.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] || { echo "$png.png is not a PNG"; exit 1; }
 done
-"$normgen" widths --no-progress --pixels 16,32 --forms patent,reinsch --psi-max-deg 30 --csv "$work/widths.csv"
-"$python" "$plots/plot_widths.py" "$work/widths.csv" "$work/figures/widths_bound_vs_n.png" "$work/figures/widths_cost_vs_n.png"
-for png in widths_bound_vs_n widths_cost_vs_n; do
+"$normgen" widths --no-progress --pixels 16,32 --forms patent,reinsch,lyon --psi-max-deg 30 --target-shade8 0.5,2 \
+  --csv "$work/widths.csv"
+"$python" "$plots/plot_widths.py" "$work/widths.csv" "$work/figures/widths_bound_vs_n.png" "$work/figures/widths_cost_vs_n.png" \
+  --pareto "$work/figures/pareto.png"
+for png in widths_bound_vs_n widths_cost_vs_n pareto; do
   [[ $(head -c 8 "$work/figures/$png.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] || { echo "$png.png is not a PNG"; exit 1; }
 done
 table=$("$python" "$plots/widths_table.py" "$work/widths.csv")
