@@ -1,6 +1,7 @@
 #!/bin/sh
 # normgen run --model rtl end to end: the same per-pixel CSV as --model pin (but its model line),
-# PASS, and a VCD of the 20 pins beside a GTKWave session that shows exactly those.
+# PASS, and a VCD of the 20 pins (and the decimal copies of the 10 fixed-point ones) beside a
+# GTKWave session that shows exactly those.
 # usage: run_cli_test.sh NORMGEN WORK (NORMGEN_RTL_CACHE set by ctest)
 normgen=$1 work=$2
 rm -rf "$work" && mkdir -p "$work" || exit 1
@@ -14,12 +15,13 @@ grep -q "^# model=rtl" "$work/rtl.csv" || fail "the rtl CSV does not say model=r
 grep -v "^# model=" "$work/pin.csv" >"$work/pin.rows"
 grep -v "^# model=" "$work/rtl.csv" >"$work/rtl.rows"
 cmp -s "$work/pin.rows" "$work/rtl.rows" || fail "CSVs differ: $(diff "$work/pin.rows" "$work/rtl.rows" | head -4)"
-[ "$(grep -c '\$var' "$work/rtl.vcd")" -eq 20 ] || fail "the VCD does not have the 20 pins"
+[ "$(grep -c '\$var wire' "$work/rtl.vcd")" -eq 20 ] || fail "the VCD does not have the 20 pins"
+[ "$(grep -c '\$var real' "$work/rtl.vcd")" -eq 10 ] || fail "the VCD does not have the 10 decimal copies"
 [ -f "$work/rtl.gtkw" ] || fail "no GTKWave session"
 # Every trace of the session ("+{alias} SystemC.device.NAME[...]") names a $var of the VCD.
 grep '^+{' "$work/rtl.gtkw" | sed 's/^+{[^}]*} SystemC\.device\.//; s/\[.*//' | sort -u >"$work/gtkw.names"
 grep '\$var' "$work/rtl.vcd" | awk '{print $5}' | sort -u >"$work/vcd.names"
 missing=$(comm -23 "$work/gtkw.names" "$work/vcd.names")
 [ -z "$missing" ] || fail "the session names signals the VCD lacks: $(echo $missing | head -c 200)"
-[ "$(grep -c . "$work/gtkw.names")" -eq 20 ] || fail "the session does not show the 20 pins"
-echo "PASS: $(grep -c . "$work/rtl.rows") CSV lines equal, 20 pins traced, the session shows those 20"
+[ "$(grep -c . "$work/gtkw.names")" -eq 30 ] || fail "the session does not show the 20 pins and 10 copies"
+echo "PASS: $(grep -c . "$work/rtl.rows") CSV lines equal, 20 pins and 10 copies traced, the session shows those 30"
