@@ -39,5 +39,6 @@ forms=patent,reinsch,restart:16,restart:64,lyon,deering:256,deering:4096,linear-
 "$normgen" widths --pixels 64,256,1024 --forms patent,reinsch-scaled:12,lyon,deering:256,linear-renorm --psi-max-deg 10 \
   --csv docs/figures/widths_small_angles.csv
 # A certified answer for n on every shorter span, before and after the span domain.
-"$python" tools/plots/plot_span_error.py docs/figures/span_error.png  # through the module normgen
+# Through the module normgen of the binary's build tree (build/python), else the one installed.
+PYTHONPATH="$(dirname "$normgen")/python${PYTHONPATH:+:$PYTHONPATH}" "$python" tools/plots/plot_span_error.py docs/figures/span_error.png
 echo "make_all: data in $data, figures and tables in docs/figures"
