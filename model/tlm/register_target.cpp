@@ -79,6 +79,12 @@ tlm_response_status RegisterTarget::check(const tlm::tlm_generic_payload& tx) co
 }
 
 void RegisterTarget::b_transport(tlm::tlm_generic_payload& tx, sc_time& delay) {
+    start_refused_ = false;
+    answer(tx, delay);
+    if (monitored_) accesses_.write({&tx, status(), start_refused_});
+}
+
+void RegisterTarget::answer(tlm::tlm_generic_payload& tx, sc_time& delay) {
     tlm_response_status response = check(tx);
     if (response != tlm::TLM_OK_RESPONSE || tx.get_command() == tlm::TLM_IGNORE_COMMAND) {
         tx.set_response_status(response);
@@ -185,6 +191,7 @@ tlm_response_status RegisterTarget::write_register(std::uint32_t a, std::uint32_
     if (!(value & control_bits::start)) return tlm::TLM_OK_RESPONSE;
     if (line_active() || busy_pin()) {
         sticky_ |= status_bits::start_refused;  // loads while 35 = 1 would corrupt the running line
+        start_refused_ = true;
         return tlm::TLM_OK_RESPONSE;
     }
     strobes_ = 0;

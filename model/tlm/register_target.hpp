@@ -61,6 +61,16 @@ private:
     std::size_t head_ = 0;
 };
 
+// One b_transport as the target answered it, for monitors of the register map (a platform's bus
+// tracer; the testbench's coverage): the transaction with its response status set, STATUS after
+// it, and whether it was a START the target refused (the sticky START_REFUSED cannot tell a
+// second refusal from the first).
+struct RegisterAccess {
+    const tlm::tlm_generic_payload* tx;
+    std::uint32_t status;
+    bool start_refused;
+};
+
 class RegisterTarget : public sc_core::sc_module {
 public:
     tlm_utils::simple_target_socket<RegisterTarget> socket;
@@ -71,6 +81,14 @@ public:
     const DeviceConfig& config() const { return config_; }
     std::uint64_t fifo_depth() const { return fifo_depth_; }
     std::size_t fifo_level() const { return fifo_.size(); }
+
+    // Every b_transport from then on, whichever initiator made it, is written to `monitor` after
+    // the target has answered it (debug transport is not: it changes nothing). Without a monitor
+    // no record is made.
+    void add_monitor(tlm::tlm_analysis_if<RegisterAccess>& monitor) {
+        accesses_.bind(monitor);
+        monitored_ = true;
+    }
 
 protected:
     // `delay` is the initiator's annotation (access time = sc_time_stamp() + delay); on return it
@@ -114,7 +132,8 @@ protected:
     bool fifo_empty() const { return fifo_.empty(); }
 
 private:
-    void b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay);
+    void b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay);  // answer(), then the monitors
+    void answer(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay);
     unsigned int transport_dbg(tlm::tlm_generic_payload& tx);
     tlm::tlm_response_status check(const tlm::tlm_generic_payload& tx) const;
 
@@ -136,6 +155,9 @@ private:
     ResultFifo fifo_;
     long long strobes_ = 0;
     std::uint32_t sticky_ = 0;
+    tlm::tlm_analysis_port<RegisterAccess> accesses_{"accesses"};
+    bool monitored_ = false;
+    bool start_refused_ = false;  // by the access being answered
 };
 
 }  // namespace normgen::tlm_model

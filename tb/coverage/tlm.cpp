@@ -52,14 +52,11 @@ void sample_tlm_access(bool write, std::uint32_t address, std::uint32_t value) {
     if (active()) model().tlm.sample({{write ? "written" : "read", register_index(address, value)}});
 }
 
-void sample_tlm_fifo(std::uint64_t level, bool overflowed, std::optional<std::uint64_t> fifo_depth) {
+void sample_tlm_fifo(std::uint64_t level, std::uint64_t fifo_depth, bool overflowed) {
     if (!active()) return;
     Covergroup& g = model().tlm;
     if (overflowed) g.sample({{"fifo", 3}});
-    if (level == 0)
-        g.sample({{"fifo", 0}});
-    else if (fifo_depth)
-        g.sample({{"fifo", level >= *fifo_depth ? 2.0 : 1.0}});
+    g.sample({{"fifo", level == 0 ? 0.0 : level >= fifo_depth ? 2.0 : 1.0}});
 }
 
 void sample_tlm_block(std::uint32_t records) {

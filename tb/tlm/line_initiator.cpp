@@ -14,7 +14,6 @@ namespace normgen::tb {
 using sc_core::sc_time;
 using sc_core::SC_ZERO_TIME;
 namespace reg = tlm_model::reg;
-namespace bits = tlm_model::status_bits;
 
 LineInitiator::LineInitiator(sc_core::sc_module_name name, std::optional<sc_time> quantum, ReadPath path)
     : sc_module(name), socket("socket"), decoupled_(quantum.has_value()), path_(path) {
@@ -54,7 +53,6 @@ tlm::tlm_response_status LineInitiator::access(tlm::tlm_command command, std::ui
     tx.set_data_length(4);
     tx.set_streaming_width(4);
     tx.set_byte_enable_ptr(nullptr);
-    coverage::sample_tlm_access(command == tlm::TLM_WRITE_COMMAND, address, value);
     transport(tx);
     value = std::uint32_t{data[0]} | std::uint32_t{data[1]} << 8 | std::uint32_t{data[2]} << 16 |
             std::uint32_t{data[3]} << 24;
@@ -107,7 +105,6 @@ void LineInitiator::run_line(const TlmLine& line, TlmLineOutcome& out) {
     advance_to_phase(line.start_phase);
     out.start_time = now();
     out.start_response = write(reg::control, tlm_model::control_bits::start);
-    coverage::sample_tlm_start(out.start_response != tlm::TLM_OK_RESPONSE);
     if (line.reset_after) {
         advance(*line.reset_after);
         advance_to_phase(line.reset_phase);
@@ -118,7 +115,6 @@ void LineInitiator::run_line(const TlmLine& line, TlmLineOutcome& out) {
                tlm_model::strobes_for_count(static_cast<std::uint32_t>(s.counter), counter_width_) <=
                    static_cast<long long>(fifo_depth_)) {
         out.strobes = read(reg::done);  // stalls until 35 falls: the whole line is in the FIFO
-        coverage::sample_tlm_fifo(out.strobes, false, fifo_depth_);
         read_blocks(out.strobes, out);
     } else {
         read_words(out);
@@ -126,8 +122,6 @@ void LineInitiator::run_line(const TlmLine& line, TlmLineOutcome& out) {
     }
     out.done_time = now();
     out.status = read(reg::status);
-    coverage::sample_tlm_fifo(out.status >> bits::fifo_level_shift, out.status & bits::fifo_overflow,
-                              fifo_depth_ ? std::optional<std::uint64_t>(fifo_depth_) : std::nullopt);
 }
 
 void LineInitiator::read_words(TlmLineOutcome& out) {
@@ -165,8 +159,6 @@ void LineInitiator::read_blocks(std::uint32_t count, TlmLineOutcome& out) {
         tx.set_data_length(k * reg::block_record);
         tx.set_streaming_width(k * reg::block_record);
         tx.set_byte_enable_ptr(nullptr);
-        coverage::sample_tlm_access(false, reg::result_block, 0);
-        coverage::sample_tlm_block(k);
         transport(tx);
         if (tx.is_response_error()) return;
         const sc_time done = now();  // every normal of the burst arrived with it

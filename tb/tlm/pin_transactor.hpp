@@ -4,7 +4,9 @@
 // tb::ClockSource). START drives the Fig. 5 loads (27-30) and the Start pulse (31), RESET the
 // pulse on 33; a tb::StrobeMonitor collects every normal strobed on 34 into the result FIFO;
 // STATUS.BUSY is pin 35. b_transport synchronises (waits out the initiator's delay) before it
-// looks at the pins, and waits on the pins where the register map says an access stalls.
+// looks at the pins, and waits on the pins where the register map says an access stalls. Its
+// own coverage monitor samples covergroup `tlm` from every access, whoever the initiator.
+#include "coverage/tlm_monitor.hpp"
 #include "sim/clock_source.hpp"
 #include <normgen/pin/device.hpp>
 #include <normgen/tlm/line_timing.hpp>
@@ -49,6 +51,7 @@ private:
     bool line_active_ = false, timed_out_ = false;
     sc_core::sc_time deadline_;
     sc_core::sc_event strobe_event_, line_end_event_;
+    coverage::TlmMonitor coverage_{*this};
 };
 
 }  // namespace normgen::tb

@@ -15,12 +15,14 @@ TlmBench::TlmBench(sc_core::sc_module_name name, const TlmBenchOptions& o, const
     for (const TlmRun& r : runs) {
         const bool model = r.target == TlmTarget::tlm_model;
         const std::string suffix = std::to_string(targets_.size());
-        if (model)
+        if (model) {
             targets_.push_back(std::make_unique<tlm_model::NormalsTlmModel>(("tlm_model_" + suffix).c_str(), o.config,
                                                                             o.clock_period, o.timing, o.fifo_depth));
-        else
+            monitors_.push_back(std::make_unique<coverage::TlmMonitor>(*targets_.back()));
+        } else {
             targets_.push_back(std::make_unique<PinTransactor>(("pin_transactor_" + suffix).c_str(), o.config,
                                                                o.clock_period, o.timing, o.fifo_depth));
+        }
         initiators_.push_back(std::make_unique<LineInitiator>(("initiator_" + suffix).c_str(),
                                                               model ? o.quantum : std::nullopt, r.read_path));
         initiators_.back()->socket.bind(targets_.back()->socket);

@@ -1,10 +1,11 @@
 #pragma once
 // One elaboration with one LineInitiator per target: the TLM model, the pin transactor, or both
 // side by side running the same lines at the same times (equivalence runs, `normgen compare`),
-// each initiator on the word or the block read path.
+// each initiator on the word or the block read path; each target with its coverage monitor.
 #include <memory>
 #include <vector>
 
+#include "coverage/tlm_monitor.hpp"
 #include "tlm/line_initiator.hpp"
 #include <normgen/tlm/line_timing.hpp>
 #include <normgen/tlm/register_target.hpp>
@@ -47,6 +48,7 @@ private:
     TlmBenchOptions options_;
     std::vector<std::unique_ptr<tlm_model::RegisterTarget>> targets_;
     std::vector<std::unique_ptr<LineInitiator>> initiators_;
+    std::vector<std::unique_ptr<coverage::TlmMonitor>> monitors_;  // of the TLM models (a transactor has its own)
     std::size_t running_ = 0;
     sc_core::sc_time budget_;
 };

@@ -9,9 +9,13 @@
 #include "coverage/ucis_xml.hpp"
 #include "sim/handshake_checker.hpp"
 #include "sim/testbench.hpp"
+#include "tlm/pin_transactor.hpp"
 #include "tlm/tlm_bench.hpp"
 #include <normgen/pin/process.hpp>
 #include <normgen/ref/line_setup.hpp>
+#include <normgen/tlm/register_map.hpp>
+
+#include <tlm_utils/simple_initiator_socket.h>
 
 using namespace normgen;
 using namespace normgen::coverage;
@@ -77,6 +81,77 @@ TEST(CoverageSampling, APinLevelRunFillsLineConfigurationAndHandshakeFromTheChec
     for (const Covergroup* g : m.all()) EXPECT_TRUE(g->illegal_hits().empty()) << g->name();
 }
 
+namespace {
+// An initiator of the test's own, as a platform's driver or a register test is: the coverage
+// monitor sits at the target, so its traffic is sampled though it samples nothing itself.
+struct RawInitiator : sc_core::sc_module {
+    tlm_utils::simple_initiator_socket<RawInitiator> socket{"socket"};
+    std::function<void(RawInitiator&)> body;
+    RawInitiator(sc_core::sc_module_name name, std::function<void(RawInitiator&)> b) : sc_module(name), body(std::move(b)) {
+        pin::spawn_thread(*this, &RawInitiator::run, "run");
+    }
+    void run() {
+        body(*this);
+        sc_core::sc_stop();
+    }
+    std::uint32_t access(tlm::tlm_command command, std::uint32_t address, std::uint32_t value = 0) {
+        unsigned char d[4] = {static_cast<unsigned char>(value), static_cast<unsigned char>(value >> 8),
+                              static_cast<unsigned char>(value >> 16), static_cast<unsigned char>(value >> 24)};
+        tlm::tlm_generic_payload tx;
+        tx.set_command(command);
+        tx.set_address(address);
+        tx.set_data_ptr(d);
+        tx.set_data_length(4);
+        tx.set_streaming_width(4);
+        sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+        socket->b_transport(tx, delay);
+        wait(delay);
+        EXPECT_TRUE(tx.is_response_ok()) << address;
+        return std::uint32_t{d[0]} | std::uint32_t{d[1]} << 8 | std::uint32_t{d[2]} << 16 | std::uint32_t{d[3]} << 24;
+    }
+    std::uint32_t read(std::uint32_t address) { return access(tlm::TLM_READ_COMMAND, address); }
+    void write(std::uint32_t address, std::uint32_t value) { access(tlm::TLM_WRITE_COMMAND, address, value); }
+};
+}  // namespace
+
+// The transactor's monitor samples covergroup tlm from whatever initiator drives it: here ID and
+// CONFIG_VARIANT read, an input register read back, a START refused while the line runs, and the
+// 2-deep FIFO filled and overflowed by a line of 5 normals.
+TEST(CoverageSampling, TheTransactorsMonitorSamplesAnyInitiatorsTraffic) {
+    activate();
+    namespace reg = tlm_model::reg;
+    namespace control = tlm_model::control_bits;
+    DeviceConfig c = DeviceConfig::preset("corrected");
+    tb::PinTransactor target("target", c, sc_core::sc_time(100, sc_core::SC_NS), {}, 2);
+    std::uint32_t status = 0;
+    RawInitiator driver("driver", [&](RawInitiator& d) {
+        EXPECT_EQ(d.read(reg::id), tlm_model::id_value);
+        d.read(reg::config_variant);
+        d.write(reg::count, 4);  // 5 normals
+        EXPECT_EQ(d.read(reg::count), 4u);
+        d.write(reg::control, control::start);
+        d.write(reg::control, control::start);  // while the line runs
+        d.read(reg::done);
+        status = d.read(reg::status);
+    });
+    driver.socket.bind(target.socket);
+    sc_core::sc_start();
+    EXPECT_TRUE(status & tlm_model::status_bits::start_refused);
+    EXPECT_TRUE(status & tlm_model::status_bits::fifo_overflow);
+    const Covergroup& g = model().tlm;
+    EXPECT_EQ(count_of(g, "read", "id"), 1);
+    EXPECT_EQ(count_of(g, "read", "config_variant"), 1);
+    EXPECT_EQ(count_of(g, "read", "count"), 1);
+    EXPECT_EQ(count_of(g, "written", "count"), 1);
+    EXPECT_EQ(count_of(g, "written", "control_start"), 2);
+    EXPECT_EQ(count_of(g, "start", "accepted"), 1);
+    EXPECT_EQ(count_of(g, "start", "refused"), 1);
+    EXPECT_EQ(count_of(g, "fifo", "overflowed"), 1);  // once: the sticky bit rose once
+    EXPECT_EQ(count_of(g, "fifo", "full"), 2);        // after DONE and after the STATUS read
+    EXPECT_EQ(count_of(g, "fifo", "empty"), 6);       // after each access before DONE
+    EXPECT_EQ(count_of(g, "fifo", "partial"), 0);
+}
+
 // NORMGEN_FAULTY_COVERAGE=FILE: the database of this run goes to FILE (test_coverage_tool.py feeds
 // it to tools/coverage.py), never into a suite's NORMGEN_COVERAGE_DIR, whose report it would fail.
 TEST(CoverageSampling, AStrobeWhileIdleHitsTheIllegalBinAsTheCheckerReportsIt) {
@@ -100,7 +175,7 @@ TEST(CoverageSampling, AStrobeWhileIdleHitsTheIllegalBinAsTheCheckerReportsIt) {
 }
 
 // Directed closure of tlm.fifo.full (regression): on the block path a line of exactly FIFO_DEPTH
-// normals is in the FIFO, full, when DONE returns; the line initiator samples it there.
+// normals is in the FIFO, full, when DONE returns; the TLM model's monitor samples it there.
 TEST(RegressionCoverageClosure, ALineOfFifoDepthNormalsFillsTheFifoOnTheBlockPath) {
     activate();
     tb::TlmBenchOptions o;
