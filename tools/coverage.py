@@ -4,24 +4,29 @@
 Reads every UCIS XML database (normgen run/compare --coverage, the test binaries under
 NORMGEN_COVERAGE_DIR) and Verilator coverage file (*.dat) given or found in the given
 directories, all through pyucis; merges them with pyucis' merger into one database
-(OUT/merged.xml); writes pyucis' HTML report of it (OUT/index.html) and a text summary
-(OUT/summary.txt: per covergroup the bins at goal / total and the holes by name, then the
-Verilog code coverage); prints the summary's last line, the one-line result.
+(OUT/merged.xml); writes an HTML report of it (OUT/index.html: every bin with its count, goal
+and state, the holes' reasons, the Verilog code coverage) and a text summary (OUT/summary.txt:
+per covergroup the bins at goal / total and the holes by name, then the Verilog code coverage);
+prints the summary, ending in the one-line result. (The HTML is written here: pyucis 0.2's
+HtmlFormatter writes an empty page for these databases, its scopes(None) refused by pyucis' own
+in-memory and SQLite databases.)
 
 A hole is an ordinary bin hit fewer times than its coverpoint's at_least. docs/coverage.md's
-"Holes" table lists the holes accepted, each with its reason and the plans it applies to.
+"Holes" table lists the holes accepted, each with its reason and the plans it applies to; a row
+of the plan that explains no hole (its bins are all at goal, or it names no bin) is stale and
+listed as such.
 
 Exit status: 0; 1 an illegal bin was hit, or (--require-closure) a hole the plan does not
-explain; 2 bad input (no database, an unreadable one).
+explain or a stale row of its Holes table; 2 bad input (no database, an unreadable one).
 """
 import argparse
 import fnmatch
+import html
 import pathlib
 import re
 import sys
 
 from ucis.cover_type_t import CoverTypeT
-from ucis.formatters.format_html import HtmlFormatter
 from ucis.history_node_kind import HistoryNodeKind
 from ucis.mem.mem_factory import MemFactory
 from ucis.merge.db_merger import DbMerger
@@ -139,8 +144,62 @@ def illegal_sources(files, dbs, goals):
     return where
 
 
+def stale_rows(bins, holes, holes_ok):
+    """The rows of the Holes table that explain no hole: [(pattern, whether it names any bin)]."""
+    names = [f"{b[0]}.{b[1]}.{b[2]}" for b in bins if b[3] == "bins"]
+    return [(pat, any(fnmatch.fnmatchcase(n, pat) for n in names)) for pat, _ in holes_ok
+            if not any(fnmatch.fnmatchcase(h, pat) for h in holes)]
+
+
+def hole_reason(name, holes_ok):
+    return next((r for pat, r in holes_ok if fnmatch.fnmatchcase(name, pat)), None)
+
+
+def write_html(path, bins, code, holes_ok, lines, failing):
+    """The browsable report: the result line, then each covergroup's bins (count, goal, state) and
+    the Verilog code coverage."""
+    e = html.escape
+    rows, group = [], None
+    for g, item, name, kind, count, goal in bins:
+        if g != group:
+            group = g
+            rows.append(f'<tr><th colspan="5" id="{e(g)}">{e(g)}</th></tr>')
+        full = f"{g}.{item}.{name}"
+        if kind == "bins":
+            reason = hole_reason(full, holes_ok)
+            state, css = ("at goal", "hit") if count >= goal else (
+                (f"hole: {reason}", "explained") if reason else ("hole, UNEXPLAINED", "bad"))
+        elif kind == "illegal":
+            state, css = (("ILLEGAL, hit in a passing run", "bad") if full in failing else
+                          ("illegal, hit in failed runs only", "explained") if count else ("illegal, not hit", "hit"))
+        else:
+            state, css = "ignore", "ignore"
+        rows.append(f'<tr class="{css}"><td>{e(item)}</td><td>{e(name)}</td><td>{count}</td><td>{goal}</td>'
+                    f"<td>{e(state)}</td></tr>")
+    code_rows = "".join(f"<tr><td>{e(m)}</td><td>{h}/{t}</td><td>{100.0 * h / t:.1f}%</td></tr>"
+                        for m, (h, t) in code.items())
+    page = f"""<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>normgen functional coverage</title>
+<style>body{{font-family:sans-serif}} table{{border-collapse:collapse}} td,th{{border:1px solid #ccc;padding:2px 6px}}
+th{{background:#eee;text-align:left}} .hit{{background:#e6f4e6}} .explained{{background:#fff4d6}}
+.bad{{background:#f8d0d0}} .ignore{{color:#888}}</style></head><body>
+<h1>normgen functional coverage</h1>
+<p><b>{e(lines[-1])}</b></p>
+<h2>Covergroups</h2>
+<table><tr><th>coverpoint / cross</th><th>bin</th><th>count</th><th>at_least</th><th>state</th></tr>
+{chr(10).join(rows)}
+</table>
+<h2>Verilog code coverage (Verilator)</h2>
+{f"<table><tr><th>metric</th><th>points hit</th><th></th></tr>{code_rows}</table>" if code else "<p>none in these databases</p>"}
+<h2>Summary</h2>
+<pre>{e(chr(10).join(lines))}</pre>
+</body></html>
+"""
+    pathlib.Path(path).write_text(page)
+
+
 def summarise(bins, code, holes_ok, plan, sources):
-    lines, holes_total, unexplained, illegal = [], 0, [], []
+    lines, holes_total, unexplained, illegal, all_holes = [], 0, [], [], []
     groups = list(dict.fromkeys(b[0] for b in bins))
     at_goal_all = total_all = 0
     for g in groups:
@@ -151,9 +210,10 @@ def summarise(bins, code, holes_ok, plan, sources):
         at_goal_all += at_goal
         total_all += len(ordinary)
         holes_total += len(holes)
+        all_holes += holes
         lines.append(f"{g}: {at_goal}/{len(ordinary)} bins at goal")
         for h in holes:
-            reason = next((r for pat, r in holes_ok if fnmatch.fnmatchcase(h, pat)), None)
+            reason = hole_reason(h, holes_ok)
             if reason is None:
                 unexplained.append(h)
             lines.append(f"  hole {h}" + (f"  -- {reason}" if reason else "  -- UNEXPLAINED"))
@@ -168,6 +228,10 @@ def summarise(bins, code, holes_ok, plan, sources):
         else:
             lines.append(f"illegal bin hit in failed runs only: {name} (hit {count} times)")
         lines += [f"  in {s}" + ("" if passed else " [run failed]") for s, passed in runs]
+    stale = stale_rows(bins, all_holes, holes_ok)
+    for pat, names_bins in stale:
+        lines.append(f"stale row of the plan's Holes table: `{pat}` " +
+                     ("(every bin it names is at goal: remove the row)" if names_bins else "(it names no bin)"))
     if code:
         lines.append("Verilog code coverage (Verilator): " +
                      ", ".join(f"{m} {h}/{t}" for m, (h, t) in code.items()))
@@ -175,8 +239,8 @@ def summarise(bins, code, holes_ok, plan, sources):
     code_text = ("; Verilog " + ", ".join(f"{m} {100.0 * h / t:.1f}%" for m, (h, t) in code.items())) if code else ""
     lines.append(f"coverage ({plan} plan): {at_goal_all}/{total_all} bins at goal ({pct:.1f}%), "
                  f"{holes_total - len(unexplained)} holes explained, {len(unexplained)} unexplained, "
-                 f"{len(failing)} illegal bins hit{code_text}")
-    return lines, unexplained, failing
+                 f"{len(failing)} illegal bins hit" + (f", {len(stale)} stale hole rows" if stale else "") + code_text)
+    return lines, unexplained, stale, failing
 
 
 def main(argv=None):
@@ -185,7 +249,8 @@ def main(argv=None):
     ap.add_argument("--out", required=True, help="directory for merged.xml, index.html, summary.txt")
     ap.add_argument("--plan", default="docs/coverage.md", help="the coverage plan (its Holes table)")
     ap.add_argument("--plan-name", choices=PLANS, default="regression", help="which plan's holes are accepted")
-    ap.add_argument("--require-closure", action="store_true", help="exit 1 on a hole the plan does not explain")
+    ap.add_argument("--require-closure", action="store_true",
+                    help="exit 1 on a hole the plan does not explain or a stale row of its Holes table")
     a = ap.parse_args(argv)
     try:
         files = database_files(a.inputs, pathlib.Path(a.out))
@@ -201,16 +266,15 @@ def main(argv=None):
     out.mkdir(parents=True, exist_ok=True)
     with open(out / "merged.xml", "w") as f:
         XmlWriter().write(f, merged)
-    with open(out / "index.html", "w") as f:
-        HtmlFormatter().format(merged, f)
     goals = at_least_by_item(dbs)
-    lines, unexplained, illegal = summarise(bins_of(merged, goals), code_coverage(merged),
-                                            accepted_holes(a.plan, a.plan_name), a.plan_name,
-                                            illegal_sources(files, dbs, goals))
+    bins, code, holes_ok = bins_of(merged, goals), code_coverage(merged), accepted_holes(a.plan, a.plan_name)
+    lines, unexplained, stale, illegal = summarise(bins, code, holes_ok, a.plan_name,
+                                                   illegal_sources(files, dbs, goals))
     lines.insert(0, f"{len(files)} databases merged into {out / 'merged.xml'}; report {out / 'index.html'}")
     (out / "summary.txt").write_text("\n".join(lines) + "\n")
+    write_html(out / "index.html", bins, code, holes_ok, lines, illegal)
     print("\n".join(lines))
-    return 1 if illegal or (a.require_closure and unexplained) else 0
+    return 1 if illegal or (a.require_closure and (unexplained or stale)) else 0
 
 
 if __name__ == "__main__":

@@ -72,6 +72,11 @@ def test_directed_runs_close_line_misuse_configuration_and_timing(tmp_path):
     runs.run("--model", "rtl", "--pixels", 40, "--lines", 3, "--width", 16, "--cos-width", 16)
     vlt = dbs / f"run{runs.n:03d}-verilator.dat"
     assert vlt.is_file() and "toggle" in vlt.read_text()
+    # pyucis reads both databases of an rtl run: the functional one and Verilator's.
+    pyucis = os.path.join(os.path.dirname(sys.executable), "pyucis")
+    for db, fmt in ((dbs / f"run{runs.n:03d}.xml", "xml"), (vlt, "vltcov")):
+        r = subprocess.run([pyucis, "report", "-if", fmt, str(db)], capture_output=True, text=True)
+        assert r.returncode == 0, (db, r.stderr[-1500:])
     suite = os.environ.get("NORMGEN_COVERAGE_DIR")
     if suite:  # the regression workflow's merged report holds it too
         os.makedirs(suite, exist_ok=True)
@@ -88,3 +93,7 @@ def test_directed_runs_close_line_misuse_configuration_and_timing(tmp_path):
     assert "0 illegal bins hit" in r.stdout.splitlines()[-1]
     code = [l for l in r.stdout.splitlines() if l.startswith("Verilog code coverage (Verilator): ")]
     assert code and "toggle" in code[0] and "line" in code[0]
+    page = (tmp_path / "report" / "index.html").read_text()
+    assert "<h2>Verilog code coverage (Verilator)</h2>\n<table>" in page and "<td>toggle</td>" in page
+    r = subprocess.run([pyucis, "report", str(tmp_path / "report" / "merged.xml")], capture_output=True, text=True)
+    assert r.returncode == 0 and "TYPE tlm :" in r.stdout, r.stderr[-1500:]

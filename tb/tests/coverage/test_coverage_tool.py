@@ -26,9 +26,10 @@ def normgen(*args):
     return subprocess.run([NORMGEN, *args], capture_output=True, text=True, env=env_without_suite_dir())
 
 
-def report(*inputs, out, plan="regression"):
-    return subprocess.run([sys.executable, TOOL, *map(str, inputs), "--out", str(out), "--plan", PLAN,
-                           "--plan-name", plan], capture_output=True, text=True)
+def report(*inputs, out, plan="regression", plan_file=PLAN, closure=False):
+    return subprocess.run([sys.executable, TOOL, *map(str, inputs), "--out", str(out), "--plan", str(plan_file),
+                           "--plan-name", plan, *(["--require-closure"] if closure else [])],
+                          capture_output=True, text=True)
 
 
 def pyucis_report(db):
@@ -62,7 +63,9 @@ def test_pyucis_reads_the_databases_of_run_compare_and_a_test_binary(tmp_path):
     r = report(tmp_path, out=tmp_path / "report")  # the runs and, below it, the test binary's
     assert r.returncode == 0, r.stdout + r.stderr
     assert "5 databases merged" in r.stdout
-    assert (tmp_path / "report" / "index.html").stat().st_size > 1000
+    page = (tmp_path / "report" / "index.html").read_text()
+    assert r.stdout.splitlines()[-1] in page  # the result line, then every bin with its state
+    assert '<tr class="hit"><td>model</td><td>tlm</td>' in page and '<th colspan="5" id="misuse">' in page
     pyucis_report(tmp_path / "report" / "merged.xml")
     # The merge adds the runs' counts: compare's TLM model and transactor, and the other runs.
     assert "tlm:" in r.stdout and "misuse:" in r.stdout
@@ -130,6 +133,31 @@ def test_a_generator_without_psi_below_one_degree_shows_as_holes(tmp_path, min_p
     else:
         assert not small & holes
     assert "line.psi.1_to_5deg" not in holes and "line.psi.135_to_179deg" not in holes
+
+
+def test_a_stale_row_of_the_holes_table_is_listed_and_fails_closure(tmp_path):
+    db = tmp_path / "pin.xml"
+    assert normgen("run", "--pixels", "8", "--rows", "0", "--coverage", str(db)).returncode == 0
+    plan = tmp_path / "plan.md"
+    rows = [("configuration.model.rtl", "a hole of this run"), ("configuration.model.pin", "hit by this run"),
+            ("tlm.read.no_such_register", "a typo"), ("*", "every other hole")]
+    plan.write_text("## Holes\n\n| bin | plans | reason |\n|---|---|---|\n" +
+                    "".join(f"| `{b}` | regression | {r} |\n" for b, r in rows))
+    r = report(db, out=tmp_path / "listed", plan_file=plan)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "hole configuration.model.rtl  -- a hole of this run" in r.stdout
+    assert ("stale row of the plan's Holes table: `configuration.model.pin` (every bin it names is at goal: "
+            "remove the row)") in r.stdout
+    assert "stale row of the plan's Holes table: `tlm.read.no_such_register` (it names no bin)" in r.stdout
+    assert "`configuration.model.rtl`" not in r.stdout and "stale row of the plan's Holes table: `*`" not in r.stdout
+    assert r.stdout.splitlines()[-1].endswith(", 0 unexplained, 0 illegal bins hit, 2 stale hole rows")
+    r = report(db, out=tmp_path / "closure", plan_file=plan, closure=True)
+    assert r.returncode == 1, r.stdout + r.stderr
+    plan.write_text(plan.read_text().replace("configuration.model.pin", "configuration.model.tlm")
+                    .replace("| `tlm.read.no_such_register` | regression | a typo |\n", ""))
+    r = report(db, out=tmp_path / "closed", plan_file=plan, closure=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "stale row" not in r.stdout and "stale hole rows" not in r.stdout
 
 
 def test_bad_input_is_one_line_and_exit_2(tmp_path):
