@@ -46,8 +46,7 @@ SELECTIONS: list[tuple[str, list[str], str, list[str]]] = [
     ("model/tlm/", ["tlm_tests"], r"", []),
     ("model/rtl/", [], r"^(rtl_lint_corrected|rtl_equivalence_icarus_w16_(truncate|nearest))$", ["normgen"]),
     ("tb/sim/", ["judge_tests", "judge_device_tests", "timing_tests", "pin_tests"], r"", []),
-    ("tb/cli/", ["cli_tests"], r"^normgen_(compare|run)_", ["normgen"]),
-    ("tb/run/", ["cli_tests"], r"^normgen_(compare|run)_", ["normgen"]),
+    ("tb/app/", ["cli_tests"], r"^normgen_(compare|run)_", ["normgen"]),
     ("model/explore/", ["bound_tests", "explore_tests"], r"", ["normgen"]),
 ]
 EXCLUDED_LABELS = {"regression", "mutation"}

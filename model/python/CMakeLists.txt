@@ -22,12 +22,12 @@ if(NOT pybind11_FOUND)
                       "or configure with -DNORMGEN_PYTHON=OFF to build without the Python module")
 endif()
 
-# The parsers of the command line's options (SystemC-free parts of tb/run) and the per-pixel line
-# record and CSV writer of tb/report, compiled in: the module reads its keywords through the same
-# code as the CLI and writes the same columns.
-set(tb_sources ${PROJECT_SOURCE_DIR}/tb/run/device_request.cpp ${PROJECT_SOURCE_DIR}/tb/run/field_text.cpp
-    ${PROJECT_SOURCE_DIR}/tb/run/option_values.cpp ${PROJECT_SOURCE_DIR}/tb/run/sweep_grid_options.cpp
-    ${PROJECT_SOURCE_DIR}/tb/cli/error_line.cpp ${PROJECT_SOURCE_DIR}/tb/report/csv_writer.cpp
+# The readers of the command line's options (the SystemC-free parts of tb/app) and the per-pixel
+# line record and CSV writer of tb/report, compiled in: the module reads its keywords through the
+# same code as the CLI and writes the same columns.
+set(app_dir ${PROJECT_SOURCE_DIR}/tb/app)
+set(tb_sources ${app_dir}/common/device_request.cpp ${app_dir}/common/field_text.cpp ${app_dir}/common/option_values.cpp
+    ${app_dir}/common/error_line.cpp ${app_dir}/sweep/grid_options.cpp ${PROJECT_SOURCE_DIR}/tb/report/csv_writer.cpp
     ${PROJECT_SOURCE_DIR}/tb/report/line_record.cpp)
 pybind11_add_module(_normgen MODULE module.cpp options.cpp columns.cpp bind_reference.cpp bind_sweep.cpp bind_widths.cpp
   bind_render.cpp ${tb_sources})

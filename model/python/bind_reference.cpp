@@ -8,7 +8,7 @@
 #include <normgen/python/options.hpp>
 #include <normgen/ref/reference_line.hpp>
 #include "report/csv_writer.hpp"
-#include "run/device_request.hpp"
+#include "app/common/device_request.hpp"
 
 namespace py = pybind11;
 

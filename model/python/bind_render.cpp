@@ -1,4 +1,4 @@
-// normgen.render: `normgen render --model ref`'s options read as tb/run/render_request.cpp reads them,
+// normgen.render: `normgen render --model ref`'s options read as tb/app/render/request.cpp reads them,
 // the image rasterised with the GIL released, every pixel's shades as size x size arrays (NaN, 0
 // where no span drew), and the figures of its summary.
 #include <cmath>

@@ -1,4 +1,4 @@
-// normgen.sweep: `normgen sweep`'s grid options read by the command's own reader (tb/run/sweep_grid_options.cpp),
+// normgen.sweep: `normgen sweep`'s grid options read by the command's own reader (tb/app/sweep/grid_options.cpp),
 // the sweep with the GIL released (progress and Ctrl-C through the engine's progress hook), the
 // summary CSV text its writer makes.
 #include <sstream>
@@ -13,8 +13,8 @@
 #include <normgen/explore/form_registry.hpp>
 #include <normgen/explore/sweep_csv.hpp>
 #include <normgen/explore/sweep_shard.hpp>
-#include "run/device_request.hpp"
-#include "run/sweep_grid_options.hpp"
+#include "app/common/device_request.hpp"
+#include "app/sweep/grid_options.hpp"
 
 namespace py = pybind11;
 

@@ -1,5 +1,5 @@
 // normgen.widths: `normgen widths`' options checked as its session checks them
-// (tb/run/widths_session.cpp, tb/cli/command_widths.cpp), the rows of explore::widths_rows with the
+// (tb/app/widths/session.cpp, command.cpp), the rows of explore::widths_rows with the
 // GIL released (Ctrl-C seen before each form and n), the CSV text its writer makes.
 #include <sstream>
 
@@ -11,7 +11,7 @@
 #include <normgen/explore/form_registry.hpp>
 #include <normgen/explore/list_parse.hpp>
 #include <normgen/explore/widths_query.hpp>
-#include "run/field_text.hpp"
+#include "app/common/field_text.hpp"
 
 namespace py = pybind11;
 

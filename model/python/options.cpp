@@ -2,7 +2,7 @@
 
 #include <regex>
 
-#include "cli/error_line.hpp"
+#include "app/common/error_line.hpp"
 #include "output/one_line.hpp"
 
 namespace py = pybind11;

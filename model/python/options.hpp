@@ -8,7 +8,7 @@
 #include <pybind11/pybind11.h>
 
 #include <normgen/ref/input_error.hpp>
-#include "run/option_values.hpp"
+#include "app/common/option_values.hpp"
 
 namespace normgen::python {
 
@@ -18,7 +18,7 @@ public:
     OptionMap(std::initializer_list<const char*> declared, const pybind11::dict& given);
 };
 
-// The CLI's message of `error` (fields told as options, as tb/cli tells them), each --option as its keyword.
+// The CLI's message of `error` (fields told as options, as tb/app tells them), each --option as its keyword.
 std::string keyword_message(const InputError& error);
 
 // Raises KeyboardInterrupt (through pybind11::error_already_set) if Ctrl-C came; takes the GIL.

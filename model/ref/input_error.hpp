@@ -12,7 +12,7 @@ public:
 };
 
 // Bad input in named fields of a model structure, the message naming them as the structure
-// does ("width must be in [6, 48], got 5"); a front end renames them (tb/cli: to its options).
+// does ("width must be in [6, 48], got 5"); a front end renames them (tb/app: to its options).
 class FieldError : public InputError {
 public:
     FieldError(std::vector<std::string> fields, const std::string& message)

@@ -7,6 +7,6 @@ target_include_directories(normgen_bench_json PUBLIC ${PROJECT_SOURCE_DIR}/tb)
 target_link_libraries(normgen_bench_json PRIVATE nlohmann_json::nlohmann_json)
 add_executable(sim_bench sim_bench.cpp sim_bench_cases.cpp bench_lines.cpp bench_report.cpp
                          child_process.cpp scalar_limit.cpp)
-target_link_libraries(sim_bench PRIVATE normgen_bench_json normgen_cli normgen_tb normgen_tlm_tb normgen::systemc)
+target_link_libraries(sim_bench PRIVATE normgen_bench_json normgen_app normgen_tb normgen_tlm_tb normgen::systemc)
 add_executable(widths_bench widths_bench.cpp)
-target_link_libraries(widths_bench PRIVATE normgen_run)
+target_link_libraries(widths_bench PRIVATE normgen_app)

@@ -18,7 +18,7 @@
 #include "bench/bench_report.hpp"
 #include "bench/child_process.hpp"
 #include <normgen/ref/input_error.hpp>
-#include "cli/command_line.hpp"
+#include "app/common/command_line.hpp"
 #include "bench/sim_bench_cases.hpp"
 
 using namespace normgen;

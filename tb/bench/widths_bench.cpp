@@ -2,13 +2,15 @@
 // device-widths work is held to, over the whole span domain 3..n, against the same queries over
 // lines of exactly n pixels (the narrower question answered before) in the same run. Wall and CPU
 // seconds of each; the ratio says what the domain costs. Usage: widths_bench [threads]
+#include <systemc>  // declares sc_main, which libsystemc calls, extern "C"
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
 #include "bench/cpu_seconds.hpp"
-#include "run/widths_session.hpp"
+#include "app/widths/session.hpp"
 
 using namespace normgen;
 

@@ -30,7 +30,7 @@ class MutationCatalogue(unittest.TestCase):
         rows = [line.split("\t") for line in r.stdout.splitlines()]
         self.assertGreaterEqual(len(rows), 40)
         layers = collections.Counter(row[1] for row in rows)
-        for layer in ("model/ref", "model/pin", "model/tlm", "model/rtl", "tb/sim", "tb/cli", "tb/run"):
+        for layer in ("model/ref", "model/pin", "model/tlm", "model/rtl", "tb/sim", "tb/app"):
             self.assertGreater(layers[layer], 0, layer)
         self.assertGreaterEqual(layers["model/ref"] + layers["model/pin"] + layers["model/tlm"], 20)
         for row in rows:

@@ -1,0 +1,34 @@
+#pragma once
+// The device and the line every command reads from its options (its command.cpp declares them):
+// --variant, --width, ... into a DeviceConfig; --na, --nb, --pixels, --lines into line setups.
+#include <vector>
+
+#include <normgen/ref/device_config.hpp>
+#include <normgen/ref/line_setup.hpp>
+#include "app/common/option_values.hpp"
+#include <normgen/ref/vec3.hpp>
+
+namespace normgen::tb {
+
+DeviceConfig parse_device_config(const OptionValues& options);
+
+// `run` and `ref` keep every normal of a run in memory, so a run has at most this many: measured
+// at the limit, 0.7 GB and 12 s through the pin-level model, 1 GB and 5 s through the TLM model.
+constexpr long long max_recorded_normals = 1LL << 22;
+
+struct LineRequest {
+    ref::Vec3 na, nb;
+    long long pixels;
+};
+// --pixels in [3, the largest count counter 14 holds, at most max_recorded_normals].
+LineRequest parse_line(const OptionValues& options, const DeviceConfig& config);
+
+// The lines of `run` and `ref`: --lines FILE (one row `ax,ay,az bx,by,bz` each, --pixels
+// pixels, excluding --na/--nb), else the line of --na/--nb. A --lines value of digits only is not
+// a file: `run` reads it as a repeat count (write ./K for a file named K).
+bool lines_from_file(const OptionValues& options);
+// --setup exact|device and --setup-guard-bits: ref::setup_exact, ref::setup_auto_guard_bits or G.
+int parse_setup_guard_bits(const OptionValues& options);
+std::vector<ref::LineSetup> parse_line_setups(const OptionValues& options, const DeviceConfig& config);
+
+}  // namespace normgen::tb

@@ -1,0 +1,24 @@
+#pragma once
+// `normgen compare` end to end: seeded random lines through the TLM model and, behind the
+// transactor, the pin-level model in one simulation; the differences and the verdict on `out`.
+// Returns the exit code (0 identical, 1 a difference).
+#include <ostream>
+
+#include "app/common/option_values.hpp"
+#include "tlm/random_tlm_lines.hpp"
+#include "tlm/tlm_bench.hpp"
+
+namespace normgen::tb {
+
+struct CompareJob {
+    TlmBenchOptions bench;
+    RandomLineOptions lines;
+    std::size_t shown = 10;  // differences printed
+};
+
+// The job of compare's options (its command.cpp declares them): the device, the random lines, the clock.
+CompareJob compare_job(const OptionValues& options);
+
+int compare_session(const CompareJob& job, std::ostream& out);
+
+}  // namespace normgen::tb

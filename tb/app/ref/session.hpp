@@ -1,0 +1,28 @@
+#pragma once
+// `normgen ref` end to end: each line through the reference arithmetic alone (no simulation),
+// the first printed in full on `out` (a row per line with several), its CSV.
+#include <optional>
+#include <ostream>
+#include <vector>
+
+#include <normgen/ref/device_config.hpp>
+#include <normgen/ref/line_setup.hpp>
+#include "app/common/option_values.hpp"
+#include "report/run_report.hpp"
+#include "app/common/named_file.hpp"
+
+namespace normgen::tb {
+
+struct RefJob {
+    DeviceConfig config;
+    std::vector<ref::LineSetup> lines;
+    report::RunReportLayout layout;
+    std::optional<NamedFile> csv;
+};
+
+// The job of ref's options (its command.cpp declares them): the device, the lines, the layout, the CSV.
+RefJob ref_job(const OptionValues& options);
+
+void ref_session(const RefJob& job, std::ostream& out);
+
+}  // namespace normgen::tb

@@ -1,0 +1,84 @@
+#include "app/run/misuse_plan.hpp"
+
+#include <map>
+
+#include "app/common/field_text.hpp"
+#include <normgen/ref/input_error.hpp>
+
+namespace normgen::tb {
+
+namespace {
+const std::map<std::string, Misuse> kinds = {
+    {"reset-mid-line", Misuse::reset_mid_line},     {"start-while-busy", Misuse::start_while_busy},
+    {"load-while-busy", Misuse::load_while_busy},   {"start-without-load", Misuse::start_without_load},
+    {"clock-stopped", Misuse::clock_stopped},       {"load-held-low", Misuse::load_held_low},
+    {"overlapping-writes", Misuse::overlapping_writes},
+};
+
+Misuse parse_kind(const MisuseAsk& o) {
+    if (o.reset_after) {
+        if (o.misuse) throw FieldError({"reset_after", "misuse"}, "reset_after and misuse exclude each other");
+        return Misuse::reset_mid_line;
+    }
+    const std::string name = o.misuse.value_or("");
+    const auto it = kinds.find(name);
+    if (it != kinds.end()) return it->second;
+    std::string list;
+    for (const auto& [k, v] : kinds) list += (list.empty() ? "" : ", ") + k;
+    throw FieldError({"misuse"}, "misuse must be one of " + list + ", got '" + name + "'");
+}
+}  // namespace
+
+MisusePlan plan_misuse(const MisuseAsk& o, const LineJob& clean, long long lines, const DeviceConfig& config,
+                       long long max_recorded_normals) {
+    MisusePlan plan;
+    for (const auto& [given, field] : {std::pair{&o.misuse_after, "misuse_after"}, std::pair{&o.stop_cycles, "stop_cycles"}})
+        if (*given && !o.misuse)
+            throw FieldError({field, "misuse"}, std::string(field) + " needs misuse (it says when or how long to misuse the protocol)");
+    if (!o.misuse && !o.reset_after) {
+        plan.jobs.assign(static_cast<std::size_t>(lines), clean);
+        return plan;
+    }
+    const Misuse kind = parse_kind(o);
+    const std::string name = o.misuse.value_or("");
+    LineJob misused = clean;
+    misused.misuse = kind;
+    const long long strobes = clean.expected_strobes;
+    if (is_mid_line(kind)) {
+        const std::optional<std::string>& after = o.reset_after ? o.reset_after : o.misuse_after;
+        misused.after_strobes = !after ? (5 < strobes ? 5 : 0)
+                                       : parse_integer(o.reset_after ? "reset_after" : "misuse_after", *after, 0, strobes - 1,
+                                                       "the line has " + std::to_string(strobes) + " strobes");
+    } else if (o.misuse_after) {
+        throw FieldError({"misuse_after"}, "misuse_after applies to the mid-line kinds, not " + name);
+    }
+    if (kind == Misuse::clock_stopped)
+        misused.stop_cycles = o.stop_cycles ? parse_integer("stop_cycles", *o.stop_cycles, 2, 1000000) : 4;
+    else if (o.stop_cycles)
+        throw FieldError({"stop_cycles", "misuse"}, "stop_cycles applies to misuse clock-stopped only");
+    if (kind == Misuse::start_without_load) {
+        // Counter 14 stopped at 0 wraps to 2^K - 1: the Start without a load gives 2^K strobes.
+        constexpr int widest_replay = 22;
+        if (config.counter_width > widest_replay)
+            throw FieldError({"misuse", "counter_width"}, "misuse start-without-load needs counter_width at most " +
+                                                              std::to_string(widest_replay) + " (it gives 2^K strobes), got " +
+                                                              std::to_string(config.counter_width));
+        misused.expected_strobes = 1LL << config.counter_width;
+        plan.jobs.push_back(clean);
+    }
+    plan.misused_line = static_cast<int>(plan.jobs.size());
+    plan.jobs.push_back(misused);
+    for (long long k = 0; k < lines; ++k) plan.jobs.push_back(clean);
+    // The record limit holds for the misused line too (2^K strobes from a wrapped counter 14).
+    long long recorded = 0;
+    for (const LineJob& job : plan.jobs) recorded += job.expected_strobes + 16;
+    if (recorded > max_recorded_normals)
+        throw FieldError({"misuse", "counter_width", "pixels", "lines"},
+                         "misuse " + name + ": the run would record " + std::to_string(recorded) +
+                             " normals (the misused line " + std::to_string(misused.expected_strobes) +
+                             "), more than the per-run record limit " + std::to_string(max_recorded_normals) +
+                             ": lower counter_width, pixels or lines");
+    return plan;
+}
+
+}  // namespace normgen::tb

@@ -1,0 +1,55 @@
+#include <algorithm>
+#include <memory>
+
+#include "app/run/model.hpp"
+#include "sim/testbench.hpp"
+
+namespace normgen::tb {
+
+namespace {
+report::TimingFindings findings_of(const TimingChecker& c) {
+    return {c.limits(), c.record().checked_edges, c.record().ready_to_load, c.errors(), c.paths(), c.op10(),
+            c.watches_registers()};
+}
+}  // namespace
+
+report::RunOutcome run_pin(const RunRequest& r) {
+    TestbenchOptions options;
+    options.config = r.config;
+    options.model = r.model == RunModel::rtl ? DeviceModel::rtl : DeviceModel::pin;
+    options.clock_period = r.clock_period();
+    options.delays = r.delays;
+    options.timing_checks = r.timing_limits;
+    if (!r.delays.is_zero()) options.timing = driver_timing_for_74ls();
+    options.vcd_stream = r.vcd;
+    // A line cut short by reset shows the clean line after it; any other misuse shows itself.
+    const long long first = std::max(0, r.misused_line);
+    const bool after = r.show_line_after_misuse;
+    // Rows only for the line shown (and the one after a reset); every other line summarised.
+    options.keep_rows = [first, after](long long k) { return k == first || (after && k == first + 1); };
+    Testbench bench("tb", options);
+    for (const LineJob& job : r.jobs) bench.add_line(job);
+    const RunResult result = bench.run();
+
+    report::RunOutcome o;
+    o.errors = result.errors;
+    o.records = bench.take_records();
+    const auto shown = static_cast<std::size_t>(first) + (after && o.records.size() > static_cast<std::size_t>(first) + 1);
+    if (shown < o.records.size()) o.shown = shown;
+    o.end_time = result.end_time;
+    o.clock_period = options.clock_period;
+    o.pin = report::PinFindings{bench.checker().figures(), {}, bench.scoreboard().summary()};
+    if (const TimingChecker* timing = bench.timing_checker()) o.pin->timing = findings_of(*timing);
+    return o;
+}
+
+report::RunOutcome run_model(const RunRequest& r) {
+    switch (r.model) {
+        case RunModel::tlm: return run_tlm(r);
+        case RunModel::pin:
+        case RunModel::rtl: break;  // the same testbench, the model in its device slot
+    }
+    return run_pin(r);
+}
+
+}  // namespace normgen::tb

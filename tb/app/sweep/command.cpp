@@ -1,0 +1,46 @@
+// `normgen sweep`: the bit-width exploration of issue 5 (docs/exploration.md). Runs a grid of
+// forms x widths x lines through the reference arithmetic, no simulation kernel, on all cores.
+#include <iostream>
+
+#include "app/common/command_line.hpp"
+#include "app/common/device_options.hpp"
+#include "app/sweep/session.hpp"
+
+namespace normgen::cli {
+
+namespace {
+void add_options(CommandLine& c) {
+    c.value("--forms", "LIST", "patent, feedback, reinsch, reinsch-scaled:G, restart:K, lyon, deering:T, linear-renorm, slerp (default patent)");
+    c.value("--variant", "V", "corrected or patent: the defaults of --rounding and --carry-in, as in run (default corrected: nearest, 1; patent: truncate, 0)");
+    c.value("--widths", "LIST", "W, normal registers, bits, 6..48 (default 24, as run)");
+    c.value("--cos-widths", "LIST", "C, register 13 / k register / table entries, bits, 6..48 (default 24)");
+    c.value("--rounding", "LIST", "truncate, nearest (default: the variant's)");
+    c.value("--carry-in", "LIST", "0 (patent literal), 1 (corrected) (default: the variant's)");
+    c.value("--pixels", "LIST", "n, pixels per line, 3..1048576 (default 256)");
+    c.value("--psi-deg", "LIST", "angle between N_A and N_B, degrees, 0..179.9 (default 45)");
+    c.value("--random-pairs", "K", "instead of --psi-deg: K seeded random unit pairs, 1..1000000");
+    c.value("--lines", "FILE", "instead of --psi-deg: one line per row, 'ax,ay,az bx,by,bz', # comments (psi_deg is then measured)");
+    c.value("--seed", "S", "first pair's seed (pair k uses S + k), 0..2^62 (default 1)");
+    c.value("--threshold-shade8", "X", "error for first_pixel_over_threshold, 8-bit shade LSB (default 0.5)");
+    c.value("--threads", "N", "worker threads, 1..256 (default: all cores)");
+    c.value("--shard", "K/N", "only the K-th of N slices of the rows, 1 <= K <= N: shards 1..N concatenated are the unsharded rows (tools/cluster_sweep.py runs them)");
+    c.value("--csv", "FILE", "summary CSV (default: standard output)");
+    c.value("--per-pixel-csv", "FILE", "also one row per pixel of every grid point (small grids only)");
+    c.flag("--no-progress", "no progress lines on standard error");
+}
+
+}  // namespace
+
+int command_sweep(const Args& args) {
+    CommandLine o("normgen sweep",
+                  "Measures the accuracy and cost of the patent's recurrence and of the prior art over a grid of\n"
+                  "bit widths and lines; one CSV row per grid point (columns: docs/exploration.md).\n"
+                  "Lists are comma-separated; integer lists also take ranges A..B and A..B:STEP.");
+    add_options(o);
+    add_setup_options(o);
+    if (const auto done = o.parse(args)) return *done;
+    tb::sweep_session(tb::sweep_job(o, command_text("normgen sweep", args)), std::cout);
+    return 0;
+}
+
+}  // namespace normgen::cli

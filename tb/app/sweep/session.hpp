@@ -1,0 +1,32 @@
+#pragma once
+// `normgen sweep` end to end: the grid's limits checked before a line is built, the outputs
+// opened before the work, the sweep on `threads` threads, the summary CSV (on `out` without a
+// file) and the per-pixel CSV, progress and the closing figures on standard error.
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "app/common/option_values.hpp"
+#include "app/common/named_file.hpp"
+#include "app/common/threads.hpp"
+#include <normgen/explore/sweep_grid.hpp>
+#include <normgen/explore/sweep_shard.hpp>
+
+namespace normgen::tb {
+
+struct SweepJob {
+    explore::SweepGrid grid;
+    int threads = 1;
+    bool progress = true;
+    explore::Shard shard;
+    std::string command_line;  // for the CSV header
+    std::optional<NamedFile> csv, per_pixel_csv;
+    int setup_guard_bits = -1;  // --setup: ref::setup_exact (-1), ref::setup_auto_guard_bits or G
+};
+
+// The job of sweep's options (its command.cpp declares them); `command_line` heads the CSV.
+SweepJob sweep_job(const OptionValues& options, const std::string& command_line);
+
+void sweep_session(const SweepJob& job, std::ostream& out);
+
+}  // namespace normgen::tb
