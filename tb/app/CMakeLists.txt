@@ -2,7 +2,7 @@
 # the options and its session doing the work; common/ what several commands share.
 
 # The SystemC-free readers of the options (common/device_request, field_text, option_values,
-# error_line, sweep/grid_options) are compiled into the Python module too.
+# error_line, sweep/grid_options) are compiled into the Python module too (python/).
 add_library(normgen_app STATIC
   common/clock_request.cpp common/command_line.cpp common/device_options.cpp common/device_request.cpp common/error_line.cpp
   common/field_text.cpp common/option_values.cpp common/report_handler.cpp
@@ -19,3 +19,5 @@ add_executable(normgen common/main.cpp compare/command.cpp netlist/command.cpp r
 target_link_libraries(normgen PRIVATE normgen_app normgen_report normgen_tlm_tb normgen::systemc)
 set_target_properties(normgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(normgen PRIVATE NORMGEN_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(python)

@@ -1,4 +1,4 @@
-# The Python module normgen (model/python, docs/python.md) under pytest: each function equal to its
+# The Python module normgen (tb/app/python, docs/python.md) under pytest: each function equal to its
 # command on the same inputs, bad input, Ctrl-C and the GIL; the example notebook executed.
 if(NOT TARGET _normgen)
   return()  # configured with -DNORMGEN_PYTHON=OFF

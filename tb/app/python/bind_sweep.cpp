@@ -8,8 +8,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <normgen/python/options.hpp>
-#include <normgen/python/threads.hpp>
+#include "app/python/options.hpp"
+#include "app/common/threads.hpp"
 #include <normgen/explore/form_registry.hpp>
 #include <normgen/explore/sweep_csv.hpp>
 #include <normgen/explore/sweep_shard.hpp>
@@ -37,7 +37,7 @@ std::pair<std::string, std::string> sweep(const py::dict& given, const std::stri
     const int setup_guard_bits = tb::parse_setup_guard_bits(o);
     const explore::SweepGrid grid = tb::sweep_grid_of(o);
     explore::SweepOptions options;
-    options.threads = static_cast<int>(o.integer("--threads", all_cores(), 1, 256));
+    options.threads = static_cast<int>(o.integer("--threads", tb::all_cores(), 1, 256));
     explore::Shard shard;
     if (auto text = o.value("--shard")) shard = explore::parse_shard(*text);
     options.threshold_shade8 = grid.threshold_shade8;

@@ -4,8 +4,8 @@
 
 #include <pybind11/pybind11.h>
 
-#include <normgen/python/columns.hpp>
-#include <normgen/python/options.hpp>
+#include "app/python/columns.hpp"
+#include "app/python/options.hpp"
 #include <normgen/ref/reference_line.hpp>
 #include "report/csv_writer.hpp"
 #include "app/common/device_request.hpp"

@@ -1,6 +1,7 @@
-# The Python package normgen (docs/python.md): pybind11 over the model layer, no SystemC. The
-# package is assembled in ${PROJECT_BINARY_DIR}/python/normgen (tests import it from there);
-# `pip install .` (scikit-build-core, pyproject.toml) installs it.
+# The Python package normgen (docs/python.md): pybind11 over the model layer and the SystemC-free
+# readers of the command line's options, no SystemC. The package is assembled in
+# ${PROJECT_BINARY_DIR}/python/normgen (tests import it from there); `pip install .` (scikit-build-core,
+# pyproject.toml) installs it.
 option(NORMGEN_PYTHON "the Python module normgen (pybind11 from the Python that builds it, e.g. .venv)" ON)
 if(NOT NORMGEN_PYTHON)
   return()
@@ -25,10 +26,8 @@ endif()
 # The readers of the command line's options (the SystemC-free parts of tb/app) and the per-pixel
 # line record and CSV writer of tb/report, compiled in: the module reads its keywords through the
 # same code as the CLI and writes the same columns.
-set(app_dir ${PROJECT_SOURCE_DIR}/tb/app)
-set(tb_sources ${app_dir}/common/device_request.cpp ${app_dir}/common/field_text.cpp ${app_dir}/common/option_values.cpp
-    ${app_dir}/common/error_line.cpp ${app_dir}/sweep/grid_options.cpp ${PROJECT_SOURCE_DIR}/tb/report/csv_writer.cpp
-    ${PROJECT_SOURCE_DIR}/tb/report/line_record.cpp)
+set(tb_sources ../common/device_request.cpp ../common/field_text.cpp ../common/option_values.cpp ../common/error_line.cpp
+    ../sweep/grid_options.cpp ${PROJECT_SOURCE_DIR}/tb/report/csv_writer.cpp ${PROJECT_SOURCE_DIR}/tb/report/line_record.cpp)
 pybind11_add_module(_normgen MODULE module.cpp options.cpp columns.cpp bind_reference.cpp bind_sweep.cpp bind_widths.cpp
   bind_render.cpp ${tb_sources})
 target_include_directories(_normgen PRIVATE ${PROJECT_SOURCE_DIR}/tb)

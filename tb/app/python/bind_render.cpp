@@ -6,7 +6,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
-#include <normgen/python/options.hpp>
+#include "app/python/options.hpp"
 #include <normgen/explore/form_registry.hpp>
 #include <normgen/render/rasteriser.hpp>
 #include <normgen/render/render_summary.hpp>

@@ -2,7 +2,7 @@
 // normgen/__init__.py gives the public functions their keywords, defaults and DataFrames.
 #include <pybind11/pybind11.h>
 
-#include <normgen/python/options.hpp>
+#include "app/python/options.hpp"
 
 namespace py = pybind11;
 

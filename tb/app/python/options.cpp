@@ -1,4 +1,4 @@
-#include <normgen/python/options.hpp>
+#include "app/python/options.hpp"
 
 #include <regex>
 

@@ -1,4 +1,4 @@
-#include <normgen/python/columns.hpp>
+#include "app/python/columns.hpp"
 
 #include <sstream>
 

@@ -6,8 +6,8 @@
 #include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
 
-#include <normgen/python/options.hpp>
-#include <normgen/python/threads.hpp>
+#include "app/python/options.hpp"
+#include "app/common/threads.hpp"
 #include <normgen/explore/form_registry.hpp>
 #include <normgen/explore/list_parse.hpp>
 #include <normgen/explore/widths_query.hpp>
@@ -40,7 +40,7 @@ std::string widths(const py::dict& given, const std::string& command, const Step
     const double setup_error_lsb = o.real("--setup-error-lsb", 0.5, 0.5, 4.0, tb::Lower::closed);
     const double psi_min = o.real("--psi-min-deg", 0, 0, explore::max_psi_deg, tb::Lower::closed);
     const double psi_max = o.real("--psi-max-deg", explore::max_psi_deg, 0, explore::max_psi_deg, tb::Lower::closed);
-    const int threads = static_cast<int>(o.integer("--threads", all_cores(), 1, 256));
+    const int threads = static_cast<int>(o.integer("--threads", tb::all_cores(), 1, 256));
     const long long seed = o.integer("--seed", 1, 0, 1LL << 62);
     if (psi_min > psi_max) throw InputError("--psi-min-deg must not exceed --psi-max-deg");
     explore::WidthsQuery query;

@@ -1,4 +1,4 @@
-# The compiled part of normgen (model/python/*.cpp); the public functions are in __init__.py.
+# The compiled part of normgen (tb/app/python/*.cpp); the public functions are in __init__.py.
 from typing import Callable, Optional
 
 __version__: str
