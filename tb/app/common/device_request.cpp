@@ -65,8 +65,7 @@ ref::LineSetup loaded_setup(const LineRequest& line, const DeviceConfig& config,
 }
 }  // namespace
 
-std::vector<ref::LineSetup> parse_line_setups(const OptionValues& o, const DeviceConfig& config) {
-    const LineRequest line = parse_line(o, config);
+std::vector<ref::LineSetup> parse_line_setups(const OptionValues& o, const DeviceConfig& config, const LineRequest& line) {
     const int guard_bits = parse_setup_guard_bits(o);
     if (!lines_from_file(o)) return {loaded_setup({line.na, line.nb, line.pixels}, config, guard_bits)};
     for (const char* option : {"--na", "--nb"})

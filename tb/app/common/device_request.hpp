@@ -29,6 +29,8 @@ LineRequest parse_line(const OptionValues& options, const DeviceConfig& config);
 bool lines_from_file(const OptionValues& options);
 // --setup exact|device and --setup-guard-bits: ref::setup_exact, ref::setup_auto_guard_bits or G.
 int parse_setup_guard_bits(const OptionValues& options);
-std::vector<ref::LineSetup> parse_line_setups(const OptionValues& options, const DeviceConfig& config);
+// `line`: parse_line's, read once.
+std::vector<ref::LineSetup> parse_line_setups(const OptionValues& options, const DeviceConfig& config,
+                                              const LineRequest& line);
 
 }  // namespace normgen::tb

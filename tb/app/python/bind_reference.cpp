@@ -32,7 +32,7 @@ py::dict device_config(const py::dict& given) {
 py::dict reference_line(const py::dict& given) {
     const OptionMap o({NORMGEN_DEVICE_OPTIONS, "--na", "--nb", "--pixels", "--lines", "--setup", "--setup-guard-bits"}, given);
     const DeviceConfig config = tb::parse_device_config(o);
-    const ref::LineSetup setup = tb::parse_line_setups(o, config).front();
+    const ref::LineSetup setup = tb::parse_line_setups(o, config, tb::parse_line(o, config)).front();
     report::LineRecord record;
     {
         py::gil_scoped_release unlocked;

@@ -13,7 +13,7 @@ RefJob ref_job(const OptionValues& o) {
     if (o.has("--lines") && !lines_from_file(o)) throw InputError("--lines takes a FILE of lines (write ./" + *o.value("--lines") + " for a file of that name)");
     RefJob job;
     job.config = parse_device_config(o);
-    job.lines = parse_line_setups(o, job.config);
+    job.lines = parse_line_setups(o, job.config, parse_line(o, job.config));
     report::RunReportLayout& layout = job.layout;
     layout.rows = static_cast<std::size_t>(o.integer("--rows", 40, 0, 1LL << 40));
     layout.line_table = lines_from_file(o);

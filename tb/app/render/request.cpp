@@ -30,9 +30,9 @@ void render_command(const RenderRequest& r, const std::string& command_line, std
     ref::ArithConfig arith = r.arith;
     arith.rounding = ref::parse_rounding(r.rounding);
     const render::SpanDevice device(explore::make_form(r.form, "--form"), arith);
-    RenderJob job{command_line, r.surface, r.size, RenderModel::ref, simulated_config(r, arith, device),
+    RenderJob job{command_line, r.surface, r.size, std::nullopt, simulated_config(r, arith, device),
                   r.rounding, r.specular_exp, r.csv, "--csv"};
-    if (r.model != "ref") job.model = r.model == "pin" ? RenderModel::pin : RenderModel::tlm;
+    if (r.model != "ref") job.model = model_named(r.model);  // pin or tlm, checked by simulated_config
     render_session(job, device, out);
 }
 

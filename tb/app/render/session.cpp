@@ -23,7 +23,7 @@ render::HeaderKeys header(const RenderJob& r, const render::SpanDevice& device, 
     return {{"command", r.command_line},
             {"surface", r.surface},
             {"size", std::to_string(r.size)},
-            {"model", to_string(r.model)},
+            {"model", r.model ? to_string(*r.model) : "ref"},
             {"form", form.name()},
             {"width", std::to_string(arith.width)},
             {"cos_width", if_used(form.uses_cos_width(), std::to_string(arith.cos_width))},
@@ -75,15 +75,6 @@ void print_summary(std::ostream& out, const RenderJob& r, const render::RenderIm
 }
 }  // namespace
 
-const char* to_string(RenderModel model) {
-    switch (model) {
-        case RenderModel::tlm: return "tlm";
-        case RenderModel::pin: return "pin";
-        case RenderModel::ref: break;
-    }
-    return "ref";
-}
-
 void render_session(const RenderJob& r, const render::SpanDevice& device, std::ostream& out) {
     const render::Scene scene = render::make_scene(r.surface);
     const render::Phong phong = render::make_phong(r.specular_exp);
@@ -92,10 +83,10 @@ void render_session(const RenderJob& r, const render::SpanDevice& device, std::o
 
     const auto start = std::chrono::steady_clock::now();
     render::RenderImage image;
-    if (r.model == RenderModel::ref) {
+    if (!r.model) {
         image = render::rasterise(scene, r.size, phong, device);
     } else {
-        SimulatedSpans spans(device, r.config, r.model == RenderModel::pin ? TlmTarget::pin_transactor : TlmTarget::tlm_model);
+        SimulatedSpans spans(device, r.config, *r.model == Model::pin ? TlmTarget::pin_transactor : TlmTarget::tlm_model);
         render::rasterise(scene, r.size, phong, spans);  // records the spans
         spans.simulate();
         image = render::rasterise(scene, r.size, phong, spans);

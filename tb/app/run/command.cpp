@@ -2,7 +2,7 @@
 // device in its slot) with the Fig. 5 driver and every checker, or through the TLM model
 // (tb::run_session, app/run/session.hpp).
 #include "app/common/device_options.hpp"
-#include "app/run/request.hpp"
+#include "app/run/session.hpp"
 #include "output/standard_output.hpp"
 #include "coverage/output.hpp"
 
@@ -80,9 +80,9 @@ int command_run(const Args& args) {
                   "3 internal error.");
     add_options(o);
     if (const auto done = o.parse(args)) return *done;
-    const tb::RunCommand run = tb::run_command(o);
+    const tb::RunRequest request = tb::run_request(o);
     const coverage::CommandCoverage coverage(o.value("--coverage"));
-    return coverage.finish(tb::run_session(run.request, run.files, run.layout, output::report_stream(o.flag("--quiet"))));
+    return coverage.finish(tb::run_session(request, output::report_stream(o.flag("--quiet"))));
 }
 
 }  // namespace normgen::cli

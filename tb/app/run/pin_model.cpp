@@ -13,15 +13,9 @@ report::TimingFindings findings_of(const TimingChecker& c) {
 }
 }  // namespace
 
-report::RunOutcome run_pin(const RunRequest& r) {
-    TestbenchOptions options;
-    options.config = r.config;
-    options.model = r.model == RunModel::rtl ? DeviceModel::rtl : DeviceModel::pin;
-    options.clock_period = r.clock_period();
-    options.delays = r.delays;
-    options.timing_checks = r.timing_limits;
-    if (!r.delays.is_zero()) options.timing = driver_timing_for_74ls();
-    options.vcd_stream = r.vcd;
+report::RunOutcome run_pin(const RunRequest& r, std::ostream* vcd) {
+    TestbenchOptions options = r.bench;
+    options.vcd_stream = vcd;
     // A line cut short by reset shows the clean line after it; any other misuse shows itself.
     const long long first = std::max(0, r.misused_line);
     const bool after = r.show_line_after_misuse;
@@ -43,13 +37,13 @@ report::RunOutcome run_pin(const RunRequest& r) {
     return o;
 }
 
-report::RunOutcome run_model(const RunRequest& r) {
+report::RunOutcome run_model(const RunRequest& r, std::ostream* vcd) {
     switch (r.model) {
-        case RunModel::tlm: return run_tlm(r);
-        case RunModel::pin:
-        case RunModel::rtl: break;  // the same testbench, the model in its device slot
+        case Model::tlm: return run_tlm(r);
+        case Model::pin:
+        case Model::rtl: break;  // the same testbench, the model in its device slot
     }
-    return run_pin(r);
+    return run_pin(r, vcd);
 }
 
 }  // namespace normgen::tb

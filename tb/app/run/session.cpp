@@ -43,7 +43,9 @@ void note_replaced_session(output::OutputSet& outputs, const output::AtomicFile&
 }
 }  // namespace
 
-int run_session(RunRequest request, const RunFiles& files, const report::RunReportLayout& layout, std::ostream& out) {
+int run_session(const RunRequest& request, std::ostream& out) {
+    const RunFiles& files = request.files;
+    const DeviceConfig& config = request.bench.config;
     // Every output is checked and its temporary created before the simulation starts.
     output::OutputSet outputs;
     output::AtomicFile* csv = files.csv ? &outputs.add(files.csv->path, files.csv->name) : nullptr;
@@ -51,6 +53,7 @@ int run_session(RunRequest request, const RunFiles& files, const report::RunRepo
     output::AtomicFile* wave = nullptr;           // FILE.vcd, or FILE.fst
     std::unique_ptr<output::AtomicFile> vcd_text;  // FILE.fst: the VCD before conversion, never published
     std::string vcd2fst;
+    std::ostream* vcd = nullptr;
     if (files.vcd) {
         const std::string wave_path = report::vcd_path_for(files.vcd->path);
         if (output::is_fst_path(wave_path)) vcd2fst = output::find_vcd2fst(files.vcd->name);
@@ -58,14 +61,14 @@ int run_session(RunRequest request, const RunFiles& files, const report::RunRepo
         gtkw = &add_vcd_file(outputs, *files.vcd, report::gtkw_path_for(wave_path));
         if (!vcd2fst.empty())
             vcd_text = std::make_unique<output::AtomicFile>(output::check_target(wave_path + ".vcd", files.vcd->name));
-        request.vcd = &(vcd_text ? *vcd_text : *wave).stream();  // the tracer writes into it until the run returns
+        vcd = &(vcd_text ? *vcd_text : *wave).stream();  // the tracer writes into it until the run returns
     }
-    report::print_run_preamble(out, request.config, request.model != RunModel::tlm ? &request.delays : nullptr);
-    const report::RunOutcome outcome = run_model(request);  // the bench, and with it the tracer, is closed
-    report::print_run_report(out, request.config, outcome, layout);
+    report::print_run_preamble(out, config, has_pins(request.model) ? &request.bench.delays : nullptr);
+    const report::RunOutcome outcome = run_model(request, vcd);  // the bench, and with it the tracer, is closed
+    report::print_run_report(out, config, outcome, request.layout);
     if (csv && outcome.shown) {
         report::write_line_csv(csv->stream(), outcome.records[*outcome.shown],
-                               {{"clock_ns", std::to_string(request.clock_ns)}});
+                               {{"clock_ns", std::to_string(request.bench.clock_period / sc_core::sc_time(1, sc_core::SC_PS) / 1000)}});
     } else if (csv) {
         out << "no line was recorded: no CSV written\n";
         outputs.discard(*csv);
@@ -77,8 +80,8 @@ int run_session(RunRequest request, const RunFiles& files, const report::RunRepo
         std::ifstream written(text.temporary());
         const report::FirstLine first = report::first_line_landmarks(written);
         gtkw->stream() << report::gtkw_session(
-            files.vcd->path, request.config, static_cast<std::uint64_t>(outcome.end_time / sc_core::sc_time(1, sc_core::SC_PS)),
-            request.model == RunModel::rtl ? report::TracedSignals::pins_only : report::TracedSignals::pins_and_blocks,
+            files.vcd->path, config, static_cast<std::uint64_t>(outcome.end_time / sc_core::sc_time(1, sc_core::SC_PS)),
+            request.model == Model::rtl ? report::TracedSignals::pins_only : report::TracedSignals::pins_and_blocks,
             first, files.gtkw_view);
         note_replaced_session(outputs, *gtkw, report::vcd_path_for(files.vcd->path));
     }

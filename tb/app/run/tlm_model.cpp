@@ -16,9 +16,9 @@ constexpr std::uint32_t error_bits = tlm_model::status_bits::fifo_overflow | tlm
 
 // RESET when the LineDriver would: a quarter period after the S-th strobe (after 35 rises for S = 0).
 sc_time reset_offset(const RunRequest& r, const LineJob& job, const tlm_model::SequenceTiming& timing) {
-    const tlm_model::ClockTimeline clock(r.clock_period());
+    const tlm_model::ClockTimeline clock(r.bench.clock_period);
     const tlm_model::LineTimes l =
-        tlm_model::line_times(sc_core::SC_ZERO_TIME, timing, r.config.variant.start_edge, clock, job.setup.counter + 1);
+        tlm_model::line_times(sc_core::SC_ZERO_TIME, timing, r.bench.config.variant.start_edge, clock, job.setup.counter + 1);
     const sc_time at = (job.after_strobes == 0 ? l.busy_rise : l.strobe(job.after_strobes - 1)) + clock.cycle() / 4;
     const sc_time start_done = tlm_model::start_command_duration(timing);
     return at > start_done ? at - start_done : sc_core::SC_ZERO_TIME;
@@ -50,8 +50,8 @@ void add_lines(TlmBench& bench, const RunRequest& r, const tlm_model::SequenceTi
 
 report::RunOutcome run_tlm(const RunRequest& r) {
     TlmBenchOptions options;
-    options.config = r.config;
-    options.clock_period = r.clock_period();
+    options.config = r.bench.config;
+    options.clock_period = r.bench.clock_period;
     options.quantum = r.quantum;
     TlmBench bench("tb", options, {TlmTarget::tlm_model});
     add_lines(bench, r, options.timing);
@@ -75,8 +75,8 @@ report::RunOutcome run_tlm(const RunRequest& r) {
         if (!shown) shown = &line;
         const LineJob& job = *clean[std::min(next++, clean.size() - 1)];
         const long long expected = job.expected_strobes;
-        const auto reference = ref::reference_line(job.setup, r.config.arith, expected);
-        o.records.push_back(report::make_record("tlm", r.config, job.setup, as_strobes(line, reference)));
+        const auto reference = ref::reference_line(job.setup, r.bench.config.arith, expected);
+        o.records.push_back(report::make_record("tlm", r.bench.config, job.setup, as_strobes(line, reference)));
         t.normals += static_cast<long long>(line.normals.size());
         if (static_cast<long long>(line.normals.size()) != expected || line.strobes != line.normals.size()) ++t.wrong_counts;
         for (std::size_t k = 0; k < line.normals.size() && k < reference.size(); ++k)
