@@ -5,7 +5,7 @@
 # error_line, sweep/grid_options) are compiled into the Python module too (python/).
 add_library(normgen_app STATIC
   common/clock_request.cpp common/command_line.cpp common/device_options.cpp common/device_request.cpp common/error_line.cpp
-  common/field_text.cpp common/model.cpp common/option_values.cpp common/report_handler.cpp
+  common/field_text.cpp common/model.cpp common/option.cpp common/option_values.cpp common/report_handler.cpp
   compare/session.cpp netlist/session.cpp ref/session.cpp
   render/request.cpp render/session.cpp render/simulated_spans.cpp
   run/delays.cpp run/misuse_plan.cpp run/pin_model.cpp run/request.cpp run/session.cpp run/tlm_model.cpp

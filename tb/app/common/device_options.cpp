@@ -1,15 +1,17 @@
 #include "app/common/device_options.hpp"
 
+#include "app/common/device_request.hpp"
+
 namespace normgen::cli {
 
 void add_device_options(CommandLine& c) {
     const char* const group = "Device";
     c.value("--variant", "patent|corrected", "preset of every open-point switch (default corrected)", group);
-    c.value("--width", "W", "normal registers and adders, bits, 6..48 (default 24)", group);
-    c.value("--cos-width", "C", "register 13 (cos phi), bits, 6..48 (default 24)", group);
+    for (const tb::IntegerOption* option : {&tb::width_option, &tb::cos_width_option})
+        c.value(option->name, option->value_name, option->help_text(), group);
     c.value("--rounding", "truncate|nearest", "product bits into the adder (preset: patent truncate, corrected nearest)", group);
     c.value("--carry-in", "0|1", "adder carry-in, OP1 (preset: patent 0, corrected 1)", group);
-    c.value("--counter-width", "K", "counter 14, bits, 2..32 (default 16)", group);
+    c.value(tb::counter_width_option.name, tb::counter_width_option.value_name, tb::counter_width_option.help_text(), group);
     c.value("--ff-set", "grounded|inactive", "S inputs of flip-flops 39/41, OP3", group);
     c.value("--ff41-d", "q|qn", "D of flip-flop 41 from Q or inverted Q of 39, OP4", group);
     c.value("--mux-select", "text|working", "what 35 = 0 selects in multiplexers 44/47, OP5", group);

@@ -8,15 +8,24 @@
 
 namespace normgen::tb {
 
+namespace {
+const DeviceConfig defaults;
+}  // namespace
+
+const IntegerOption width_option{"--width", "W", "normal registers and adders, bits", ref::min_width, ref::max_width,
+                                 defaults.arith.width};
+const IntegerOption cos_width_option{"--cos-width", "C", "register 13 (cos phi), bits", ref::min_width, ref::max_width,
+                                     defaults.arith.cos_width};
+const IntegerOption counter_width_option{"--counter-width", "K", "counter 14, bits", ref::min_counter_width,
+                                         ref::max_counter_width, defaults.counter_width};
+
 DeviceConfig parse_device_config(const OptionValues& o) {
     DeviceConfig config = DeviceConfig::preset(o.text("--variant", "corrected"));
-    config.arith.width = static_cast<int>(o.integer("--width", config.arith.width, ref::min_width, ref::max_width));
-    config.arith.cos_width =
-        static_cast<int>(o.integer("--cos-width", config.arith.cos_width, ref::min_width, ref::max_width));
+    config.arith.width = static_cast<int>(width_option.read(o));
+    config.arith.cos_width = static_cast<int>(cos_width_option.read(o));
     if (auto r = o.value("--rounding")) config.arith.rounding = ref::parse_rounding(*r);
     config.arith.carry_in = static_cast<int>(o.integer("--carry-in", config.arith.carry_in, 0, 1));
-    config.counter_width = static_cast<int>(
-        o.integer("--counter-width", config.counter_width, ref::min_counter_width, ref::max_counter_width));
+    config.counter_width = static_cast<int>(counter_width_option.read(o));
     Variant& v = config.variant;
     if (auto s = o.value("--ff-set")) v.flip_flop_set = parse_flip_flop_set(*s);
     if (auto s = o.value("--ff41-d")) v.ff41_data = parse_ff41_data(*s);

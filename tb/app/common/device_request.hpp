@@ -5,10 +5,15 @@
 
 #include <normgen/ref/device_config.hpp>
 #include <normgen/ref/line_setup.hpp>
+#include "app/common/option.hpp"
 #include "app/common/option_values.hpp"
 #include <normgen/ref/vec3.hpp>
 
 namespace normgen::tb {
+
+// The device's integer options, declared once (add_device_options shows them, parse_device_config
+// reads them): ranges from ref/fixed_point.hpp, defaults a default DeviceConfig's (every preset's).
+extern const IntegerOption width_option, cos_width_option, counter_width_option;
 
 DeviceConfig parse_device_config(const OptionValues& options);
 

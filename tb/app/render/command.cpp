@@ -11,13 +11,14 @@ namespace normgen::cli {
 
 namespace {
 void add_options(CLI::App& app, tb::RenderRequest& r) {
+    const std::string widths_range = std::to_string(ref::min_width) + ".." + std::to_string(ref::max_width);
     app.add_option("--surface", r.surface, render::surface_names_help)->required()->option_text("SURFACE");
     app.add_option("--size", r.size, "image width and height, pixels, " + std::to_string(tb::min_render_size) + ".." + std::to_string(tb::max_render_size))->required()->option_text("PX")->check(integer_in("--size", tb::min_render_size, tb::max_render_size));
     app.add_option("--form", r.form, std::string("form computing the spans: ") + explore::form_names_help)
         ->option_text("FORM")
         ->capture_default_str();
-    app.add_option("--width", r.arith.width, "W, normal registers, bits, 6..48")->option_text("W")->capture_default_str();
-    app.add_option("--cos-width", r.arith.cos_width, "C, register 13 (or the form's C axis), bits, 6..48")
+    app.add_option("--width", r.arith.width, "W, normal registers, bits, " + widths_range)->option_text("W")->capture_default_str();
+    app.add_option("--cos-width", r.arith.cos_width, "C, register 13 (or the form's C axis), bits, " + widths_range)
         ->option_text("C")
         ->capture_default_str();
     app.add_option("--rounding", r.rounding, "product cuts: truncate or nearest")->option_text("truncate|nearest")->capture_default_str();

@@ -4,21 +4,26 @@
 
 #include "app/common/command_line.hpp"
 #include "app/common/device_options.hpp"
+#include "app/common/device_request.hpp"
+#include "app/common/field_text.hpp"
+#include <normgen/explore/sweep_grid.hpp>
 #include "app/sweep/session.hpp"
 
 namespace normgen::cli {
 
 namespace {
 void add_options(CommandLine& c) {
+    const std::string widths = std::to_string(ref::min_width) + ".." + std::to_string(ref::max_width);
     c.value("--forms", "LIST", "patent, feedback, reinsch, reinsch-scaled:G, restart:K, lyon, deering:T, linear-renorm, slerp (default patent)");
     c.value("--variant", "V", "corrected or patent: the defaults of --rounding and --carry-in, as in run (default corrected: nearest, 1; patent: truncate, 0)");
-    c.value("--widths", "LIST", "W, normal registers, bits, 6..48 (default 24, as run)");
-    c.value("--cos-widths", "LIST", "C, register 13 / k register / table entries, bits, 6..48 (default 24)");
+    c.value("--widths", "LIST", "W, normal registers, bits, " + widths + " (default " + std::to_string(tb::width_option.fallback) + ", as run)");
+    c.value("--cos-widths", "LIST", "C, register 13 / k register / table entries, bits, " + widths + " (default " +
+                std::to_string(tb::cos_width_option.fallback) + ")");
     c.value("--rounding", "LIST", "truncate, nearest (default: the variant's)");
     c.value("--carry-in", "LIST", "0 (patent literal), 1 (corrected) (default: the variant's)");
-    c.value("--pixels", "LIST", "n, pixels per line, 3..1048576 (default 256)");
-    c.value("--psi-deg", "LIST", "angle between N_A and N_B, degrees, 0..179.9 (default 45)");
-    c.value("--random-pairs", "K", "instead of --psi-deg: K seeded random unit pairs, 1..1000000");
+    c.value("--pixels", "LIST", "n, pixels per line, 3.." + std::to_string(explore::max_sweep_pixels) + " (default 256)");
+    c.value("--psi-deg", "LIST", "angle between N_A and N_B, degrees, 0.." + tb::real_text(explore::max_psi_deg) + " (default 45)");
+    c.value("--random-pairs", "K", "instead of --psi-deg: K seeded random unit pairs, 1.." + std::to_string(explore::max_random_pairs));
     c.value("--lines", "FILE", "instead of --psi-deg: one line per row, 'ax,ay,az bx,by,bz', # comments (psi_deg is then measured)");
     c.value("--seed", "S", "first pair's seed (pair k uses S + k), 0..2^62 (default 1)");
     c.value("--threshold-shade8", "X", "error for first_pixel_over_threshold, 8-bit shade LSB (default 0.5)");

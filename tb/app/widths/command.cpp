@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/common/command_line.hpp"
+#include "app/common/field_text.hpp"
 #include "app/widths/session.hpp"
 
 namespace normgen::cli {
@@ -37,9 +38,9 @@ int command_widths(const Args& args) {
         ->check(number_in("--setup-error-lsb", 0.5, 4.0))
         ->capture_default_str();
     app.add_option("--forms", r.forms, "forms, as in normgen sweep")->option_text("FORM[,...]")->capture_default_str();
-    app.add_option("--psi-min-deg", r.psi_min_deg, "lines with psi from this angle, degrees, 0..179.9")->option_text("DEG")->check(number_in("--psi-min-deg", 0.0, explore::max_psi_deg))
+    app.add_option("--psi-min-deg", r.psi_min_deg, "lines with psi from this angle, degrees, 0.." + tb::real_text(explore::max_psi_deg))->option_text("DEG")->check(number_in("--psi-min-deg", 0.0, explore::max_psi_deg))
         ->capture_default_str();
-    app.add_option("--psi-max-deg", r.psi_max_deg, "lines with psi up to this angle, degrees, 0..179.9")->option_text("DEG")->check(number_in("--psi-max-deg", 0.0, explore::max_psi_deg))
+    app.add_option("--psi-max-deg", r.psi_max_deg, "lines with psi up to this angle, degrees, 0.." + tb::real_text(explore::max_psi_deg))->option_text("DEG")->check(number_in("--psi-max-deg", 0.0, explore::max_psi_deg))
         ->capture_default_str();
     app.add_option("--objective", r.objective,
                    "which answer: area (lowest total GE), rate (most normals/s), area-per-rate (lowest GE per normal/s)")

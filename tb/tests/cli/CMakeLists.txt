@@ -1,7 +1,7 @@
 # The normgen binary as a user runs it.
-add_executable(cli_tests bad_input_test.cpp conventions_test.cpp line_file_test.cpp long_delay_test.cpp misuse_cli_test.cpp output_files_test.cpp overflow_report_test.cpp quiet_and_files_test.cpp
+add_executable(cli_tests bad_input_test.cpp conventions_test.cpp help_constants_test.cpp line_file_test.cpp long_delay_test.cpp misuse_cli_test.cpp output_files_test.cpp overflow_report_test.cpp quiet_and_files_test.cpp
   reliability_test.cpp run_binary.cpp run_command_test.cpp standard_output_test.cpp verdict_test.cpp)
-target_link_libraries(cli_tests PRIVATE GTest::gtest_main)
+target_link_libraries(cli_tests PRIVATE GTest::gtest_main normgen_explore)  # normgen_explore: the constants help_constants_test checks
 target_compile_definitions(cli_tests PRIVATE NORMGEN_BINARY="$<TARGET_FILE:normgen>" NORMGEN_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_tests normgen)
 gtest_discover_tests(cli_tests NO_PRETTY_VALUES PROPERTIES LABELS "integration")
