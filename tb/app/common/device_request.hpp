@@ -30,7 +30,7 @@ LineRequest parse_line(const OptionValues& options, const DeviceConfig& config);
 
 // The lines of `run` and `ref`: --lines FILE (one row `ax,ay,az bx,by,bz` each, --pixels
 // pixels, excluding --na/--nb), else the line of --na/--nb. A --lines value of digits only is not
-// a file: `run` reads it as a repeat count (write ./K for a file named K).
+// a file: both commands refuse it (write ./K for a file named K; run's repeat count is --repeat).
 bool lines_from_file(const OptionValues& options);
 // --setup exact|device and --setup-guard-bits: ref::setup_exact, ref::setup_auto_guard_bits or G.
 int parse_setup_guard_bits(const OptionValues& options);

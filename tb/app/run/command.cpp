@@ -2,6 +2,7 @@
 // device in its slot) with the Fig. 5 driver and every checker, or through the TLM model
 // (tb::run_session, app/run/session.hpp).
 #include "app/common/device_options.hpp"
+#include "app/common/device_request.hpp"
 #include "app/run/session.hpp"
 #include "output/standard_output.hpp"
 #include "coverage/output.hpp"
@@ -13,7 +14,7 @@ namespace {
 void add_misuse_options(CommandLine& c) {
     const char* const group = "Protocol misuse";
     c.value("--misuse", "KIND",
-            "the driver commits one protocol misuse on the first line, then runs the --lines clean lines "
+            "the driver commits one protocol misuse on the first line, then runs the --repeat clean lines "
             "(docs/misuse.md): reset-mid-line, start-while-busy, load-while-busy, start-without-load (a second "
             "Start with no load; 2^K strobes from the wrapped counter 14), clock-stopped, load-held-low, "
             "overlapping-writes", group);
@@ -43,11 +44,12 @@ void add_options(CommandLine& c) {
     c.value("--clock-ns", "P",
             "period of clock 32 in ns, a multiple of 0.002 (default 100; with --delays/--delay, the shortest period "
             "their paths allow)");
-    c.value("--lines", "K|FILE",
-            "K: run the line K times back to back, no reset between (default 1; at most 4194304 normals per run, a "
-            "line counting 16 more). FILE: instead of --na/--nb, every line of FILE back to back, one row "
-            "'ax,ay,az bx,by,bz' each (# comments), of --pixels pixels; a value of digits only is K (write ./K for a "
-            "file named K)");
+    c.value("--repeat", "K",
+            "run the line K times back to back, no reset between (default 1; at most " +
+                std::to_string(tb::max_recorded_normals) + " normals per run, a line counting 16 more)");
+    c.value("--lines", "FILE",
+            "instead of --na/--nb, every line of FILE back to back, one row 'ax,ay,az bx,by,bz' each (# comments), of "
+            "--pixels pixels (a count is --repeat; write ./K for a file named K)");
     c.value("--vcd", "FILE",
             "FILE.vcd: every pin, net and block output (timescale 1 ps), and FILE.gtkw, a GTKWave session: "
             "gtkwave FILE.vcd FILE.gtkw");

@@ -29,14 +29,14 @@ Misuse parse_kind(const MisuseAsk& o) {
 }
 }  // namespace
 
-MisusePlan plan_misuse(const MisuseAsk& o, const LineJob& clean, long long lines, const DeviceConfig& config,
+MisusePlan plan_misuse(const MisuseAsk& o, const LineJob& clean, long long repeat, const DeviceConfig& config,
                        long long max_recorded_normals) {
     MisusePlan plan;
     for (const auto& [given, field] : {std::pair{&o.misuse_after, "misuse_after"}, std::pair{&o.stop_cycles, "stop_cycles"}})
         if (*given && !o.misuse)
             throw FieldError({field, "misuse"}, std::string(field) + " needs misuse (it says when or how long to misuse the protocol)");
     if (!o.misuse && !o.reset_after) {
-        plan.jobs.assign(static_cast<std::size_t>(lines), clean);
+        plan.jobs.assign(static_cast<std::size_t>(repeat), clean);
         return plan;
     }
     const Misuse kind = parse_kind(o);
@@ -68,16 +68,16 @@ MisusePlan plan_misuse(const MisuseAsk& o, const LineJob& clean, long long lines
     }
     plan.misused_line = static_cast<int>(plan.jobs.size());
     plan.jobs.push_back(misused);
-    for (long long k = 0; k < lines; ++k) plan.jobs.push_back(clean);
+    for (long long k = 0; k < repeat; ++k) plan.jobs.push_back(clean);
     // The record limit holds for the misused line too (2^K strobes from a wrapped counter 14).
     long long recorded = 0;
     for (const LineJob& job : plan.jobs) recorded += job.expected_strobes + 16;
     if (recorded > max_recorded_normals)
-        throw FieldError({"misuse", "counter_width", "pixels", "lines"},
+        throw FieldError({"misuse", "counter_width", "pixels", "repeat"},
                          "misuse " + name + ": the run would record " + std::to_string(recorded) +
                              " normals (the misused line " + std::to_string(misused.expected_strobes) +
                              "), more than the per-run record limit " + std::to_string(max_recorded_normals) +
-                             ": lower counter_width, pixels or lines");
+                             ": lower counter_width, pixels or repeat");
     return plan;
 }
 

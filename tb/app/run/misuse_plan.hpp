@@ -1,6 +1,6 @@
 #pragma once
 // A run's lines with one protocol misuse committed first on purpose (docs/misuse.md): the
-// driver's jobs for `lines` clean lines and the misuse asked for, checked against the line
+// driver's jobs for `repeat` clean lines and the misuse asked for, checked against the line
 // (strobes), the counter (start-without-load) and the record limit. FieldErrors name misuse,
 // misuse_after, stop_cycles, reset_after (reset_after S is misuse reset-mid-line after S).
 #include <optional>
@@ -22,7 +22,7 @@ struct MisusePlan {
 };
 
 // `max_recorded_normals`: the run's record limit, a line counting 16 normals more.
-MisusePlan plan_misuse(const MisuseAsk& ask, const LineJob& clean, long long lines, const DeviceConfig& config,
+MisusePlan plan_misuse(const MisuseAsk& ask, const LineJob& clean, long long repeat, const DeviceConfig& config,
                        long long max_recorded_normals);
 
 }  // namespace normgen::tb

@@ -60,8 +60,11 @@ RunRequest run_request(const OptionValues& o) {
     const LineRequest line = parse_line(o, bench.config);
     bench.clock_period = sc_core::sc_time(run_clock_ns(o, bench.config.arith.width), sc_core::SC_NS);
     const long long strobes = bench.config.variant.strobes_per_line(line.pixels);
+    if (o.has("--lines") && !lines_from_file(o))
+        throw InputError("--lines takes a FILE of lines; a repeat count is --repeat " + *o.value("--lines") + " (write ./" +
+                         *o.value("--lines") + " for a file of that name)");
     const bool file = lines_from_file(o);
-    for (const char* option : {"--misuse", "--reset-after"})
+    for (const char* option : {"--misuse", "--reset-after", "--repeat"})
         if (file && o.has(option)) throw InputError(std::string(option) + " applies to one line (--na/--nb), not to --lines FILE");
     const long long reset_after =
         o.integer("--reset-after", -1, 0, strobes - 1, "the line has " + std::to_string(strobes) + " strobes");
@@ -69,7 +72,7 @@ RunRequest run_request(const OptionValues& o) {
     const long long line_cost = line.pixels + 16;
     const long long repeats =
         file ? 1
-             : o.integer("--lines", 1, 1, std::max(1LL, max_recorded_normals / line_cost - (reset_after >= 0)),
+             : o.integer("--repeat", 1, 1, std::max(1LL, max_recorded_normals / line_cost - (reset_after >= 0)),
                          "at most " + std::to_string(max_recorded_normals) + " normals per run, a line counting 16 more");
     report::RunReportLayout& layout = r.layout;
     layout.rows = static_cast<std::size_t>(o.integer("--rows", 40, 0, 1LL << 40));

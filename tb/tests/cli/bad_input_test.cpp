@@ -87,8 +87,10 @@ TEST(BadInput, RunsBeyondTheInMemoryRecordLimit) {
     expect_all_rejected({
         {"run --counter-width 32 --pixels 4294967297", {"--pixels must be an integer in [3, 4194304]", "record limit"}},
         {"ref --counter-width 24 --pixels 5000000", {"--pixels must be an integer in [3, 4194304]", "record limit"}},
-        {"run --pixels 1000 --lines 5000", {"--lines must be an integer in [1, 4128], got 5000", "4194304 normals"}},
-        {"run --pixels 3 --lines 300000", {"--lines must be an integer in [1, 220752], got 300000"}},
+        {"run --pixels 1000 --repeat 5000", {"--repeat must be an integer in [1, 4128], got 5000", "4194304 normals"}},
+        {"run --pixels 3 --repeat 300000", {"--repeat must be an integer in [1, 220752], got 300000"}},
+        {"run --lines 3", {"--lines takes a FILE of lines; a repeat count is --repeat 3 (write ./3"}},
+        {"run --repeat 2 --lines ./3", {"--repeat applies to one line (--na/--nb), not to --lines FILE"}},
         {"compare --lines 100000", {"--lines must be an integer in [1, 16384], got 100000"}},
         {"compare --counter-width 32 --max-pixels 100000000", {"--max-pixels must be an integer in [3, 16777216]"}},
     });

@@ -183,7 +183,7 @@ TEST(OutputFiles, ADeviceAsVcdIsRejectedAndNothingIsCreatedBesideIt) {
 TEST(OutputFiles, ASignalMidRunRemovesTheTemporaries) {
     for (const int sig : {SIGTERM, SIGINT}) {
         const std::string dir = fresh_dir("signal");
-        const std::string command = std::string(NORMGEN_BINARY) + " run --rows 0 --pixels 60000 --lines 60 --vcd " + dir +
+        const std::string command = std::string(NORMGEN_BINARY) + " run --rows 0 --pixels 60000 --repeat 60 --vcd " + dir +
                                     "/big.vcd --csv " + dir + "/big.csv >/dev/null 2>&1";
         const pid_t pid = fork();
         if (pid == 0) {

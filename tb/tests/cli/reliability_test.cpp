@@ -172,7 +172,7 @@ TEST(Reliability, ASignalDuringTheFstConversionEndsTheConverterAndLeavesTheOldFi
     if (system("command -v vcd2fst >/dev/null") != 0) GTEST_SKIP() << "vcd2fst not installed (tools/setup.sh)";
     const std::string dir = fresh_dir("fst_signal");
     std::ofstream(dir + "/l.fst") << "old";
-    const pid_t pid = start_normgen({"run", "--pixels", "65538", "--lines", "5", "--rows", "0", "--vcd", "l.fst"}, dir);
+    const pid_t pid = start_normgen({"run", "--pixels", "65538", "--repeat", "5", "--rows", "0", "--vcd", "l.fst"}, dir);
     pid_t converter = 0;
     for (int i = 0; i < 1200 && !converter; ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));

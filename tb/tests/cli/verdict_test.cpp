@@ -111,7 +111,7 @@ TEST(QuietReport, NoEmptyReloadLineOnOneLineAndNoWarningsLineWithoutWarnings) {
     EXPECT_EQ(one.out.find("next load"), std::string::npos) << one.out;  // nothing loads after the only line
     EXPECT_EQ(one.out.find("reported as warnings"), std::string::npos) << one.out;
     EXPECT_EQ(one.err.find("Warning"), std::string::npos);
-    const auto two = run_normgen("run --pixels 8 --rows 0 --lines 2");
+    const auto two = run_normgen("run --pixels 8 --rows 0 --repeat 2");
     ASSERT_EQ(two.exit_code, 0) << two.err;
     EXPECT_TRUE(std::regex_search(two.out, std::regex("  35 falls -> next load \\(27 rises\\): [0-9]+ ns\\n"))) << two.out;
 }

@@ -5,7 +5,7 @@
 normgen=$1 work=$2
 rm -rf "$work" && mkdir -p "$work" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
-line="--na 0.3,-0.2,0.9 --nb -0.5,0.8,0.1 --pixels 40 --lines 3"
+line="--na 0.3,-0.2,0.9 --nb -0.5,0.8,0.1 --pixels 40 --repeat 3"
 "$normgen" run --model pin $line --csv "$work/pin.csv" >"$work/pin.txt" || fail "pin run: $(tail -2 "$work/pin.txt")"
 "$normgen" run --model rtl $line --csv "$work/rtl.csv" --vcd "$work/rtl" >"$work/rtl.txt" 2>"$work/rtl.err" ||
     fail "rtl run: $(tail -2 "$work/rtl.txt") $(cat "$work/rtl.err")"

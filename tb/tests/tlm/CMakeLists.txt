@@ -12,5 +12,5 @@ add_test(NAME normgen_compare_identical COMMAND normgen compare --lines 100 --se
 add_test(NAME normgen_compare_refuses_literal_control_unit COMMAND normgen compare --variant patent)
 set_tests_properties(normgen_compare_identical PROPERTIES LABELS "integration")
 set_tests_properties(normgen_compare_refuses_literal_control_unit PROPERTIES LABELS "integration" WILL_FAIL TRUE)
-add_test(NAME normgen_run_model_tlm COMMAND normgen run --model tlm --pixels 200 --lines 3 --reset-after 4 --rows 0)
+add_test(NAME normgen_run_model_tlm COMMAND normgen run --model tlm --pixels 200 --repeat 3 --reset-after 4 --rows 0)
 set_tests_properties(normgen_run_model_tlm PROPERTIES LABELS "integration")
