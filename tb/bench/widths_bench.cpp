@@ -21,16 +21,16 @@ struct Seconds {
     double wall, cpu;
 };
 
-Seconds run(tb::WidthsRequest request) {
+Seconds run(tb::WidthsOptions request) {
     request.no_progress = true;
     const auto start = std::chrono::steady_clock::now();
     const double cpu_start = cpu_seconds();
     std::ostringstream table;
-    tb::widths_session(tb::widths_job(request, "widths_bench"), table);
+    tb::widths_session(tb::widths_request(request, "widths_bench"), table);
     return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), cpu_seconds() - cpu_start};
 }
 
-void query(const char* name, tb::WidthsRequest request) {
+void query(const char* name, tb::WidthsOptions request) {
     const Seconds domain = run(request);
     request.min_pixels = std::stoll(request.pixels.substr(request.pixels.rfind(',') + 1));  // lines of n only (one n)
     const bool one_n = request.pixels.find(',') == std::string::npos;
@@ -48,7 +48,7 @@ int sc_main(int argc, char** argv) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each query's line as it ends
     const int threads = argc > 1 ? std::atoi(argv[1]) : tb::all_cores();
     std::printf("widths_bench: default forms, %d threads\n", threads);
-    tb::WidthsRequest r;
+    tb::WidthsOptions r;
     r.threads = threads;
     r.pixels = "1024";
     query("--pixels 1024", r);

@@ -27,9 +27,9 @@ int command_compare(const Args& args) {
     o.flag("--quiet", "no report on standard output; errors and the exit code stay");
     o.value("--coverage", "FILE", "write the run's functional coverage to FILE, UCIS XML (docs/coverage.md)");
     if (const auto done = o.parse(args)) return *done;
-    const tb::CompareJob job = tb::compare_job(o);
+    const tb::CompareRequest request = tb::compare_request(o);
     const coverage::CommandCoverage coverage(o.value("--coverage"));
-    return coverage.finish(tb::compare_session(job, output::report_stream(o.flag("--quiet"))));
+    return coverage.finish(tb::compare_session(request, output::report_stream(o.flag("--quiet"))));
 }
 
 }  // namespace normgen::cli

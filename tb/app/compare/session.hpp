@@ -10,15 +10,15 @@
 
 namespace normgen::tb {
 
-struct CompareJob {
+struct CompareRequest {
     TlmBenchOptions bench;
     RandomLineOptions lines;
     std::size_t shown = 10;  // differences printed
 };
 
-// The job of compare's options (its command.cpp declares them): the device, the random lines, the clock.
-CompareJob compare_job(const OptionValues& options);
+// The request of compare's options (its command.cpp declares them): the device, the random lines, the clock.
+CompareRequest compare_request(const OptionValues& options);
 
-int compare_session(const CompareJob& job, std::ostream& out);
+int compare_session(const CompareRequest& request, std::ostream& out);
 
 }  // namespace normgen::tb

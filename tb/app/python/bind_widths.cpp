@@ -35,7 +35,7 @@ std::string widths(const py::dict& given, const std::string& command, const Step
                        "--psi-min-deg", "--psi-max-deg", "--threads", "--seed", "--objective"},
                       given);
     if (!o.has("--pixels")) throw InputError("--pixels is required");
-    // In the order CLI11 checks the typed options, then widths_job's checks.
+    // In the order CLI11 checks the typed options, then widths_request's checks.
     const long long min_pixels = o.integer("--min-pixels", 3, 3, explore::max_widths_pixels);
     const double setup_error_lsb = o.real("--setup-error-lsb", 0.5, 0.5, 4.0, tb::Lower::closed);
     const double psi_min = o.real("--psi-min-deg", 0, 0, explore::max_psi_deg, tb::Lower::closed);

@@ -19,8 +19,8 @@ int command_ref(const Args& args) {
             "(default 0.5, as normgen widths; the exit code does not depend on it)");
     o.flag("--quiet", "no report on standard output, no 'wrote FILE' lines; errors and the exit code stay");
     if (const auto done = o.parse(args)) return *done;
-    const tb::RefJob job = tb::ref_job(o);
-    tb::ref_session(job, output::report_stream(o.flag("--quiet")));
+    const tb::RefRequest request = tb::ref_request(o);
+    tb::ref_session(request, output::report_stream(o.flag("--quiet")));
     return 0;
 }
 

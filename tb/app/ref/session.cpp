@@ -9,24 +9,24 @@
 
 namespace normgen::tb {
 
-RefJob ref_job(const OptionValues& o) {
+RefRequest ref_request(const OptionValues& o) {
     if (o.has("--lines") && !lines_from_file(o)) throw InputError("--lines takes a FILE of lines (write ./" + *o.value("--lines") + " for a file of that name)");
-    RefJob job;
-    job.config = parse_device_config(o);
-    job.lines = parse_line_setups(o, job.config, parse_line(o, job.config));
-    report::RunReportLayout& layout = job.layout;
+    RefRequest request;
+    request.config = parse_device_config(o);
+    request.lines = parse_line_setups(o, request.config, parse_line(o, request.config));
+    report::RunReportLayout& layout = request.layout;
     layout.rows = static_cast<std::size_t>(o.integer("--rows", 40, 0, 1LL << 40));
     layout.line_table = lines_from_file(o);
     layout.target_shade8 = o.real("--target-shade8", 0.5, 0, 255, OptionValues::Lower::open);
-    if (o.has("--csv")) job.csv = NamedFile{*o.value("--csv"), "--csv"};
-    return job;
+    if (o.has("--csv")) request.csv = NamedFile{*o.value("--csv"), "--csv"};
+    return request;
 }
 
-void ref_session(const RefJob& job, std::ostream& out) {
-    const DeviceConfig& config = job.config;
-    const std::vector<ref::LineSetup>& lines = job.lines;
-    const report::RunReportLayout& layout = job.layout;
-    const std::optional<NamedFile>& csv_file = job.csv;
+void ref_session(const RefRequest& request, std::ostream& out) {
+    const DeviceConfig& config = request.config;
+    const std::vector<ref::LineSetup>& lines = request.lines;
+    const report::RunReportLayout& layout = request.layout;
+    const std::optional<NamedFile>& csv_file = request.csv;
     output::OutputSet outputs;
     output::AtomicFile* csv = csv_file ? &outputs.add(csv_file->path, csv_file->name) : nullptr;
     std::vector<report::LineRecord> records;

@@ -13,16 +13,16 @@
 
 namespace normgen::tb {
 
-struct RefJob {
+struct RefRequest {
     DeviceConfig config;
     std::vector<ref::LineSetup> lines;
     report::RunReportLayout layout;
     std::optional<NamedFile> csv;
 };
 
-// The job of ref's options (its command.cpp declares them): the device, the lines, the layout, the CSV.
-RefJob ref_job(const OptionValues& options);
+// The request of ref's options (its command.cpp declares them): the device, the lines, the layout, the CSV.
+RefRequest ref_request(const OptionValues& options);
 
-void ref_session(const RefJob& job, std::ostream& out);
+void ref_session(const RefRequest& request, std::ostream& out);
 
 }  // namespace normgen::tb

@@ -10,7 +10,7 @@
 namespace normgen::cli {
 
 namespace {
-void add_options(CLI::App& app, tb::RenderRequest& r) {
+void add_options(CLI::App& app, tb::RenderOptions& r) {
     const std::string widths_range = std::to_string(ref::min_width) + ".." + std::to_string(ref::max_width);
     app.add_option("--surface", r.surface, render::surface_names_help)->required()->option_text("SURFACE");
     app.add_option("--size", r.size, "image width and height, pixels, " + std::to_string(tb::min_render_size) + ".." + std::to_string(tb::max_render_size))->required()->option_text("PX")->check(integer_in("--size", tb::min_render_size, tb::max_render_size));
@@ -44,10 +44,10 @@ int command_render(const Args& args) {
                  "set-up and recurrence at the chosen form and widths (docs/render.md).",
                  "normgen render"};
     curate_help(app, "normgen render");
-    tb::RenderRequest r;
+    tb::RenderOptions r;
     add_options(app, r);
     if (const auto done = parse(app, args)) return *done;
-    tb::render_command(r, command_text("normgen render", args), output::report_stream(r.quiet));
+    tb::render_session(r, command_text("normgen render", args), output::report_stream(r.quiet));
     output::finish_standard_output("the summary");
     return 0;
 }

@@ -9,7 +9,7 @@ namespace normgen::tb {
 
 namespace {
 // The device the SystemC models stand for: the corrected preset at the requested arithmetic.
-DeviceConfig simulated_config(const RenderRequest& r, const ref::ArithConfig& arith, const render::SpanDevice& device) {
+DeviceConfig simulated_config(const RenderOptions& r, const ref::ArithConfig& arith, const render::SpanDevice& device) {
     DeviceConfig config = DeviceConfig::preset("corrected");
     config.arith = arith;
     if (r.model == "ref") return config;
@@ -26,14 +26,14 @@ DeviceConfig simulated_config(const RenderRequest& r, const ref::ArithConfig& ar
 }
 }  // namespace
 
-void render_command(const RenderRequest& r, const std::string& command_line, std::ostream& out) {
+void render_session(const RenderOptions& r, const std::string& command_line, std::ostream& out) {
     ref::ArithConfig arith = r.arith;
     arith.rounding = ref::parse_rounding(r.rounding);
     const render::SpanDevice device(explore::make_form(r.form, "--form"), arith);
-    RenderJob job{command_line, r.surface, r.size, std::nullopt, simulated_config(r, arith, device),
+    RenderRequest request{command_line, r.surface, r.size, std::nullopt, simulated_config(r, arith, device),
                   r.rounding, r.specular_exp, r.csv, "--csv"};
-    if (r.model != "ref") job.model = model_named(r.model);  // pin or tlm, checked by simulated_config
-    render_session(job, device, out);
+    if (r.model != "ref") request.model = model_named(r.model);  // pin or tlm, checked by simulated_config
+    render_session(request, device, out);
 }
 
 }  // namespace normgen::tb

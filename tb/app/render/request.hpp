@@ -11,7 +11,7 @@ namespace normgen::tb {
 constexpr int min_render_size = 8, max_render_size = 2048;  // 2048^2 samples are about 0.4 GB
 constexpr int max_simulated_size = 512;        // --model pin|tlm: 512^2 through the pins in under 1 s
 
-struct RenderRequest {
+struct RenderOptions {
     std::string surface;
     int size = 0;
     std::string form = "patent";
@@ -24,6 +24,6 @@ struct RenderRequest {
 };
 
 // The surface rendered through the requested device (tb::render_session); `command_line` heads the CSV.
-void render_command(const RenderRequest& request, const std::string& command_line, std::ostream& out);
+void render_session(const RenderOptions& options, const std::string& command_line, std::ostream& out);
 
 }  // namespace normgen::tb

@@ -15,7 +15,7 @@ namespace normgen::tb {
 namespace {
 std::string vec(ref::Vec3 v) { return real_text(v.x) + ";" + real_text(v.y) + ";" + real_text(v.z); }
 
-render::HeaderKeys header(const RenderJob& r, const render::SpanDevice& device, const render::Phong& phong,
+render::HeaderKeys header(const RenderRequest& r, const render::SpanDevice& device, const render::Phong& phong,
                           const render::RenderImage& image, const render::RenderSummary& summary) {
     const explore::Form& form = device.form();
     const ref::ArithConfig& arith = r.config.arith;
@@ -58,7 +58,7 @@ void print_errors(std::ostream& out, const char* name, const render::MethodError
     print(out, "  %-28s max %9.4f  mean %9.4f shade LSB\n", name, e.max, e.mean);
 }
 
-void print_summary(std::ostream& out, const RenderJob& r, const render::RenderImage& image,
+void print_summary(std::ostream& out, const RenderRequest& r, const render::RenderImage& image,
                    const render::RenderSummary& s, double seconds) {
     print(out, "%s %dx%d: %lld pixels, %lld spans (%lld shorter than 3, %lld antiparallel), longest %lld, %.3f s\n",
           r.surface.c_str(), r.size, r.size, s.covered_pixels, image.stats.spans, image.stats.short_spans,
@@ -75,7 +75,7 @@ void print_summary(std::ostream& out, const RenderJob& r, const render::RenderIm
 }
 }  // namespace
 
-void render_session(const RenderJob& r, const render::SpanDevice& device, std::ostream& out) {
+void render_session(const RenderRequest& r, const render::SpanDevice& device, std::ostream& out) {
     const render::Scene scene = render::make_scene(r.surface);
     const render::Phong phong = render::make_phong(r.specular_exp);
     output::OutputSet outputs;

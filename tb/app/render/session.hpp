@@ -12,7 +12,7 @@
 
 namespace normgen::tb {
 
-struct RenderJob {
+struct RenderRequest {
     std::string command_line;  // for the CSV header
     std::string surface;
     int size = 0;
@@ -23,6 +23,6 @@ struct RenderJob {
     std::string csv_path, csv_name;  // the file, and the name its errors give it
 };
 
-void render_session(const RenderJob& job, const render::SpanDevice& device, std::ostream& out);
+void render_session(const RenderRequest& request, const render::SpanDevice& device, std::ostream& out);
 
 }  // namespace normgen::tb

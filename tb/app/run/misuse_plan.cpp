@@ -15,12 +15,12 @@ const std::map<std::string, Misuse> kinds = {
     {"overlapping-writes", Misuse::overlapping_writes},
 };
 
-Misuse parse_kind(const MisuseAsk& o) {
-    if (o.reset_after) {
-        if (o.misuse) throw FieldError({"reset_after", "misuse"}, "reset_after and misuse exclude each other");
+Misuse parse_kind(const MisuseRequest& request) {
+    if (request.reset_after) {
+        if (request.misuse) throw FieldError({"reset_after", "misuse"}, "reset_after and misuse exclude each other");
         return Misuse::reset_mid_line;
     }
-    const std::string name = o.misuse.value_or("");
+    const std::string name = request.misuse.value_or("");
     const auto it = kinds.find(name);
     if (it != kinds.end()) return it->second;
     std::string list;
@@ -29,32 +29,32 @@ Misuse parse_kind(const MisuseAsk& o) {
 }
 }  // namespace
 
-MisusePlan plan_misuse(const MisuseAsk& o, const LineJob& clean, long long repeat, const DeviceConfig& config,
+MisusePlan plan_misuse(const MisuseRequest& request, const LineJob& clean, long long repeat, const DeviceConfig& config,
                        long long max_recorded_normals) {
     MisusePlan plan;
-    for (const auto& [given, field] : {std::pair{&o.misuse_after, "misuse_after"}, std::pair{&o.stop_cycles, "stop_cycles"}})
-        if (*given && !o.misuse)
+    for (const auto& [given, field] : {std::pair{&request.misuse_after, "misuse_after"}, std::pair{&request.stop_cycles, "stop_cycles"}})
+        if (*given && !request.misuse)
             throw FieldError({field, "misuse"}, std::string(field) + " needs misuse (it says when or how long to misuse the protocol)");
-    if (!o.misuse && !o.reset_after) {
+    if (!request.misuse && !request.reset_after) {
         plan.jobs.assign(static_cast<std::size_t>(repeat), clean);
         return plan;
     }
-    const Misuse kind = parse_kind(o);
-    const std::string name = o.misuse.value_or("");
+    const Misuse kind = parse_kind(request);
+    const std::string name = request.misuse.value_or("");
     LineJob misused = clean;
     misused.misuse = kind;
     const long long strobes = clean.expected_strobes;
     if (is_mid_line(kind)) {
-        const std::optional<std::string>& after = o.reset_after ? o.reset_after : o.misuse_after;
+        const std::optional<std::string>& after = request.reset_after ? request.reset_after : request.misuse_after;
         misused.after_strobes = !after ? (5 < strobes ? 5 : 0)
-                                       : parse_integer(o.reset_after ? "reset_after" : "misuse_after", *after, 0, strobes - 1,
+                                       : parse_integer(request.reset_after ? "reset_after" : "misuse_after", *after, 0, strobes - 1,
                                                        "the line has " + std::to_string(strobes) + " strobes");
-    } else if (o.misuse_after) {
+    } else if (request.misuse_after) {
         throw FieldError({"misuse_after"}, "misuse_after applies to the mid-line kinds, not " + name);
     }
     if (kind == Misuse::clock_stopped)
-        misused.stop_cycles = o.stop_cycles ? parse_integer("stop_cycles", *o.stop_cycles, 2, 1000000) : 4;
-    else if (o.stop_cycles)
+        misused.stop_cycles = request.stop_cycles ? parse_integer("stop_cycles", *request.stop_cycles, 2, 1000000) : 4;
+    else if (request.stop_cycles)
         throw FieldError({"stop_cycles", "misuse"}, "stop_cycles applies to misuse clock-stopped only");
     if (kind == Misuse::start_without_load) {
         // Counter 14 stopped at 0 wraps to 2^K - 1: the Start without a load gives 2^K strobes.

@@ -12,7 +12,7 @@
 
 namespace normgen::tb {
 
-struct MisuseAsk {
+struct MisuseRequest {
     std::optional<std::string> misuse, misuse_after, stop_cycles, reset_after;  // as given
 };
 
@@ -22,7 +22,7 @@ struct MisusePlan {
 };
 
 // `max_recorded_normals`: the run's record limit, a line counting 16 normals more.
-MisusePlan plan_misuse(const MisuseAsk& ask, const LineJob& clean, long long repeat, const DeviceConfig& config,
+MisusePlan plan_misuse(const MisuseRequest& ask, const LineJob& clean, long long repeat, const DeviceConfig& config,
                        long long max_recorded_normals);
 
 }  // namespace normgen::tb

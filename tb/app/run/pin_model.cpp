@@ -25,16 +25,16 @@ report::RunOutcome run_pin(const RunRequest& r, std::ostream* vcd) {
     for (const LineJob& job : r.jobs) bench.add_line(job);
     const RunResult result = bench.run();
 
-    report::RunOutcome o;
-    o.errors = result.errors;
-    o.records = bench.take_records();
-    const auto shown = static_cast<std::size_t>(first) + (after && o.records.size() > static_cast<std::size_t>(first) + 1);
-    if (shown < o.records.size()) o.shown = shown;
-    o.end_time = result.end_time;
-    o.clock_period = options.clock_period;
-    o.pin = report::PinFindings{bench.checker().figures(), {}, bench.scoreboard().summary()};
-    if (const TimingChecker* timing = bench.timing_checker()) o.pin->timing = findings_of(*timing);
-    return o;
+    report::RunOutcome outcome;
+    outcome.errors = result.errors;
+    outcome.records = bench.take_records();
+    const auto shown = static_cast<std::size_t>(first) + (after && outcome.records.size() > static_cast<std::size_t>(first) + 1);
+    if (shown < outcome.records.size()) outcome.shown = shown;
+    outcome.end_time = result.end_time;
+    outcome.clock_period = options.clock_period;
+    outcome.pin = report::PinFindings{bench.checker().figures(), {}, bench.scoreboard().summary()};
+    if (const TimingChecker* timing = bench.timing_checker()) outcome.pin->timing = findings_of(*timing);
+    return outcome;
 }
 
 report::RunOutcome run_model(const RunRequest& r, std::ostream* vcd) {

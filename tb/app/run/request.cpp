@@ -81,7 +81,7 @@ RunRequest run_request(const OptionValues& o) {
     layout.pixels = line.pixels;
     const std::vector<ref::LineSetup> setups = parse_line_setups(o, bench.config, line);
     r.model = parse_model(o);
-    const MisuseAsk ask{o.value("--misuse"), o.value("--misuse-after"), o.value("--stop-cycles"), o.value("--reset-after")};
+    const MisuseRequest ask{o.value("--misuse"), o.value("--misuse-after"), o.value("--stop-cycles"), o.value("--reset-after")};
     MisusePlan plan = plan_misuse(ask, LineJob{setups.front(), strobes}, repeats, bench.config, max_recorded_normals);
     if (file) {
         plan.jobs.clear();

@@ -57,8 +57,8 @@ report::RunOutcome run_tlm(const RunRequest& r) {
     add_lines(bench, r, options.timing);
     const bool finished = bench.run();
     const LineInitiator& initiator = bench.initiator(0);
-    report::RunOutcome o;
-    o.errors = initiator.bus_errors() + (finished ? 0 : 1);
+    report::RunOutcome outcome;
+    outcome.errors = initiator.bus_errors() + (finished ? 0 : 1);
     if (!finished) SC_REPORT_ERROR("normgen/tlm-run", "simulation time budget spent before the initiator finished");
 
     report::TlmFindings t;
@@ -70,29 +70,29 @@ report::RunOutcome run_tlm(const RunRequest& r) {
     std::size_t next = 0;
     const TlmLineOutcome* shown = nullptr;
     for (const auto& line : initiator.outcomes()) {
-        if (line.status & error_bits) ++o.errors;
+        if (line.status & error_bits) ++outcome.errors;
         if (line.reset) continue;
         if (!shown) shown = &line;
         const LineJob& job = *clean[std::min(next++, clean.size() - 1)];
         const long long expected = job.expected_strobes;
         const auto reference = ref::reference_line(job.setup, r.bench.config.arith, expected);
-        o.records.push_back(report::make_record("tlm", r.bench.config, job.setup, as_strobes(line, reference)));
+        outcome.records.push_back(report::make_record("tlm", r.bench.config, job.setup, as_strobes(line, reference)));
         t.normals += static_cast<long long>(line.normals.size());
         if (static_cast<long long>(line.normals.size()) != expected || line.strobes != line.normals.size()) ++t.wrong_counts;
         for (std::size_t k = 0; k < line.normals.size() && k < reference.size(); ++k)
             if (line.normals[k].entry.code != reference[k].code || line.normals[k].entry.t != reference[k].t) ++t.mismatches;
     }
-    o.errors += t.mismatches + t.wrong_counts;
+    outcome.errors += t.mismatches + t.wrong_counts;
     if (shown) {
-        o.shown = 0;
+        outcome.shown = 0;
         t.start_to_done = shown->done_time - shown->start_time;
         if (!shown->normals.empty()) t.start_to_first_strobe = shown->normals.front().time - shown->start_time;
         if (shown->normals.size() > 1) t.strobe_period = shown->normals[1].time - shown->normals[0].time;
     }
-    o.end_time = sc_core::sc_time_stamp();
-    o.clock_period = options.clock_period;
-    o.tlm = t;
-    return o;
+    outcome.end_time = sc_core::sc_time_stamp();
+    outcome.clock_period = options.clock_period;
+    outcome.tlm = t;
+    return outcome;
 }
 
 }  // namespace normgen::tb

@@ -44,7 +44,7 @@ int command_sweep(const Args& args) {
     add_options(o);
     add_setup_options(o);
     if (const auto done = o.parse(args)) return *done;
-    tb::sweep_session(tb::sweep_job(o, command_text("normgen sweep", args)), std::cout);
+    tb::sweep_session(tb::sweep_request(o, command_text("normgen sweep", args)), std::cout);
     return 0;
 }
 

@@ -14,7 +14,7 @@
 
 namespace normgen::tb {
 
-struct SweepJob {
+struct SweepRequest {
     explore::SweepGrid grid;
     int threads = 1;
     bool progress = true;
@@ -24,9 +24,9 @@ struct SweepJob {
     int setup_guard_bits = -1;  // --setup: ref::setup_exact (-1), ref::setup_auto_guard_bits or G
 };
 
-// The job of sweep's options (its command.cpp declares them); `command_line` heads the CSV.
-SweepJob sweep_job(const OptionValues& options, const std::string& command_line);
+// The request of sweep's options (its command.cpp declares them); `command_line` heads the CSV.
+SweepRequest sweep_request(const OptionValues& options, const std::string& command_line);
 
-void sweep_session(const SweepJob& job, std::ostream& out);
+void sweep_session(const SweepRequest& request, std::ostream& out);
 
 }  // namespace normgen::tb

@@ -2,7 +2,7 @@
 // accuracy (docs/error-bound.md, docs/exploration.md "Certified widths"). For each form, n and
 // target: the cheapest configuration whose proven bound meets the target (certified) and the
 // cheapest the adversarial search cannot break (unbroken). Its options are typed: CLI11 binds
-// them to a tb::WidthsRequest.
+// them to a tb::WidthsOptions.
 #include <iostream>
 
 #include "app/common/command_line.hpp"
@@ -12,7 +12,7 @@
 namespace normgen::cli {
 
 int command_widths(const Args& args) {
-    tb::WidthsRequest r;
+    tb::WidthsOptions r;
     CLI::App app{"For each form, pixel count n and target: the cheapest configuration (datapath and set-up unit)\n"
                  "whose proven error bound meets the target on every span of --min-pixels..n pixels (kind\n"
                  "certified) and the cheapest one the adversarial search cannot break (kind unbroken). A table\n"
@@ -52,7 +52,7 @@ int command_widths(const Args& args) {
     app.add_option("--seed", r.seed, "seed of the random small-psi lines")->option_text("SEED")->check(integer_in("--seed", 0, 1LL << 62))->capture_default_str();
     app.add_flag("--no-progress", r.no_progress, "no progress lines on standard error");
     if (const auto done = parse(app, args)) return *done;
-    tb::widths_session(tb::widths_job(r, command_text("normgen widths", args)), std::cout);
+    tb::widths_session(tb::widths_request(r, command_text("normgen widths", args)), std::cout);
     return 0;
 }
 

@@ -17,7 +17,7 @@
 
 namespace normgen::tb {
 
-struct WidthsJob {
+struct WidthsRequest {
     std::vector<std::unique_ptr<explore::Form>> forms;
     std::vector<long long> pixels;
     std::vector<explore::WidthTarget> targets;  // one row pair per target
@@ -33,13 +33,13 @@ struct WidthsJob {
     explore::Objective objective = explore::Objective::area;
 };
 
-// The request as widths/command.cpp binds its options on CLI11.
+// The options as widths/command.cpp binds them on CLI11.
 // Its defaults and limits, the model's (explore/widths_query.hpp: the Python module has the same).
 const char* const default_forms = explore::default_widths_forms;
 constexpr long long max_widths_pixels = explore::max_widths_pixels;
 constexpr long long max_widths_work = explore::max_widths_work;
 
-struct WidthsRequest {
+struct WidthsOptions {
     std::string pixels, forms = default_forms, csv;
     std::string target_shade8 = "0.5";  // lists
     std::string objective = "area";     // area, rate or area-per-rate
@@ -52,11 +52,11 @@ struct WidthsRequest {
     bool no_progress = false;
 };
 
-// The job of a request: lists parsed, the psi range and the span lengths checked; `command_line`
+// The request of widths' options: lists parsed, the psi range and the span lengths checked; `command_line`
 // heads the CSV.
-WidthsJob widths_job(const WidthsRequest& request, const std::string& command_line);
+WidthsRequest widths_request(const WidthsOptions& request, const std::string& command_line);
 
 // The table on `out` (and the CSV into --csv FILE), or the CSV alone on `out` for --csv -.
-void widths_session(const WidthsJob& job, std::ostream& out);
+void widths_session(const WidthsRequest& request, std::ostream& out);
 
 }  // namespace normgen::tb

@@ -50,7 +50,7 @@ struct Shown {
 
 std::vector<Shown> shown() {
     const normgen::DeviceConfig device;
-    const normgen::tb::RenderRequest render;
+    const normgen::tb::RenderOptions render;
     const std::string widths = range(normgen::ref::min_width, normgen::ref::max_width);
     std::vector<Shown> s;
     for (const char* command : {"run", "ref", "compare", "netlist", "verilog"}) {
