@@ -17,8 +17,8 @@ extern const IntegerOption width_option, cos_width_option, counter_width_option;
 
 DeviceConfig parse_device_config(const OptionValues& options);
 
-// `run` and `ref` keep every normal of a run in memory, so a run has at most this many: measured
-// at the limit, 0.7 GB and 12 s through the pin-level model, 1 GB and 5 s through the TLM model.
+// `run` and `ref` keep every normal of a run in memory, so a run has at most this many (its cost
+// at the limit: docs/performance.md, "The command line's limits").
 constexpr long long max_recorded_normals = 1LL << 22;
 
 struct LineRequest {

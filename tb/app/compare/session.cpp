@@ -11,7 +11,7 @@
 namespace normgen::tb {
 
 namespace {
-// Both models' outcomes are kept: 4.2 M normals measured 0.3 GB and 24 s, so this bound ~1.3 GB.
+// Both models' outcomes are kept, so the normals of a compare are bounded (docs/performance.md).
 constexpr long long max_compared_normals = 1LL << 24;
 }  // namespace
 

@@ -1,4 +1,4 @@
-// `normgen render`: shaded surfaces through the device (issue 13, docs/render.md). A scanline
+// `normgen render`: shaded surfaces through the device (docs/render.md). A scanline
 // renderer draws a procedural surface with Phong shading; every span's normals come from the
 // chosen form and widths, and every pixel is compared with exact slerp and the analytic normal.
 #include "app/common/command_line.hpp"

@@ -8,8 +8,8 @@
 
 namespace normgen::tb {
 
-constexpr int min_render_size = 8, max_render_size = 2048;  // 2048^2 samples are about 0.4 GB
-constexpr int max_simulated_size = 512;        // --model pin|tlm: 512^2 through the pins in under 1 s
+constexpr int min_render_size = 8, max_render_size = 2048;  // memory at the limit: docs/performance.md
+constexpr int max_simulated_size = 512;  // --model pin|tlm: one simulated line per span (docs/performance.md)
 
 struct RenderOptions {
     std::string surface;

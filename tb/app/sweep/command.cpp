@@ -1,4 +1,4 @@
-// `normgen sweep`: the bit-width exploration of issue 5 (docs/exploration.md). Runs a grid of
+// `normgen sweep`: the bit-width exploration (docs/exploration.md). Runs a grid of
 // forms x widths x lines through the reference arithmetic, no simulation kernel, on all cores.
 #include <iostream>
 
