@@ -9,12 +9,11 @@
 
 namespace normgen::tb {
 
-// The request's model: the pin-level model (or, for Model::rtl, the Verilated device in its slot)
-// with the Fig. 5 driver, scoreboard, handshake, protocol and timing checkers (pin_model.cpp), or
-// the TLM-2.0 model through its register map, its lines checked against the reference
-// (tlm_model.cpp). `vcd`: the pins' VCD into this stream (its owner checks the writes), or none.
-report::RunOutcome run_model(const RunRequest& request, std::ostream* vcd);
+// The pin-level model (or, for Model::rtl, the Verilated device in its slot) with the Fig. 5
+// driver, scoreboard, handshake, protocol and timing checkers. `vcd`: the pins' VCD into this
+// stream (its owner checks the writes), or none.
 report::RunOutcome run_pin(const RunRequest& request, std::ostream* vcd);
+// The TLM-2.0 model through its register map, its lines checked against the reference here.
 report::RunOutcome run_tlm(const RunRequest& request);
 
 }  // namespace normgen::tb

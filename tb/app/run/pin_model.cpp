@@ -37,13 +37,4 @@ report::RunOutcome run_pin(const RunRequest& r, std::ostream* vcd) {
     return outcome;
 }
 
-report::RunOutcome run_model(const RunRequest& r, std::ostream* vcd) {
-    switch (r.model) {
-        case Model::tlm: return run_tlm(r);
-        case Model::pin:
-        case Model::rtl: break;  // the same testbench, the model in its device slot
-    }
-    return run_pin(r, vcd);
-}
-
 }  // namespace normgen::tb

@@ -64,7 +64,9 @@ int run_session(const RunRequest& request, std::ostream& out) {
         vcd = &(vcd_text ? *vcd_text : *wave).stream();  // the tracer writes into it until the run returns
     }
     report::print_run_preamble(out, config, has_pins(request.model) ? &request.bench.delays : nullptr);
-    const report::RunOutcome outcome = run_model(request, vcd);  // the bench, and with it the tracer, is closed
+    // The bench, and with it the tracer, is closed when the run returns; rtl runs in the pin-level
+    // testbench's device slot.
+    const report::RunOutcome outcome = request.model == Model::tlm ? run_tlm(request) : run_pin(request, vcd);
     report::print_run_report(out, config, outcome, request.layout);
     if (csv && outcome.shown) {
         report::write_line_csv(csv->stream(), outcome.records[*outcome.shown],
