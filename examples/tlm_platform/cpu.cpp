@@ -12,7 +12,8 @@
 namespace reg = normgen::tlm_model::reg;
 namespace control = normgen::tlm_model::control_bits;
 
-Cpu::Cpu(sc_core::sc_module_name name, const normgen::DeviceConfig& config, std::vector<LineRequest> lines, bool print_csv)
+Cpu::Cpu(sc_core::sc_module_name name, const normgen::DeviceConfig& config, std::vector<LineRequest> lines,
+         bool print_csv)
     : sc_module(name), config_(config), lines_(std::move(lines)), print_csv_(print_csv) {
     sc_core::sc_spawn([this] { run(); }, "run");
 }
@@ -39,13 +40,15 @@ void Cpu::write_word(std::uint64_t address, std::uint32_t value) {
 std::uint32_t Cpu::read_word(std::uint64_t address) {
     unsigned char data[4] = {};
     transport(tlm::TLM_READ_COMMAND, address, data, 4);
-    return std::uint32_t{data[0]} | std::uint32_t{data[1]} << 8 | std::uint32_t{data[2]} << 16 | std::uint32_t{data[3]} << 24;
+    return std::uint32_t{data[0]} | std::uint32_t{data[1]} << 8 | std::uint32_t{data[2]} << 16 |
+           std::uint32_t{data[3]} << 24;
 }
 
 bool Cpu::draw(const LineRequest& request, std::uint64_t ram_address) {
     const normgen::ref::LineSetup line = normgen::ref::setup_line(request.na, request.nb, request.pixels, config_);
     const std::uint64_t device = Bus::normgen_base;
-    normgen::tlm_model::write_line_setup(line, [&](std::uint32_t offset, std::uint32_t value) { write_word(device + offset, value); });
+    normgen::tlm_model::write_line_setup(
+        line, [&](std::uint32_t offset, std::uint32_t value) { write_word(device + offset, value); });
     write_word(device + reg::control, control::start);
 
     const std::uint32_t strobes = read_word(device + reg::done);  // stalls until pin 35 falls
@@ -71,13 +74,14 @@ bool Cpu::draw(const LineRequest& request, std::uint64_t ram_address) {
     for (std::size_t i = 0; i < expected.size() && i < strobes; ++i)
         for (int axis = 0; axis < 3; ++axis) mismatches += field(i, axis) != expected[i].code[axis];
     std::cout << "line of " << line.pixels << " pixels: " << strobes << " normals at RAM 0x" << std::hex << ram_address
-              << std::dec << ", " << (mismatches ? "DIFFERENT from" : "equal to") << " normgen::ref (" << sc_core::sc_time_stamp()
-              << ")\n";
+              << std::dec << ", " << (mismatches ? "DIFFERENT from" : "equal to") << " normgen::ref ("
+              << sc_core::sc_time_stamp() << ")\n";
     return mismatches == 0;
 }
 
 void Cpu::run() {
-    if (read_word(Bus::normgen_base + reg::id) != normgen::tlm_model::id_value) SC_REPORT_FATAL("cpu", "no normgen at its window");
+    if (read_word(Bus::normgen_base + reg::id) != normgen::tlm_model::id_value)
+        SC_REPORT_FATAL("cpu", "no normgen at its window");
     bool all = true;
     std::uint64_t ram = Bus::ram_base;
     for (const LineRequest& request : lines_) {

@@ -22,7 +22,8 @@ std::unique_ptr<Form> plain(long long) {
 }
 
 std::unique_ptr<Form> deering(long long size) {
-    if (size & (size - 1)) throw InputError("--forms: the deering table size must be a power of two, got " + std::to_string(size));
+    if (size & (size - 1))
+        throw InputError("--forms: the deering table size must be a power of two, got " + std::to_string(size));
     return std::make_unique<DeeringForm>(static_cast<int>(size));
 }
 
@@ -42,8 +43,10 @@ long long parameter(const std::string& spec, const std::string& form, const std:
                     long long max) {
     const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
     if (spec.size() <= form.size() + 1)
-        throw InputError("--forms: " + form + " needs " + what + ", e.g. " + form + ":" + std::to_string(min < 16 ? 16 : min));
-    const std::vector<long long> value = parse_int_list(spec.substr(form.size() + 1), "--forms " + form + ":" + what, min, max);
+        throw InputError("--forms: " + form + " needs " + what + ", e.g. " + form + ":" +
+                         std::to_string(min < 16 ? 16 : min));
+    const std::vector<long long> value =
+        parse_int_list(spec.substr(form.size() + 1), "--forms " + form + ":" + what, min, max);
     if (value.size() != 1) throw InputError("--forms: " + form + " takes one " + what + ", got '" + spec + "'");
     return value.front();
 }

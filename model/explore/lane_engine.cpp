@@ -118,15 +118,15 @@ template <int L>
 
 template <int L>
 void copy_lane(Lanes<L>& s, int from, int to) {
-    for (std::uint64_t* a : {s.cos, s.round, s.offset, s.cut, s.bias_cut, s.half, s.mask, s.prev[0], s.prev[1], s.prev[2],
-                             s.cur[0], s.cur[1], s.cur[2]})
+    for (std::uint64_t* a : {s.cos, s.round, s.offset, s.cut, s.bias_cut, s.half, s.mask, s.prev[0], s.prev[1],
+                             s.prev[2], s.cur[0], s.cur[1], s.cur[2]})
         a[to] = a[from];
     for (double* a : {s.lsb, s.min_g2, s.first_over}) a[to] = a[from];
 }
 
 template <int L>
-[[gnu::always_inline]] inline void run_lanes(const LineInput& line, const FormPoint* const* points, int count, double threshold_shade8,
-               LineSummary* out) {
+[[gnu::always_inline]] inline void run_lanes(const LineInput& line, const FormPoint* const* points, int count,
+                                             double threshold_shade8, LineSummary* out) {
     // The set-up's real-valued part depends on the line alone: one setup_line, then each lane's codes.
     const ref::LineSetup setup = patent_setup(line.setup, points[0]->arith);
     const ref::Vec3 n1 = setup.ideal(1);
@@ -177,23 +177,22 @@ template <int L>
     }
 }
 
-
 // Each width three times: AVX-512 (8 doubles a vector, 64-bit multiplies and conversions) and
 // AVX2 (4 doubles) where the processor has them, chosen at run time, and the x86-64 baseline
 // (SSE2). The file is compiled without FP contraction: a fused multiply-add would round
 // differently from LineMetrics.
-#define NORMGEN_LANES(L)                                                                                        \
-    __attribute__((target("avx512f,avx512dq,avx512vl"))) void run_lanes_avx512_##L(                            \
+#define NORMGEN_LANES(L) \
+    __attribute__((target("avx512f,avx512dq,avx512vl"))) void run_lanes_avx512_##L( \
         const LineInput& line, const FormPoint* const* points, int count, double threshold_shade8, LineSummary* out) { \
-        run_lanes<L>(line, points, count, threshold_shade8, out);                                               \
-    }                                                                                                           \
-    __attribute__((target("avx2"))) void run_lanes_avx2_##L(                                                 \
-        const LineInput& line, const FormPoint* const* points, int count, double threshold_shade8, LineSummary* out) { \
-        run_lanes<L>(line, points, count, threshold_shade8, out);                                               \
-    }                                                                                                           \
-    void run_lanes_baseline_##L(const LineInput& line, const FormPoint* const* points, int count,               \
-                                double threshold_shade8, LineSummary* out) {                                    \
-        run_lanes<L>(line, points, count, threshold_shade8, out);                                               \
+        run_lanes<L>(line, points, count, threshold_shade8, out); \
+    } \
+    __attribute__((target("avx2"))) void run_lanes_avx2_##L(const LineInput& line, const FormPoint* const* points, \
+                                                            int count, double threshold_shade8, LineSummary* out) { \
+        run_lanes<L>(line, points, count, threshold_shade8, out); \
+    } \
+    void run_lanes_baseline_##L(const LineInput& line, const FormPoint* const* points, int count, \
+                                double threshold_shade8, LineSummary* out) { \
+        run_lanes<L>(line, points, count, threshold_shade8, out); \
     }
 NORMGEN_LANES(2)
 NORMGEN_LANES(4)
@@ -204,11 +203,11 @@ using LaneRun = void (*)(const LineInput&, const FormPoint* const*, int, double,
 }  // namespace
 
 LaneIsa best_lane_isa() {
-    static const LaneIsa best = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-                                        __builtin_cpu_supports("avx512vl")
-                                    ? LaneIsa::avx512
-                                : __builtin_cpu_supports("avx2") ? LaneIsa::avx2
-                                                                 : LaneIsa::baseline;
+    static const LaneIsa best =
+        __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl")
+            ? LaneIsa::avx512
+        : __builtin_cpu_supports("avx2") ? LaneIsa::avx2
+                                         : LaneIsa::baseline;
     return best;
 }
 
@@ -217,10 +216,9 @@ void run_patent_lanes(const LineInput& line, const FormPoint* const* points, int
     if (isa == LaneIsa::best || isa > best_lane_isa()) isa = best_lane_isa();
     // As few spare lanes as the vector width allows: a lane costs as much whether used or not.
     const int width = count <= 2 ? 0 : count <= 4 ? 1 : 2;
-    static constexpr LaneRun runs[3][3] = {
-        {run_lanes_baseline_2, run_lanes_baseline_4, run_lanes_baseline_8},
-        {run_lanes_avx2_2, run_lanes_avx2_4, run_lanes_avx2_8},
-        {run_lanes_avx512_2, run_lanes_avx512_4, run_lanes_avx512_8}};
+    static constexpr LaneRun runs[3][3] = {{run_lanes_baseline_2, run_lanes_baseline_4, run_lanes_baseline_8},
+                                           {run_lanes_avx2_2, run_lanes_avx2_4, run_lanes_avx2_8},
+                                           {run_lanes_avx512_2, run_lanes_avx512_4, run_lanes_avx512_8}};
     runs[static_cast<int>(isa) - 1][width](line, points, count, threshold_shade8, out);
 }
 

@@ -36,7 +36,8 @@ struct PixelTrace {
 
 // The per-pixel extremes and sums a line's summary is made of, accumulated in pixel order.
 struct MetricTotals {
-    double max_component = 0, max_dist2 = 0, min_g2 = std::numeric_limits<double>::infinity(), max_g2 = 0, max_theta2 = 0, sum_theta2 = 0;
+    double max_component = 0, max_dist2 = 0, min_g2 = std::numeric_limits<double>::infinity(), max_g2 = 0,
+           max_theta2 = 0, sum_theta2 = 0;
     long long first_over = -1, count = 0, overflow_count = 0;
 };
 // The summary of those totals for normals with 2^-frac_bits = 1 / inv_lsb (LineMetrics and the lane engine).
@@ -46,7 +47,8 @@ class LineMetrics {
 public:
     // frac_bits of the normals measured; threshold in 8-bit shade LSB; trace, if given, gets one
     // entry per pixel (the slow path, for per-pixel CSVs and tests).
-    LineMetrics(const IdealLine& ideal, int frac_bits, double threshold_shade8, std::vector<PixelTrace>* trace = nullptr);
+    LineMetrics(const IdealLine& ideal, int frac_bits, double threshold_shade8,
+                std::vector<PixelTrace>* trace = nullptr);
 
     void add(long long t, const std::array<ref::code_t, 3>& code, bool overflow) {
         const IdealNormal& i = ideal_[t];

@@ -39,7 +39,8 @@ std::vector<LinePoint> make_lines(const SweepGrid& grid) {
     std::vector<LinePoint> lines;
     for (const long long n : grid.pixels) {
         if (!grid.file_lines.empty()) {
-            for (const auto& [a, b] : grid.file_lines) lines.push_back({n, ref::angle_degrees(a, b), std::nullopt, a, b});
+            for (const auto& [a, b] : grid.file_lines)
+                lines.push_back({n, ref::angle_degrees(a, b), std::nullopt, a, b});
         } else if (grid.random_pairs > 0) {
             for (long long k = 0; k < grid.random_pairs; ++k) {
                 const std::uint64_t seed = grid.seed + static_cast<std::uint64_t>(k);
@@ -47,7 +48,8 @@ std::vector<LinePoint> make_lines(const SweepGrid& grid) {
                 lines.push_back({n, ref::angle_degrees(a, b), seed, a, b});
             }
         } else {
-            for (const double psi : grid.psi_deg) lines.push_back({n, psi, std::nullopt, psi_line_start(), psi_line_end(psi)});
+            for (const double psi : grid.psi_deg)
+                lines.push_back({n, psi, std::nullopt, psi_line_start(), psi_line_end(psi)});
         }
     }
     return lines;
@@ -85,8 +87,8 @@ std::vector<FormPoint> make_form_points(const SweepGrid& grid) {
 
 long long count_lines(const SweepGrid& grid) {
     const std::size_t per_pixel_count = !grid.file_lines.empty() ? grid.file_lines.size()
-                                        : grid.random_pairs > 0   ? static_cast<std::size_t>(grid.random_pairs)
-                                                                  : grid.psi_deg.size();
+                                        : grid.random_pairs > 0  ? static_cast<std::size_t>(grid.random_pairs)
+                                                                 : grid.psi_deg.size();
     return static_cast<long long>(grid.pixels.size() * per_pixel_count);
 }
 
@@ -94,7 +96,8 @@ long long count_grid_points(const SweepGrid& grid, const std::vector<FormPoint>&
     const long double total = static_cast<long double>(count_lines(grid)) * static_cast<long double>(points.size());
     if (total > max_grid_points)
         throw InputError("the grid has " + std::to_string(static_cast<long long>(total)) + " points, more than " +
-                         std::to_string(max_grid_points) + ": narrow --widths, --cos-widths, --pixels, --psi-deg, --random-pairs or --lines");
+                         std::to_string(max_grid_points) +
+                         ": narrow --widths, --cos-widths, --pixels, --psi-deg, --random-pairs or --lines");
     return static_cast<long long>(total);
 }
 

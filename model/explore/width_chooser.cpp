@@ -47,7 +47,9 @@ std::pair<std::optional<SetupUnitPrice>, BoundDomain> priced_domain(const std::o
         // Every phi of a line is below pi: a unit that never reaches relative k is bounded absolutely there.
         d.k_phi_min_rad = std::min(up_to_power_of_two(price.k_phi_min_rad), 3.14159265358979323846);
         if (!(d.k_phi_min_rad >= 0)) d.k_phi_min_rad = 3.14159265358979323846;
-        const ref::SetupUnitWidths widths{price.frac_bits, price.iterations, needs->counter_bits > 0 ? needs->counter_bits : counter_bits_for(needs->pixels)};
+        const ref::SetupUnitWidths widths{
+            price.frac_bits, price.iterations,
+            needs->counter_bits > 0 ? needs->counter_bits : counter_bits_for(needs->pixels)};
         d.k_abs_error = up_to_power_of_two(ref::setup_unit_k_abs_error(widths, needs->psi_max_rad, d.k_phi_min_rad));
     }
     return {price, d};
@@ -80,7 +82,8 @@ std::vector<Candidate> candidates(const Form& form, const BoundDomain& domain, b
                 if (k.arith.cos_width != cos_widths[i]) continue;
                 k.setup_needs = form.setup_needs(k.arith, domain);
                 auto it = by_width.find(k.arith.width);
-                if (it == by_width.end()) it = by_width.emplace(k.arith.width, priced_domain(k.setup_needs, domain)).first;
+                if (it == by_width.end())
+                    it = by_width.emplace(k.arith.width, priced_domain(k.setup_needs, domain)).first;
                 k.setup = it->second.first;
                 k.domain = it->second.second;
                 if (k.setup) k.total_cost_ge += k.setup->cost_ge;
@@ -111,9 +114,9 @@ Objective parse_objective(const std::string& text) {
 
 std::string to_string(Objective objective) {
     switch (objective) {
-    case Objective::rate: return "rate";
-    case Objective::area_per_rate: return "area-per-rate";
-    case Objective::area: break;
+        case Objective::rate: return "rate";
+        case Objective::area_per_rate: return "area-per-rate";
+        case Objective::area: break;
     }
     return "area";
 }
@@ -159,7 +162,8 @@ public:
     bool breaks(const Form& form, const Candidate& k, const SearchTarget& target) {
         for (std::size_t i = 0; i < lines_.size(); ++i)
             if (target.broken_by(measure_line(form, k.arith, lines_[i]))) {
-                std::rotate(lines_.begin(), lines_.begin() + static_cast<long>(i), lines_.begin() + static_cast<long>(i) + 1);
+                std::rotate(lines_.begin(), lines_.begin() + static_cast<long>(i),
+                            lines_.begin() + static_cast<long>(i) + 1);
                 return true;
             }
         return false;
@@ -176,7 +180,8 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q) {
 }
 
 std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Candidate>& by_area) {
-    const std::vector<Candidate> reordered = q.objective == Objective::area ? std::vector<Candidate>{} : ordered_for(by_area, q.objective);
+    const std::vector<Candidate> reordered =
+        q.objective == Objective::area ? std::vector<Candidate>{} : ordered_for(by_area, q.objective);
     const std::vector<Candidate>& all = q.objective == Objective::area ? by_area : reordered;
     const Form& form = *q.form;
     const long long pixels = q.domain.pixels;
@@ -199,9 +204,10 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Ca
                                    " shade LSB above the bound " + std::to_string(b.shade8()) + " of " + form.name() +
                                    " " + describe(*certified.choice) + ": the bound is wrong");
     } else {
-        const bool any_bound = std::any_of(all.begin(), all.end(), [](const Candidate& k) { return k.bound.has_value(); });
-        certified.note = any_bound ? "no configuration up to W=C=48 has a bound within the target"
-                                   : "no proven bound for this form";
+        const bool any_bound =
+            std::any_of(all.begin(), all.end(), [](const Candidate& k) { return k.bound.has_value(); });
+        certified.note =
+            any_bound ? "no configuration up to W=C=48 has a bound within the target" : "no proven bound for this form";
     }
 
     // Unbroken: the cheapest candidate (never ranked after the certified one) that survives the
@@ -213,7 +219,8 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Ca
         if (certified.choice && ranks_after(k, *certified.choice, q.objective)) break;
         if (pool.breaks(form, k, target)) continue;
         if (certified.choice && k.arith.width == certified.choice->arith.width &&
-            k.arith.cos_width == certified.choice->arith.cos_width && k.arith.rounding == certified.choice->arith.rounding &&
+            k.arith.cos_width == certified.choice->arith.cos_width &&
+            k.arith.rounding == certified.choice->arith.rounding &&
             k.arith.carry_in == certified.choice->arith.carry_in) {
             unbroken.choice = k;
             unbroken.search = certified.search;
@@ -244,8 +251,9 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Ca
         const LineError same_line = measure_line(form, narrower, worst.line);
         if (worst.shade8 > 0 && std::fabs(same_line.shade8 - worst.shade8) <= 0.01 * worst.shade8) {
             std::ostringstream s;
-            s << std::setprecision(3) << "every configuration up to W=C=48 is broken by the form itself: its worst line ("
-              << worst.shade8 << " shade LSB at psi " << std::fixed << std::setprecision(1) << worst.psi_deg
+            s << std::setprecision(3)
+              << "every configuration up to W=C=48 is broken by the form itself: its worst line (" << worst.shade8
+              << " shade LSB at psi " << std::fixed << std::setprecision(1) << worst.psi_deg
               << " deg) is off by as much 8 bits narrower, "
               << "the form's own error against slerp, not a width problem (narrow the spans' angle with --psi-max-deg)";
             unbroken.note = s.str();

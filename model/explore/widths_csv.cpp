@@ -7,14 +7,48 @@
 
 namespace normgen::explore {
 
-const std::vector<std::string> widths_columns = {
-    "form", "pixels", "kind", "width", "cos_width", "rounding", "carry_in", "target_shade8_lsb", "bound_shade8_lsb",
-    "worst_found_shade8_lsb", "worst_psi_deg", "worst_na", "worst_nb", "cost_ge", "multipliers", "adders",
-    "register_bits", "table_bits", "target_deg", "bound_deg", "worst_found_deg", "bound_setup_shade8_lsb",
-    "bound_rounding_shade8_lsb", "bound_coefficient_shade8_lsb", "lines_searched", "note", "min_pixels", "worst_pixels",
-    "bound_pixels", "total_cost_ge", "patent_share", "setup_error_lsb", "setup_state_bits", "setup_coef_bits",
-    "setup_coef_exp_bits", "setup_guard_bits", "setup_units", "setup_cost_ge", "setup_clocks", "depth_levels", "clock_mhz",
-    "normals_per_s"};
+const std::vector<std::string> widths_columns = {"form",
+                                                 "pixels",
+                                                 "kind",
+                                                 "width",
+                                                 "cos_width",
+                                                 "rounding",
+                                                 "carry_in",
+                                                 "target_shade8_lsb",
+                                                 "bound_shade8_lsb",
+                                                 "worst_found_shade8_lsb",
+                                                 "worst_psi_deg",
+                                                 "worst_na",
+                                                 "worst_nb",
+                                                 "cost_ge",
+                                                 "multipliers",
+                                                 "adders",
+                                                 "register_bits",
+                                                 "table_bits",
+                                                 "target_deg",
+                                                 "bound_deg",
+                                                 "worst_found_deg",
+                                                 "bound_setup_shade8_lsb",
+                                                 "bound_rounding_shade8_lsb",
+                                                 "bound_coefficient_shade8_lsb",
+                                                 "lines_searched",
+                                                 "note",
+                                                 "min_pixels",
+                                                 "worst_pixels",
+                                                 "bound_pixels",
+                                                 "total_cost_ge",
+                                                 "patent_share",
+                                                 "setup_error_lsb",
+                                                 "setup_state_bits",
+                                                 "setup_coef_bits",
+                                                 "setup_coef_exp_bits",
+                                                 "setup_guard_bits",
+                                                 "setup_units",
+                                                 "setup_cost_ge",
+                                                 "setup_clocks",
+                                                 "depth_levels",
+                                                 "clock_mhz",
+                                                 "normals_per_s"};
 
 namespace {
 // A note may hold a comma: quote it as RFC 4180 does.
@@ -58,7 +92,8 @@ void write_widths_row(std::ostream& out, const WidthsRow& row) {
     out << ',';
     if (chosen) {
         const Cost& c = a.choice->cost;
-        out << a.choice->cost_ge << ',' << c.multipliers << ',' << c.adders << ',' << c.register_bits << ',' << c.table_bits;
+        out << a.choice->cost_ge << ',' << c.multipliers << ',' << c.adders << ',' << c.register_bits << ','
+            << c.table_bits;
     } else {
         out << ",,,,";
     }
@@ -71,7 +106,8 @@ void write_widths_row(std::ostream& out, const WidthsRow& row) {
     out << ',';
     if (bounded) {
         const ErrorBound& b = *a.choice->bound;
-        out << ref::shade8_levels * b.setup << ',' << ref::shade8_levels * b.rounding << ',' << ref::shade8_levels * b.coefficient;
+        out << ref::shade8_levels * b.setup << ',' << ref::shade8_levels * b.rounding << ','
+            << ref::shade8_levels * b.coefficient;
     } else {
         out << ",,";
     }

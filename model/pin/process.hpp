@@ -26,12 +26,9 @@ public:
     Trigger(const sc_core::sc_event& event) : event_(&event) {}      // NOLINT(google-explicit-constructor)
 
     void add_to(sc_core::sc_spawn_options& options) const {
-        if (port_)
-            options.set_sensitivity(port_);
-        else if (finder_)
-            options.set_sensitivity(finder_);
-        else
-            options.set_sensitivity(event_);
+        if (port_) options.set_sensitivity(port_);
+        else if (finder_) options.set_sensitivity(finder_);
+        else options.set_sensitivity(event_);
     }
 
 private:

@@ -29,7 +29,11 @@ public:
     // track_wraps: clock() also notes whether a multiplier or an adder wrapped (wrapped()), in the
     // same pass (64-bit configurations; 128-bit ones ask slice_step).
     ReferenceDatapath(const LineSetup& setup, const ArithConfig& arith, bool track_wraps = false)
-        : arith_(arith), code_step_(arith), cos_code_(setup.cos_code), track_wraps_(track_wraps), prev_(setup.n0),
+        : arith_(arith),
+          code_step_(arith),
+          cos_code_(setup.cos_code),
+          track_wraps_(track_wraps),
+          prev_(setup.n0),
           cur_(setup.n1) {
         step();
     }
@@ -80,7 +84,8 @@ private:
     void step_tracking_wraps() {
         wrapped_ = false;
         if (code_step_.narrow()) {
-            for (int i = 0; i < 3; ++i) next_[i] = code_step_.next_narrow_wrapped(prev_[i], cur_[i], cos_code_, wrapped_);
+            for (int i = 0; i < 3; ++i)
+                next_[i] = code_step_.next_narrow_wrapped(prev_[i], cur_[i], cos_code_, wrapped_);
             return;
         }
         for (int i = 0; i < 3; ++i) {

@@ -36,8 +36,8 @@ namespace {
 template <typename E>
 struct Names;
 #define NORMGEN_NAMES(E, A, a, B, b) \
-    template <>                      \
-    struct Names<E> {                \
+    template <> \
+    struct Names<E> { \
         static const char* name(E e) { return e == E::A ? (a) : (b); } \
     };
 NORMGEN_NAMES(FlipFlopSet, grounded, "grounded", inactive, "inactive")
@@ -52,16 +52,20 @@ template <typename E>
 E parse_two(const std::string& text, const char* field, E first, E second) {
     if (text == Names<E>::name(first)) return first;
     if (text == Names<E>::name(second)) return second;
-    throw FieldError({field}, std::string(field) + " must be " + Names<E>::name(first) + " or " + Names<E>::name(second) +
-                     ", got '" + text + "'");
+    throw FieldError({field}, std::string(field) + " must be " + Names<E>::name(first) + " or " +
+                                  Names<E>::name(second) + ", got '" + text + "'");
 }
 }  // namespace
 
 FlipFlopSet parse_flip_flop_set(const std::string& t) {
     return parse_two(t, "flip_flop_set", FlipFlopSet::grounded, FlipFlopSet::inactive);
 }
-Ff41Data parse_ff41_data(const std::string& t) { return parse_two(t, "ff41_data", Ff41Data::q_of_39, Ff41Data::inverted_q_of_39); }
-MuxSelect parse_mux_select(const std::string& t) { return parse_two(t, "mux_select", MuxSelect::text, MuxSelect::working); }
+Ff41Data parse_ff41_data(const std::string& t) {
+    return parse_two(t, "ff41_data", Ff41Data::q_of_39, Ff41Data::inverted_q_of_39);
+}
+MuxSelect parse_mux_select(const std::string& t) {
+    return parse_two(t, "mux_select", MuxSelect::text, MuxSelect::working);
+}
 StartEdge parse_start_edge(const std::string& t) {
     return parse_two(t, "start_edge", StartEdge::leading_falling, StartEdge::rising);
 }

@@ -24,8 +24,8 @@ void write_render_csv(std::ostream& out, const RenderImage& image, const HeaderK
             if (!p.covered) continue;
             out << x << ',' << y << ',' << p.span_pixels << ',' << p.span_t << ',';
             if (!std::isnan(p.truth)) put(out, p.truth);
-            for (const double value : {p.exact, p.device, p.linear_renorm, p.gouraud, std::fabs(p.device - p.exact),
-                                       p.err_normal_shade8}) {
+            for (const double value :
+                 {p.exact, p.device, p.linear_renorm, p.gouraud, std::fabs(p.device - p.exact), p.err_normal_shade8}) {
                 out << ',';
                 put(out, value);
             }

@@ -26,7 +26,9 @@ bool readable(std::uint32_t a) { return a != reg::control; }
 bool writable(std::uint32_t a) { return a == reg::control || is_input(a); }
 
 // Bits 31:0 (half 0) or 63:32 (half 1) of a 64-bit register.
-std::uint32_t half_of(std::uint64_t value, std::uint32_t half) { return static_cast<std::uint32_t>(value >> (32 * half)); }
+std::uint32_t half_of(std::uint64_t value, std::uint32_t half) {
+    return static_cast<std::uint32_t>(value >> (32 * half));
+}
 void set_half(std::uint64_t& value, std::uint32_t half, std::uint32_t bits) {
     const unsigned shift = 32 * half;
     value = (value & ~(std::uint64_t{0xFFFFFFFF} << shift)) | (std::uint64_t{bits} << shift);
@@ -49,7 +51,9 @@ void store_le64(unsigned char* p, std::uint64_t v) {
 }  // namespace
 
 RegisterTarget::RegisterTarget(sc_core::sc_module_name name, const DeviceConfig& config, std::uint64_t fifo_depth)
-    : sc_module(name), socket("socket"), config_(config),
+    : sc_module(name),
+      socket("socket"),
+      config_(config),
       fifo_depth_(fifo_depth ? fifo_depth : std::uint64_t{1} << config.counter_width) {
     config_.validate();
     socket.register_b_transport(this, &RegisterTarget::b_transport);
@@ -62,12 +66,14 @@ tlm_response_status RegisterTarget::check(const tlm::tlm_generic_payload& tx) co
     // The window is read from its start only: its records are the FIFO, not memory.
     if (!mapped(a) || a % word || (block && a != reg::result_block)) return tlm::TLM_ADDRESS_ERROR_RESPONSE;
     const auto a32 = static_cast<std::uint32_t>(a);
-    if (tx.is_read() ? !readable(a32) : tx.is_write() && (block || !writable(a32))) return tlm::TLM_COMMAND_ERROR_RESPONSE;
+    if (tx.is_read() ? !readable(a32) : tx.is_write() && (block || !writable(a32)))
+        return tlm::TLM_COMMAND_ERROR_RESPONSE;
     if (tx.get_command() == tlm::TLM_IGNORE_COMMAND) return tlm::TLM_OK_RESPONSE;
     if (!tx.get_data_ptr()) return tlm::TLM_GENERIC_ERROR_RESPONSE;
     // One whole register, or whole records of the window, per transaction; no streaming.
     const unsigned int length = tx.get_data_length();
-    const bool length_ok = block ? length > 0 && length % reg::block_record == 0 && length <= reg::block_size : length == word;
+    const bool length_ok =
+        block ? length > 0 && length % reg::block_record == 0 && length <= reg::block_size : length == word;
     if (!length_ok || tx.get_streaming_width() < length) return tlm::TLM_BURST_ERROR_RESPONSE;
     if (const unsigned char* be = tx.get_byte_enable_ptr()) {
         const unsigned int be_length = tx.get_byte_enable_length();
@@ -92,12 +98,9 @@ void RegisterTarget::answer(tlm::tlm_generic_payload& tx, sc_time& delay) {
     }
     const auto address = static_cast<std::uint32_t>(tx.get_address());
     synchronise(delay);
-    if (address == reg::result_block)
-        response = read_block(tx.get_data_ptr(), tx.get_data_length());
-    else if (tx.is_read())
-        store_le(tx.get_data_ptr(), read_register(address, delay));
-    else
-        response = write_register(address, load_le(tx.get_data_ptr()), delay);
+    if (address == reg::result_block) response = read_block(tx.get_data_ptr(), tx.get_data_length());
+    else if (tx.is_read()) store_le(tx.get_data_ptr(), read_register(address, delay));
+    else response = write_register(address, load_le(tx.get_data_ptr()), delay);
     tx.set_response_status(response);
 }
 
@@ -183,10 +186,8 @@ tlm_response_status RegisterTarget::write_register(std::uint32_t a, std::uint32_
         strobes_ = 0;
     }
     if (value & control_bits::pop) {
-        if (fifo_.empty())
-            sticky_ |= status_bits::fifo_underflow;
-        else
-            fifo_.pop_front();
+        if (fifo_.empty()) sticky_ |= status_bits::fifo_underflow;
+        else fifo_.pop_front();
     }
     if (!(value & control_bits::start)) return tlm::TLM_OK_RESPONSE;
     if (line_active() || busy_pin()) {
@@ -200,16 +201,11 @@ tlm_response_status RegisterTarget::write_register(std::uint32_t a, std::uint32_
 
 bool RegisterTarget::write_input(std::uint32_t a, std::uint32_t value) {
     const std::uint32_t half = (a / word) % 2;
-    if (in_block(a, reg::n0_base))
-        set_half(n0_[(a - reg::n0_base) / 8], half, value);
-    else if (in_block(a, reg::n1_base))
-        set_half(n1_[(a - reg::n1_base) / 8], half, value);
-    else if (a == reg::cos_lo || a == reg::cos_hi)
-        set_half(cos_, a == reg::cos_hi, value);
-    else if (a == reg::count)
-        count_ = value;
-    else
-        return false;
+    if (in_block(a, reg::n0_base)) set_half(n0_[(a - reg::n0_base) / 8], half, value);
+    else if (in_block(a, reg::n1_base)) set_half(n1_[(a - reg::n1_base) / 8], half, value);
+    else if (a == reg::cos_lo || a == reg::cos_hi) set_half(cos_, a == reg::cos_hi, value);
+    else if (a == reg::count) count_ = value;
+    else return false;
     return true;
 }
 

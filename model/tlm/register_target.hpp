@@ -22,8 +22,8 @@ namespace normgen::tlm_model {
 // In the order of a RESULT_BLOCK record (X, Y, Z, t), so that on a little-endian host a burst
 // is the FIFO's bytes.
 struct ResultEntry {
-    std::array<ref::code_t, 3> code{};     // pins 24-26 at 34's rising edge
-    long long t = 0;                       // pixel index: the first strobe of a line is N(2)
+    std::array<ref::code_t, 3> code{};  // pins 24-26 at 34's rising edge
+    long long t = 0;  // pixel index: the first strobe of a line is N(2)
 };
 
 // The result FIFO: a vector read from a moving head, so a push is a store and a pop an increment
@@ -94,13 +94,13 @@ protected:
     // `delay` is the initiator's annotation (access time = sc_time_stamp() + delay); on return it
     // holds the time the access completes (a model annotates, a transactor waits).
     virtual void synchronise(sc_core::sc_time& delay) = 0;  // bring the state to the access time
-    virtual bool busy_pin() const = 0;                      // pin 35 now
-    virtual bool line_active() const = 0;                   // a START is accepted and 35 has not fallen
+    virtual bool busy_pin() const = 0;  // pin 35 now
+    virtual bool line_active() const = 0;  // a START is accepted and 35 has not fallen
     // Called only while no line is active and 35 = 0; `line` holds the input registers.
     virtual tlm::tlm_response_status start_line(const ref::LineSetup& line, sc_core::sc_time& delay) = 0;
     virtual void reset_device(sc_core::sc_time& delay) = 0;  // the pulse on 33; the base then clears
     virtual void wait_for_result(sc_core::sc_time& delay) = 0;  // until a normal is in the FIFO or the line is over
-    virtual void wait_for_idle(sc_core::sc_time& delay) = 0;    // until the line is over
+    virtual void wait_for_idle(sc_core::sc_time& delay) = 0;  // until the line is over
     virtual bool timed_out() const { return false; }
     virtual void synchronise_debug() {}  // debug reads: bring the state up to sc_time_stamp()
 
@@ -140,7 +140,7 @@ private:
     tlm::tlm_response_status read_block(unsigned char* data, unsigned int length);  // pops length / 32 normals
     bool peek_block(std::uint32_t offset, std::uint32_t& value) const;  // false: no normal there
     tlm::tlm_response_status write_register(std::uint32_t address, std::uint32_t value, sc_core::sc_time& delay);
-    std::uint32_t peek(std::uint32_t address) const;          // no side effects (debug, and reads after a stall)
+    std::uint32_t peek(std::uint32_t address) const;  // no side effects (debug, and reads after a stall)
     bool write_input(std::uint32_t address, std::uint32_t value);  // false: not an input register
     std::uint32_t status() const;
     ref::LineSetup line_inputs() const;

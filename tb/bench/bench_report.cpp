@@ -60,7 +60,8 @@ double time_exponent(const std::vector<const Fields*>& rows, double from) {
     for (const Fields* row : rows) {
         const double x = number(*row, "normals").value_or(0), y = number(*row, "run_s").value_or(0);
         if (x < from || y <= 0) continue;
-        n += 1, sx += std::log(x), sy += std::log(y), sxx += std::log(x) * std::log(x), sxy += std::log(x) * std::log(y);
+        n += 1, sx += std::log(x), sy += std::log(y), sxx += std::log(x) * std::log(x),
+            sxy += std::log(x) * std::log(y);
     }
     return n < 2 ? NAN : (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
@@ -94,19 +95,21 @@ void print_targets(std::ostream& out, const BenchResults& r) {
         << verdict(pin / vcd <= 5) << '\n'
         << "  TLM >= 30 % of native: " << 100 * tlm / native << " % -> " << verdict(tlm >= 0.3 * native)
         << "; with quantum keeper " << 100 * tlm_qk / native << " % -> " << verdict(tlm_qk >= 0.3 * native) << '\n'
-        << "  TLM >= 100x pin-level: " << tlm / pin << "x -> " << verdict(tlm >= 100 * pin)
-        << "; with quantum keeper " << tlm_qk / pin << "x -> " << verdict(tlm_qk >= 100 * pin) << '\n';
+        << "  TLM >= 100x pin-level: " << tlm / pin << "x -> " << verdict(tlm >= 100 * pin) << "; with quantum keeper "
+        << tlm_qk / pin << "x -> " << verdict(tlm_qk >= 100 * pin) << '\n';
 }
 
 // The lane engine's targets (docs/performance.md), as ratios of medians of the same run.
 void print_ratios(std::ostream& out, const BenchResults& r) {
     const Fields f = ratios(r);
     const auto get = [&f](const char* key) { return number(f, key).value_or(NAN); };
-    out << std::fixed << std::setprecision(3) << "targets (docs/performance.md; ratios of medians in this run, reported, not asserted):\n"
+    out << std::fixed << std::setprecision(3)
+        << "targets (docs/performance.md; ratios of medians in this run, reported, not asserted):\n"
         << "  native >= 0.5 x limit: " << get("native_over_limit") << " -> " << verdict(get("native_over_limit") >= 0.5)
         << '\n'
-        << std::setprecision(1) << "  tlm >= 100 x pin: " << get("tlm_over_pin") << " -> " << verdict(get("tlm_over_pin") >= 100)
-        << "; tlm_qk " << get("tlm_qk_over_pin") << " -> " << verdict(get("tlm_qk_over_pin") >= 100) << '\n'
+        << std::setprecision(1) << "  tlm >= 100 x pin: " << get("tlm_over_pin") << " -> "
+        << verdict(get("tlm_over_pin") >= 100) << "; tlm_qk " << get("tlm_qk_over_pin") << " -> "
+        << verdict(get("tlm_qk_over_pin") >= 100) << '\n'
         << "  pin >= limit / 180: limit / pin = " << 1 / get("pin_over_limit") << " -> "
         << verdict(get("pin_over_limit") >= 1.0 / 180) << '\n'
         << std::setprecision(3) << "  pin_vcd >= 0.2 x pin: " << get("pin_vcd_over_pin") << " -> "
@@ -130,8 +133,7 @@ void print_scaling(std::ostream& out, const BenchResults& r, const std::string& 
     const double exponent = time_exponent(rows, 1e4);
     out << std::setprecision(1) << "  peak RSS grows " << grown_kb << " KB from " << text(first, key) << " to "
         << text(last, key) << " " << key << " (" << 1024 * grown_kb / more << " bytes per one more)";
-    if (group == "scale_pixels")
-        out << " -> memory constant in line length " << verdict(1024 * grown_kb / more < 8);
+    if (group == "scale_pixels") out << " -> memory constant in line length " << verdict(1024 * grown_kb / more < 8);
     out << std::setprecision(3) << "\n  run time ~ normals^" << exponent << " over runs of >= 1e4 normals";
     if (group == "scale_pixels") out << " -> time linear in n " << verdict(std::fabs(exponent - 1) < 0.1);
     out << '\n';
@@ -143,7 +145,7 @@ Fields ratios(const BenchResults& r) {
     const double limit = median("limit"), native = median("native"), tlm = median("tlm"), tlm_qk = median("tlm_qk");
     const double pin = median("pin"), vcd = median("pin_vcd"), delays = median("pin_delays"), rtl = median("rtl");
     const auto ratio = [](double a, double b) { return json_number(a / b); };
-    return {{"native_over_limit", ratio(native, limit)}, {"tlm_over_native", ratio(tlm, native)},
+    return {{"native_over_limit", ratio(native, limit)},   {"tlm_over_native", ratio(tlm, native)},
             {"tlm_qk_over_native", ratio(tlm_qk, native)}, {"tlm_over_pin", ratio(tlm, pin)},
             {"tlm_qk_over_pin", ratio(tlm_qk, pin)},       {"pin_over_limit", ratio(pin, limit)},
             {"pin_over_native", ratio(pin, native)},       {"pin_vcd_over_pin", ratio(vcd, pin)},
@@ -153,7 +155,8 @@ Fields ratios(const BenchResults& r) {
 void write_results(const std::filesystem::path& dir, const BenchResults& r) {
     std::ofstream json(dir / "sim_bench.json");
     json << "{\"machine\": " << to_json(r.machine) << ",\n \"ratios\": " << to_json(ratios(r)) << ",\n \"runs\": [\n";
-    for (std::size_t i = 0; i < r.rows.size(); ++i) json << "  " << to_json(r.rows[i]) << (i + 1 < r.rows.size() ? ",\n" : "\n");
+    for (std::size_t i = 0; i < r.rows.size(); ++i)
+        json << "  " << to_json(r.rows[i]) << (i + 1 < r.rows.size() ? ",\n" : "\n");
     json << " ]}\n";
     std::ofstream csv(dir / "sim_bench.csv");
     for (const auto& [key, value] : r.machine) csv << "# " << key << '=' << text(r.machine, key) << '\n';

@@ -48,8 +48,9 @@ const char* const help =
     "                     pin, pin_vcd, pin_delays, rtl\n"
     "Exit status: 0 every case ran clean and bit-exact, 1 a case failed, 2 bad input.\n";
 
-const std::set<std::string> value_options{"--out", "--pixels", "--lines", "--vcd-lines", "--repeat", "--seed",
-                                          "--quantum-ns", "--max-scaling-lines", "--case"};
+const std::set<std::string> value_options{"--out",    "--pixels", "--lines",      "--vcd-lines",
+                                          "--repeat", "--seed",   "--quantum-ns", "--max-scaling-lines",
+                                          "--case"};
 
 CaseRequest parse_request(const cli::CommandLine& o) {
     CaseRequest r;
@@ -67,7 +68,8 @@ int run_child_case(const cli::CommandLine& o) {
     r.name = o.text("--case", "");
     const auto& names = case_names();
     if (std::find(names.begin(), names.end(), r.name) == names.end())
-        throw InputError("--case must be one of limit, native, tlm, tlm_qk, pin, pin_vcd, pin_delays, rtl, got '" + r.name + "'");
+        throw InputError("--case must be one of limit, native, tlm, tlm_qk, pin, pin_vcd, pin_delays, rtl, got '" +
+                         r.name + "'");
     const CaseResult c = run_case(r);
     const auto num = [](double v) { return json_number(v); };
     const auto per = [](double count, double s) { return json_number(s > 0 ? count / s : NAN); };
@@ -159,8 +161,8 @@ public:
 private:
     void measure(const std::string& group, const std::string& name, long long pixels, long long lines, long long k) {
         const ChildRun child = run_self({"--case", name, "--pixels", std::to_string(pixels), "--lines",
-                                         std::to_string(lines), "--seed", std::to_string(request_.seed),
-                                         "--quantum-ns", json_number(request_.quantum_ns), "--out", out_dir_.string()});
+                                         std::to_string(lines), "--seed", std::to_string(request_.seed), "--quantum-ns",
+                                         json_number(request_.quantum_ns), "--out", out_dir_.string()});
         Fields row{{"group", json_string(group)}, {"repeat", json_number(static_cast<double>(k))}};
         if (child.last_json_line.empty()) {
             row.insert(row.end(), {{"case", json_string(name)},
@@ -176,8 +178,8 @@ private:
         const bool failed = child.exit_status != 0 || child.last_json_line.empty();
         failures_ += failed ? 1 : 0;
         std::cout << std::left << std::setw(13) << group << std::setw(11) << name << " n=" << std::setw(6) << pixels
-                  << " lines=" << std::setw(6) << lines << std::right << std::fixed << std::setprecision(3)
-                  << " run " << std::setw(8) << number(row, "run_s").value_or(NAN) << " s " << std::scientific
+                  << " lines=" << std::setw(6) << lines << std::right << std::fixed << std::setprecision(3) << " run "
+                  << std::setw(8) << number(row, "run_s").value_or(NAN) << " s " << std::scientific
                   << std::setprecision(3) << std::setw(11) << number(row, "normals_per_s").value_or(NAN)
                   << " normals/s " << std::setw(8) << child.max_rss_kb << " KB peak"
                   << (failed ? "  FAILED (exit " + std::to_string(child.exit_status) + ")" : "") << std::endl;

@@ -37,7 +37,8 @@ void query(const char* name, tb::WidthsOptions request) {
     std::printf("%-44s 3..n: %6.1f s wall %6.1f s CPU", name, domain.wall, domain.cpu);
     if (one_n) {
         const Seconds exact = run(request);
-        std::printf("   n only: %6.1f s wall %6.1f s CPU   ratio %.2f (CPU)", exact.wall, exact.cpu, domain.cpu / exact.cpu);
+        std::printf("   n only: %6.1f s wall %6.1f s CPU   ratio %.2f (CPU)", exact.wall, exact.cpu,
+                    domain.cpu / exact.cpu);
     }
     std::printf("\n");
 }

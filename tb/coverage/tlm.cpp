@@ -9,9 +9,24 @@ namespace reg = tlm_model::reg;
 
 namespace {
 // The register an address falls in, as its index in `register_names`.
-const std::vector<std::string> register_names{"id", "config_widths", "config_variant", "fifo_depth", "control_start",
-                                              "control_reset", "control_pop", "status", "strobes", "done", "n0", "n1",
-                                              "cos", "count", "wait_result", "result", "result_index", "result_block"};
+const std::vector<std::string> register_names{"id",
+                                              "config_widths",
+                                              "config_variant",
+                                              "fifo_depth",
+                                              "control_start",
+                                              "control_reset",
+                                              "control_pop",
+                                              "status",
+                                              "strobes",
+                                              "done",
+                                              "n0",
+                                              "n1",
+                                              "cos",
+                                              "count",
+                                              "wait_result",
+                                              "result",
+                                              "result_index",
+                                              "result_block"};
 
 double register_index(std::uint32_t a, std::uint32_t value) {
     if (a >= reg::result_block) return 17;
@@ -36,10 +51,11 @@ void register_bins(Coverpoint& cp, const std::vector<std::string>& which) {
 
 Covergroup make_tlm() {
     Covergroup g("tlm");
-    register_bins(g.coverpoint("read"), {"id", "config_widths", "config_variant", "fifo_depth", "status", "strobes",
-                                         "done", "n0", "n1", "cos", "count", "wait_result", "result", "result_index",
-                                         "result_block"});
-    register_bins(g.coverpoint("written"), {"control_start", "control_reset", "control_pop", "n0", "n1", "cos", "count"});
+    register_bins(g.coverpoint("read"),
+                  {"id", "config_widths", "config_variant", "fifo_depth", "status", "strobes", "done", "n0", "n1",
+                   "cos", "count", "wait_result", "result", "result_index", "result_block"});
+    register_bins(g.coverpoint("written"),
+                  {"control_start", "control_reset", "control_pop", "n0", "n1", "cos", "count"});
     g.coverpoint("fifo").enumerated({"empty", "partial", "full", "overflowed"});
     const double burst = reg::block_size / reg::block_record;
     g.coverpoint("result_block_records").value("1", 1).range("2_to_127", 2, burst - 1).value("128", burst);

@@ -23,7 +23,8 @@ void TlmMonitor::write(const tlm_model::RegisterAccess& access) {
             sample_tlm_block(tx.get_data_length() / reg::block_record);
         } else {
             const unsigned char* d = tx.get_data_ptr();
-            value = std::uint32_t{d[0]} | std::uint32_t{d[1]} << 8 | std::uint32_t{d[2]} << 16 | std::uint32_t{d[3]} << 24;
+            value =
+                std::uint32_t{d[0]} | std::uint32_t{d[1]} << 8 | std::uint32_t{d[2]} << 16 | std::uint32_t{d[3]} << 24;
         }
         sample_tlm_access(tx.is_write(), address, value);
         if (tx.is_write() && address == reg::control && value & tlm_model::control_bits::start)

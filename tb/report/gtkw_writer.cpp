@@ -217,7 +217,9 @@ std::string gtkw_session(const std::string& vcd_path, const DeviceConfig& config
     s.end_group("Codes");
 
     const TimeWindow window = opening_window(first, end_ps, view);
-    const auto marker = [](const std::optional<std::uint64_t>& t) { return t ? std::to_string(*t) : std::string("-1"); };
+    const auto marker = [](const std::optional<std::uint64_t>& t) {
+        return t ? std::to_string(*t) : std::string("-1");
+    };
     std::ostringstream out;
     out << "[*] GTKWave save file written by normgen run (docs/timing.md)\n"
         << "[dumpfile] \"" << vcd << "\"\n"

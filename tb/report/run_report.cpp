@@ -21,7 +21,8 @@ void print_scoreboard(std::ostream& out, const tb::ScoreboardSummary& s) {
     out << "scoreboard: " << s.lines << " line(s), " << s.normals << " normals, " << s.mismatches
         << " mismatches against the reference; wraps: " << s.result_overflows << " wrong components, "
         << s.product_overflows << " products, " << s.adder_overflows << " sums";
-    if (s.first_overflow_t) out << ", first at pixel t=" << *s.first_overflow_t << " (" << s.first_overflow_blocks << ")";
+    if (s.first_overflow_t)
+        out << ", first at pixel t=" << *s.first_overflow_t << " (" << s.first_overflow_blocks << ")";
     out << "\n";
 }
 
@@ -44,7 +45,8 @@ void print_run_preamble(std::ostream& out, const DeviceConfig& config, const pin
     if (delays) print_delays(out, *delays);
 }
 
-void print_run_report(std::ostream& out, const DeviceConfig& config, const RunOutcome& o, const RunReportLayout& layout) {
+void print_run_report(std::ostream& out, const DeviceConfig& config, const RunOutcome& o,
+                      const RunReportLayout& layout) {
     if (o.shown) {
         const ref::LineRecord& record = o.records[*o.shown];
         print_setup(out, record);

@@ -53,21 +53,21 @@ void print_normals(std::ostream& out, const ref::LineRecord& rec, std::size_t ma
 
 void print_accuracy(std::ostream& out, const ref::LineRecord& rec) {
     const long long at = rec.max_shade8_t();
-    out << format("accuracy vs ideal slerp (t = 2..n-1): max %.3g shade LSB (8-bit)%s, max %.3e deg, rms %.3e deg, "
-                  "max ||N|-1| %.3e, overflows %lld; register: max %.2f LSB of W=%d\n",
-                  rec.max_shade8(), at >= 0 ? format(" at t = %lld", at).c_str() : "", rec.max_angle_deg(),
-                  rec.rms_angle_deg(), rec.max_norm_error(), rec.overflow_count(), rec.max_lsb(), rec.config.arith.width);
+    out << format(
+        "accuracy vs ideal slerp (t = 2..n-1): max %.3g shade LSB (8-bit)%s, max %.3e deg, rms %.3e deg, "
+        "max ||N|-1| %.3e, overflows %lld; register: max %.2f LSB of W=%d\n",
+        rec.max_shade8(), at >= 0 ? format(" at t = %lld", at).c_str() : "", rec.max_angle_deg(), rec.rms_angle_deg(),
+        rec.max_norm_error(), rec.overflow_count(), rec.max_lsb(), rec.config.arith.width);
 }
 
 void print_line_table(std::ostream& out, const std::vector<ref::LineRecord>& records) {
-    out << "lines: " << records.size()
-        << "\n  line  psi_deg      max_shade8  max_angle_deg  reg_lsb    N_A -> N_B\n";
+    out << "lines: " << records.size() << "\n  line  psi_deg      max_shade8  max_angle_deg  reg_lsb    N_A -> N_B\n";
     for (std::size_t k = 0; k < records.size(); ++k) {
         const ref::LineRecord& r = records[k];
         const ref::Vec3 a = r.setup.na, b = r.setup.nb;
         out << format("  %-5zu %-12.6g %-11.3g %-14.3e %-10.2f %.6g,%.6g,%.6g -> %.6g,%.6g,%.6g\n", k + 1,
-                      r.setup.psi * 180 / M_PI, r.max_shade8(), r.max_angle_deg(), r.max_lsb(), a.x, a.y, a.z, b.x,
-                      b.y, b.z);
+                      r.setup.psi * 180 / M_PI, r.max_shade8(), r.max_angle_deg(), r.max_lsb(), a.x, a.y, a.z, b.x, b.y,
+                      b.z);
     }
 }
 
@@ -84,10 +84,11 @@ void print_verdict(std::ostream& out, const std::vector<ref::LineRecord>& record
     }
     const auto& a = worst->config.arith;
     const bool above = worst->max_shade8() > target_shade8;
-    out << format("verdict: worst %.3g shade LSB at t = %lld%s (worst angle %.3g deg): %s the %g target (--target-shade8)",
-                  worst->max_shade8(), worst->max_shade8_t(),
-                  records.size() > 1 ? format(" of line %zu", worst_line).c_str() : "", worst->max_angle_deg(),
-                  above ? "above" : "within", target_shade8);
+    out << format(
+        "verdict: worst %.3g shade LSB at t = %lld%s (worst angle %.3g deg): %s the %g target (--target-shade8)",
+        worst->max_shade8(), worst->max_shade8_t(),
+        records.size() > 1 ? format(" of line %zu", worst_line).c_str() : "", worst->max_angle_deg(),
+        above ? "above" : "within", target_shade8);
     if (above)
         out << format("; what W=%d, C=%d give on %lld pixels ('normgen widths --pixels %lld' chooses widths)", a.width,
                       a.cos_width, worst->setup.pixels, worst->setup.pixels);

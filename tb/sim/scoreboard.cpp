@@ -48,12 +48,12 @@ void Scoreboard::check_overflow(const ref::ReferenceNormal& expected) {
         summary_.first_overflow_t = expected.t;
         summary_.first_overflow_blocks = blocks;
     }
-    const std::string where = "pixel t=" + std::to_string(expected.t) + ": " + blocks + " wrapped at W=" +
-                              std::to_string(config_.arith.width) + ": ";
-    if (wrong.empty())
-        errors_.warning("wrap", where + "the adder's wrap undoes the product's, N(t) is right");
+    const std::string where = "pixel t=" + std::to_string(expected.t) + ": " + blocks +
+                              " wrapped at W=" + std::to_string(config_.arith.width) + ": ";
+    if (wrong.empty()) errors_.warning("wrap", where + "the adder's wrap undoes the product's, N(t) is right");
     else
-        errors_.warning("overflow", where + "N(t)." + wrong + " differs from an unbounded datapath (the device's wrap, kept)");
+        errors_.warning("overflow",
+                        where + "N(t)." + wrong + " differs from an unbounded datapath (the device's wrap, kept)");
 }
 
 void Scoreboard::on_strobe(const Strobe& strobe) {
@@ -89,10 +89,8 @@ void Scoreboard::on_strobe(const Strobe& strobe) {
         summary_.max_norm_error = std::max(summary_.max_norm_error, std::fabs(row.error.norm_error));
     }
     if (!keep_records_) return;
-    if (current_.summarised)
-        current_.stats.add(row);
-    else
-        current_.rows.push_back(row);
+    if (current_.summarised) current_.stats.add(row);
+    else current_.rows.push_back(row);
 }
 
 void Scoreboard::end_line(LineEnd) {

@@ -38,10 +38,12 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
       protocol_checker_("protocol_checker", o.clock_period),
       scoreboard_(o.config, o.keep_records, o.keep_rows, o.model == DeviceModel::rtl ? "rtl" : "pin") {
     pins_.bind(pin_device_ ? static_cast<sc_core::sc_module&>(*pin_device_) : *rtl_device_);
-    for (sc_core::sc_module* user : std::initializer_list<sc_core::sc_module*>{&driver_, &monitor_, &checker_, &protocol_checker_})
+    for (sc_core::sc_module* user :
+         std::initializer_list<sc_core::sc_module*>{&driver_, &monitor_, &checker_, &protocol_checker_})
         pins_.bind(*user);
     clock_.clock(pins_.pin_32_clock);
-    coverage::sample_configuration(o.config, o.model == DeviceModel::rtl ? coverage::DeviceSlot::rtl : coverage::DeviceSlot::pin);
+    coverage::sample_configuration(o.config,
+                                   o.model == DeviceModel::rtl ? coverage::DeviceSlot::rtl : coverage::DeviceSlot::pin);
     coverage::sample_delay_profile(o.delays, o.config.arith.width);
 
     driver_.set_clock(clock_);
@@ -59,13 +61,12 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
     if (std::ostream* vcd = vcd_file_ ? vcd_file_.get() : o.vcd_stream) {
         vcd_ = std::make_unique<trace::VcdWriter>(*vcd);
         vcd_->set_time_unit(1, sc_core::SC_PS);
-        if (pin_device_)
-            pin::trace_device(vcd_.get(), *pin_device_, pins_);
-        else
-            pin::trace_pins(vcd_.get(), o.config, pins_);
+        if (pin_device_) pin::trace_device(vcd_.get(), *pin_device_, pins_);
+        else pin::trace_pins(vcd_.get(), o.config, pins_);
         if (o.vcd_decimal_copies)
-            vcd_->add_decimal_copies([&o](const std::string& name) { return trace::bus_format(name, o.config).fraction; },
-                                     trace::decimal_copy_suffix);
+            vcd_->add_decimal_copies(
+                [&o](const std::string& name) { return trace::bus_format(name, o.config).fraction; },
+                trace::decimal_copy_suffix);
     }
 }
 
@@ -95,9 +96,8 @@ void Testbench::start_of_simulation() {
 
 RunResult Testbench::run() {
     const sc_core::sc_time per_line_loads = 12 * (options_.timing.pulse + options_.timing.hold + options_.timing.setup);
-    const sc_core::sc_time budget =
-        static_cast<double>(budget_cycles_) * options_.clock_period +
-        static_cast<double>(budget_cycles_) * per_line_loads / 16.0;
+    const sc_core::sc_time budget = static_cast<double>(budget_cycles_) * options_.clock_period +
+                                    static_cast<double>(budget_cycles_) * per_line_loads / 16.0;
     sc_core::sc_start(budget);
     restore_main_stack_bounds();
     if (vcd_) vcd_->close();  // its last time stamp is where the run ended

@@ -62,12 +62,14 @@ struct ExampleInitiator : sc_core::sc_module {
         if (tx.is_response_error()) SC_REPORT_FATAL("example", tx.get_response_string().c_str());
         std::vector<std::array<std::int64_t, 4>> records(count);
         for (std::size_t i = 0; i < data.size(); ++i)
-            records[i / reg::block_record][i % reg::block_record / 8] |= static_cast<std::int64_t>(data[i]) << (8 * (i % 8));
+            records[i / reg::block_record][i % reg::block_record / 8] |= static_cast<std::int64_t>(data[i])
+                                                                         << (8 * (i % 8));
         return records;
     }
 
     void load_and_start() {
-        normgen::tlm_model::write_line_setup(line, [this](std::uint32_t offset, std::uint32_t value) { write(offset, value); });
+        normgen::tlm_model::write_line_setup(
+            line, [this](std::uint32_t offset, std::uint32_t value) { write(offset, value); });
         write(reg::control, control::start);
     }
 
@@ -92,7 +94,8 @@ struct ExampleInitiator : sc_core::sc_module {
         const auto burst = read_block(again);
         std::cout << "again: " << burst.size() << " normals in one RESULT_BLOCK read, "
                   << (sc_core::sc_time_stamp() - start) << " after START\n";
-        passed = strobes == normals.size() && normals.size() == static_cast<std::size_t>(line.pixels - 2) && burst == normals;
+        passed = strobes == normals.size() && normals.size() == static_cast<std::size_t>(line.pixels - 2) &&
+                 burst == normals;
         sc_core::sc_stop();
     }
 };

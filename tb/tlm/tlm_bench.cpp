@@ -36,8 +36,9 @@ TlmBench::TlmBench(sc_core::sc_module_name name, const TlmBenchOptions& o, const
 void TlmBench::add_line(const TlmLine& line) {
     for (auto& i : initiators_) i->add_line(line);
     const tlm_model::ClockTimeline clock(options_.clock_period);
-    const long long cycles = tlm_model::strobes_for_count(static_cast<std::uint64_t>(line.setup.counter),
-                                                          options_.config.counter_width) + 16;
+    const long long cycles =
+        tlm_model::strobes_for_count(static_cast<std::uint64_t>(line.setup.counter), options_.config.counter_width) +
+        16;
     budget_ += line.gap + line.reset_after.value_or(sc_core::SC_ZERO_TIME) +
                tlm_model::start_command_duration(options_.timing) + tlm_model::reset_command_duration(options_.timing) +
                static_cast<double>(cycles) * clock.cycle();

@@ -24,7 +24,8 @@ DecimalFormat decimal_format(int fraction_bits) {
 
 // By hand, not printf: the VCD writes one copy per change of every fixed-point bus.
 std::size_t write_decimal(long code, const DecimalFormat& format, char* out) {
-    const unsigned long magnitude = code < 0 ? 0ul - static_cast<unsigned long>(code) : static_cast<unsigned long>(code);
+    const unsigned long magnitude =
+        code < 0 ? 0ul - static_cast<unsigned long>(code) : static_cast<unsigned long>(code);
     // round(|code| 10^d / 2^f) in 64 bits when the product fits, else in 128.
     unsigned long long whole, part;
     if (magnitude < (1ul << 32) && format.scale < (1ull << 31)) {

@@ -9,7 +9,6 @@
 #include <sstream>
 #include <utility>
 
-
 namespace normgen::trace {
 
 namespace {
@@ -72,22 +71,27 @@ void VcdWriter::close() {
 }
 
 void VcdWriter::trace(const bool& object, const std::string& name) { add(&object, Kind::bit, 1, name); }
-void VcdWriter::trace(const long& object, const std::string& name, int width) { add(&object, Kind::signed_bus, width, name); }
+void VcdWriter::trace(const long& object, const std::string& name, int width) {
+    add(&object, Kind::signed_bus, width, name);
+}
 void VcdWriter::trace(const unsigned long& object, const std::string& name, int width) {
     add(&object, Kind::unsigned_bus, width, name);
 }
 
 unsigned long VcdWriter::value_of(const Trace& t) {
-    return t.kind == Kind::bit ? (*static_cast<const bool*>(t.object) ? 1 : 0) : *static_cast<const unsigned long*>(t.object);
+    return t.kind == Kind::bit ? (*static_cast<const bool*>(t.object) ? 1 : 0)
+                               : *static_cast<const unsigned long*>(t.object);
 }
 
 void VcdWriter::add(const void* object, Kind kind, int width, const std::string& name) {
     if (width < 1 || width > 64) {
-        SC_REPORT_ERROR(report_type, ("'" + name + "' has " + std::to_string(width) + " bits, not 1..64: not traced").c_str());
+        SC_REPORT_ERROR(report_type,
+                        ("'" + name + "' has " + std::to_string(width) + " bits, not 1..64: not traced").c_str());
         return;
     }
     if (initialized_) {
-        SC_REPORT_ERROR(report_type, ("'" + name + "': no traces can be added once the simulation has started").c_str());
+        SC_REPORT_ERROR(report_type,
+                        ("'" + name + "': no traces can be added once the simulation has started").c_str());
         return;
     }
     const std::string id = identifier(traces_.size());
@@ -95,7 +99,8 @@ void VcdWriter::add(const void* object, Kind kind, int width, const std::string&
     traces_.back().old = value_of(traces_.back());
 }
 
-void VcdWriter::add_decimal_copies(const std::function<int(const std::string&)>& fraction_of, const std::string& suffix) {
+void VcdWriter::add_decimal_copies(const std::function<int(const std::string&)>& fraction_of,
+                                   const std::string& suffix) {
     if (initialized_) {
         SC_REPORT_ERROR(report_type, "no decimal copies can be added once the simulation has started");
         return;
@@ -111,14 +116,17 @@ void VcdWriter::add_decimal_copies(const std::function<int(const std::string&)>&
 }
 
 void VcdWriter::untraced(const std::string& name) {
-    SC_REPORT_ERROR(report_type, ("'" + name + "': normgen's VCD writer traces bool, long and unsigned long only").c_str());
+    SC_REPORT_ERROR(report_type,
+                    ("'" + name + "': normgen's VCD writer traces bool, long and unsigned long only").c_str());
 }
 
 void VcdWriter::set_time_unit(double v, sc_core::sc_time_unit tu) {
     const sc_core::sc_time unit(v, tu);
     const auto fs = static_cast<std::uint64_t>(unit.to_seconds() * 1e15 + 0.5);
     if (initialized_ || unit_text(fs).empty() || unit < sc_core::sc_get_time_resolution()) {
-        SC_REPORT_ERROR(report_type, "the time unit must be a power of ten, at least the time resolution, set before the simulation starts");
+        SC_REPORT_ERROR(
+            report_type,
+            "the time unit must be a power of ten, at least the time resolution, set before the simulation starts");
         return;
     }
     unit_fs_ = fs;
@@ -183,11 +191,12 @@ void VcdWriter::write_header() {
             const std::string id = identifier(index);
             char line[512];
             const int size = t.decimal.fraction > 0
-                                 ? std::snprintf(line, sizeof line, "$var real  % 3d  %s  %s       $end\n", 1, id.c_str(), leaf.c_str())
-                             : t.width == 1
-                                 ? std::snprintf(line, sizeof line, "$var wire  % 3d  %s  %s       $end\n", t.width, id.c_str(), leaf.c_str())
-                                 : std::snprintf(line, sizeof line, "$var wire  % 3d  %s  %s [%d:0]  $end\n", t.width, id.c_str(),
-                                                 leaf.c_str(), t.width - 1);
+                                 ? std::snprintf(line, sizeof line, "$var real  % 3d  %s  %s       $end\n", 1,
+                                                 id.c_str(), leaf.c_str())
+                             : t.width == 1 ? std::snprintf(line, sizeof line, "$var wire  % 3d  %s  %s       $end\n",
+                                                            t.width, id.c_str(), leaf.c_str())
+                                            : std::snprintf(line, sizeof line, "$var wire  % 3d  %s  %s [%d:0]  $end\n",
+                                                            t.width, id.c_str(), leaf.c_str(), t.width - 1);
             put(line, static_cast<std::size_t>(std::min<int>(size, sizeof line - 1)));
         }
         for (const auto& [name, sub] : scope.scopes) self(self, *sub, name);
@@ -198,8 +207,8 @@ void VcdWriter::write_header() {
 
     units_at_start_ = now_in_units();
     std::ostringstream comment;  // the seconds as SystemC prints them (ostream's default format)
-    comment << "All initial values are dumped below at time " << sc_core::sc_time_stamp().to_seconds() << " sec = "
-            << units_at_start_ << " timescale units.";
+    comment << "All initial values are dumped below at time " << sc_core::sc_time_stamp().to_seconds()
+            << " sec = " << units_at_start_ << " timescale units.";
     write_comment(comment.str());
     put("$dumpvars\n");
     for (Trace& t : traces_) {
@@ -213,8 +222,9 @@ void VcdWriter::write_header() {
 bool VcdWriter::fits(const Trace& t) {
     const unsigned long u = t.old;
     const int rem = 64 - t.width;
-    return t.kind == Kind::bit || (t.kind == Kind::signed_bus ? (static_cast<long>(u << rem) >> rem) == static_cast<long>(u)
-                                                              : ((u << rem) >> rem) == u);
+    return t.kind == Kind::bit ||
+           (t.kind == Kind::signed_bus ? (static_cast<long>(u << rem) >> rem) == static_cast<long>(u)
+                                       : ((u << rem) >> rem) == u);
 }
 
 // "1aaaal" for a bit; "b1011 aaaab" for a bus, leading zeros dropped as SystemC does; all x
@@ -225,8 +235,7 @@ void VcdWriter::write_value(const Trace& t) {
     const bool fits = VcdWriter::fits(t);
     if (t.decimal.fraction > 0) {  // "r0.3919079 aaaab"
         char text[48] = {'r', 'n', 'a', 'n'};
-        const std::size_t size =
-            fits ? 1 + write_decimal(static_cast<long>(u), t.decimal, text + 1) : 4;
+        const std::size_t size = fits ? 1 + write_decimal(static_cast<long>(u), t.decimal, text + 1) : 4;
         put(text, size);
         put(t.id);
         return;
@@ -247,7 +256,8 @@ void VcdWriter::write_value(const Trace& t) {
     int count = 1;  // characters after the 'b'
     if (fits) {
         const unsigned long value = rem == 0 ? u : u & ((1ul << t.width) - 1);
-        for (int byte = 0; byte < 8; ++byte) std::memcpy(bits + 1 + 8 * byte, table[(value >> (56 - 8 * byte)) & 0xff].data(), 8);
+        for (int byte = 0; byte < 8; ++byte)
+            std::memcpy(bits + 1 + 8 * byte, table[(value >> (56 - 8 * byte)) & 0xff].data(), 8);
         count = value == 0 ? 1 : 64 - __builtin_clzl(value);
     } else {
         bits[64] = 'x';

@@ -12,8 +12,10 @@ double parse_clock_ns(const OptionValues& o) {
     const double ns = o.real("--clock-ns", 100.0, 0.0, 1e9);
     const double half_ps = ns * 1000 / 2;
     if (half_ps < 1 || std::fabs(half_ps - std::round(half_ps)) > 1e-6)
-        throw InputError("--clock-ns must be a multiple of 0.002 (2 ps: each half period of clock 32 a whole 1 ps), "
-                         "in [0.002, 1e+09], got '" + o.text("--clock-ns", "") + "'");
+        throw InputError(
+            "--clock-ns must be a multiple of 0.002 (2 ps: each half period of clock 32 a whole 1 ps), "
+            "in [0.002, 1e+09], got '" +
+            o.text("--clock-ns", "") + "'");
     return ns;
 }
 

@@ -62,22 +62,27 @@ std::optional<int> parse(CLI::App& app, const Args& args) {
 }
 
 CLI::Validator number_in(const std::string& name, double min, double max, tb::Lower lower) {
-    const std::string range = std::string(lower == tb::Lower::open ? "(" : "[") + tb::real_text(min) + ", " + tb::real_text(max) + "]";
-    return CLI::Validator([=](std::string& text) {
-        tb::parse_number(name, text, min, max, lower);
-        return std::string();
-    }, "in " + range);
+    const std::string range =
+        std::string(lower == tb::Lower::open ? "(" : "[") + tb::real_text(min) + ", " + tb::real_text(max) + "]";
+    return CLI::Validator(
+        [=](std::string& text) {
+            tb::parse_number(name, text, min, max, lower);
+            return std::string();
+        },
+        "in " + range);
 }
 
 CLI::Validator integer_in(const std::string& name, long long min, long long max) {
-    return CLI::Validator([=](std::string& text) {
-        try {
-            tb::parse_integer(name, text, min, max);
-        } catch (const FieldError& e) {
-            throw InputError(e.what());  // named by its option already
-        }
-        return std::string();
-    }, "in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    return CLI::Validator(
+        [=](std::string& text) {
+            try {
+                tb::parse_integer(name, text, min, max);
+            } catch (const FieldError& e) {
+                throw InputError(e.what());  // named by its option already
+            }
+            return std::string();
+        },
+        "in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
 }
 
 std::string command_text(const std::string& program, const Args& args) {
@@ -111,8 +116,7 @@ void curate_help(CLI::App& app, const std::string& program) {
     app.formatter(std::make_shared<CuratedFormatter>());
 }
 
-CommandLine::CommandLine(const std::string& program, const std::string& description)
-    : app_(description, program) {
+CommandLine::CommandLine(const std::string& program, const std::string& description) : app_(description, program) {
     curate_help(app_, program);
 }
 

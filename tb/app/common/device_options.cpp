@@ -9,9 +9,11 @@ void add_device_options(CommandLine& c) {
     c.value("--variant", "patent|corrected", "preset of every open-point switch (default corrected)", group);
     for (const tb::IntegerOption* option : {&tb::width_option, &tb::cos_width_option})
         c.value(option->name, option->value_name, option->help_text(), group);
-    c.value("--rounding", "truncate|nearest", "product bits into the adder (preset: patent truncate, corrected nearest)", group);
+    c.value("--rounding", "truncate|nearest",
+            "product bits into the adder (preset: patent truncate, corrected nearest)", group);
     c.value("--carry-in", "0|1", "adder carry-in, OP1 (preset: patent 0, corrected 1)", group);
-    c.value(tb::counter_width_option.name, tb::counter_width_option.value_name, tb::counter_width_option.help_text(), group);
+    c.value(tb::counter_width_option.name, tb::counter_width_option.value_name, tb::counter_width_option.help_text(),
+            group);
     c.value("--ff-set", "grounded|inactive", "S inputs of flip-flops 39/41, OP3", group);
     c.value("--ff41-d", "q|qn", "D of flip-flop 41 from Q or inverted Q of 39, OP4", group);
     c.value("--mux-select", "text|working", "what 35 = 0 selects in multiplexers 44/47, OP5", group);
@@ -29,10 +31,14 @@ void add_line_options(CommandLine& c) {
 
 void add_setup_options(CommandLine& c) {
     const char* const group = "Set-up";
-    c.value("--setup", "exact|device", "what loads N(0), N(1), cos phi (and k, reloads): the double-precision set-up, or the "
-            "bit-accurate set-up unit of docs/setup-unit.md (default exact)", group);
-    c.value("--setup-guard-bits", "G", "with --setup device: the unit's guard bits, 0..58 (default: the fewest giving "
-            "1/32 LSB beyond rounding at the widths)", group);
+    c.value("--setup", "exact|device",
+            "what loads N(0), N(1), cos phi (and k, reloads): the double-precision set-up, or the "
+            "bit-accurate set-up unit of docs/setup-unit.md (default exact)",
+            group);
+    c.value("--setup-guard-bits", "G",
+            "with --setup device: the unit's guard bits, 0..58 (default: the fewest giving "
+            "1/32 LSB beyond rounding at the widths)",
+            group);
 }
 
 }  // namespace normgen::cli

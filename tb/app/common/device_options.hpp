@@ -6,7 +6,7 @@
 namespace normgen::cli {
 
 void add_device_options(CommandLine& c);  // --variant, --width, ...
-void add_line_options(CommandLine& c);    // --na, --nb, --pixels
-void add_setup_options(CommandLine& c);   // --setup, --setup-guard-bits (run, ref, sweep)
+void add_line_options(CommandLine& c);  // --na, --nb, --pixels
+void add_setup_options(CommandLine& c);  // --setup, --setup-guard-bits (run, ref, sweep)
 
 }  // namespace normgen::cli

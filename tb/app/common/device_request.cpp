@@ -12,12 +12,12 @@ namespace {
 const DeviceConfig defaults;
 }  // namespace
 
-const IntegerOption width_option{"--width", "W", "normal registers and adders, bits", ref::min_width, ref::max_width,
-                                 defaults.arith.width};
-const IntegerOption cos_width_option{"--cos-width", "C", "register 13 (cos phi), bits", ref::min_width, ref::max_width,
-                                     defaults.arith.cos_width};
-const IntegerOption counter_width_option{"--counter-width", "K", "counter 14, bits", ref::min_counter_width,
-                                         ref::max_counter_width, defaults.counter_width};
+const IntegerOption width_option{
+    "--width", "W", "normal registers and adders, bits", ref::min_width, ref::max_width, defaults.arith.width};
+const IntegerOption cos_width_option{
+    "--cos-width", "C", "register 13 (cos phi), bits", ref::min_width, ref::max_width, defaults.arith.cos_width};
+const IntegerOption counter_width_option{
+    "--counter-width", "K", "counter 14, bits", ref::min_counter_width, ref::max_counter_width, defaults.counter_width};
 
 DeviceConfig parse_device_config(const OptionValues& o) {
     DeviceConfig config = DeviceConfig::preset(o.text("--variant", "corrected"));
@@ -43,10 +43,11 @@ LineRequest parse_line(const OptionValues& o, const DeviceConfig& config) {
     line.nb = ref::parse_vec3(o.text("--nb", "1,0,0"), "--nb");
     const long long by_counter = config.max_pixels();
     const long long max = std::min(by_counter, max_recorded_normals);
-    const std::string why = max == by_counter ? "the largest line a " + std::to_string(config.counter_width) +
-                                                    "-bit counter 14 holds with load " +
-                                                    (config.variant.counter_load == CounterLoad::n_minus_2 ? "n-2" : "n-3")
-                                              : "the per-run record limit of normgen";
+    const std::string why = max == by_counter
+                                ? "the largest line a " + std::to_string(config.counter_width) +
+                                      "-bit counter 14 holds with load " +
+                                      (config.variant.counter_load == CounterLoad::n_minus_2 ? "n-2" : "n-3")
+                                : "the per-run record limit of normgen";
     line.pixels = o.integer("--pixels", 16, 3, max, why);
     return line;
 }
@@ -74,7 +75,8 @@ ref::LineSetup loaded_setup(const LineRequest& line, const DeviceConfig& config,
 }
 }  // namespace
 
-std::vector<ref::LineSetup> parse_line_setups(const OptionValues& o, const DeviceConfig& config, const LineRequest& line) {
+std::vector<ref::LineSetup> parse_line_setups(const OptionValues& o, const DeviceConfig& config,
+                                              const LineRequest& line) {
     const int guard_bits = parse_setup_guard_bits(o);
     if (!lines_from_file(o)) return {loaded_setup({line.na, line.nb, line.pixels}, config, guard_bits)};
     for (const char* option : {"--na", "--nb"})
@@ -89,7 +91,8 @@ std::vector<ref::LineSetup> parse_line_setups(const OptionValues& o, const Devic
         try {
             setups.push_back(loaded_setup({ends[k].first, ends[k].second, line.pixels}, config, guard_bits));
         } catch (const FieldError& e) {
-            throw FieldError(e.fields(), "--lines line " + std::to_string(k + 1) + ": " + e.what());  // the error line names the fields
+            throw FieldError(e.fields(), "--lines line " + std::to_string(k + 1) + ": " +
+                                             e.what());  // the error line names the fields
         } catch (const InputError& e) {
             throw InputError("--lines line " + std::to_string(k + 1) + ": " + e.what());
         }

@@ -6,7 +6,8 @@
 namespace normgen::cli {
 
 std::string option_of(const std::string& field) {
-    static const std::map<std::string, std::string> renamed = {{"flip_flop_set", "--ff-set"}, {"ff41_data", "--ff41-d"}};
+    static const std::map<std::string, std::string> renamed = {{"flip_flop_set", "--ff-set"},
+                                                               {"ff41_data", "--ff41-d"}};
     if (const auto it = renamed.find(field); it != renamed.end()) return it->second;
     std::string option = "--" + field;
     for (char& c : option)

@@ -13,7 +13,8 @@ long long parse_integer(const std::string& field, const std::string& text, long 
 // "--clock-ns must be a number in (0, 1e+09], got 'nan'", the range as this check enforces it.
 // Every floating option of every command goes through it (NaN compares false with any bound).
 enum class Lower { open, closed };
-double parse_number(const std::string& name, const std::string& text, double min, double max, Lower lower = Lower::open);
+double parse_number(const std::string& name, const std::string& text, double min, double max,
+                    Lower lower = Lower::open);
 
 // `value` as a stream writes it by default (6 significant digits): a header key's value.
 std::string real_text(double value);

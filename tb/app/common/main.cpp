@@ -27,11 +27,13 @@ const struct {
     {"run", cli::command_run, "one line through the pin-level model, with scoreboards (and VCD, CSV)"},
     {"ref", cli::command_ref, "one line through the reference arithmetic (no simulation)"},
     {"sweep", cli::command_sweep, "bit-width exploration: accuracy and cost over a grid (docs/exploration.md)"},
-    {"widths", cli::command_widths, "which W and C for n pixels: certified by a proven bound, and unbroken by a search"},
+    {"widths", cli::command_widths,
+     "which W and C for n pixels: certified by a proven bound, and unbroken by a search"},
     {"compare", cli::command_compare, "seeded random lines through the TLM and the pin-level model; any difference"},
     {"netlist", cli::command_netlist, "every leaf port of the elaborated device and the signal it is bound to"},
     {"render", cli::command_render, "a shaded surface, every span through the device (docs/render.md)"},
-    {"verilog", cli::command_verilog, "synthesizable Verilog of the device, read from the pin-level model (docs/rtl.md)"},
+    {"verilog", cli::command_verilog,
+     "synthesizable Verilog of the device, read from the pin-level model (docs/rtl.md)"},
 };
 
 void print_usage(std::ostream& out) {

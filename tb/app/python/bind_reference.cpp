@@ -15,7 +15,7 @@ namespace py = pybind11;
 namespace normgen::python {
 
 namespace {
-#define NORMGEN_DEVICE_OPTIONS                                                                                      \
+#define NORMGEN_DEVICE_OPTIONS \
     "--variant", "--width", "--cos-width", "--rounding", "--carry-in", "--counter-width", "--ff-set", "--ff41-d", \
         "--mux-select", "--start-edge", "--pin27-wiring", "--counter-load"
 
@@ -30,7 +30,8 @@ py::dict device_config(const py::dict& given) {
 }
 
 py::dict reference_line(const py::dict& given) {
-    const OptionMap o({NORMGEN_DEVICE_OPTIONS, "--na", "--nb", "--pixels", "--lines", "--setup", "--setup-guard-bits"}, given);
+    const OptionMap o({NORMGEN_DEVICE_OPTIONS, "--na", "--nb", "--pixels", "--lines", "--setup", "--setup-guard-bits"},
+                      given);
     const DeviceConfig config = tb::parse_device_config(o);
     const ref::LineSetup setup = tb::parse_line_setups(o, config, tb::parse_line(o, config)).front();
     ref::LineRecord record;
@@ -42,7 +43,8 @@ py::dict reference_line(const py::dict& given) {
     const std::size_t rows = record.rows.size();
     const int w = config.arith.width;
     std::vector<std::int64_t> t(rows), overflow(rows), in_line(rows);
-    std::vector<std::int64_t> code[3] = {std::vector<std::int64_t>(rows), std::vector<std::int64_t>(rows), std::vector<std::int64_t>(rows)};
+    std::vector<std::int64_t> code[3] = {std::vector<std::int64_t>(rows), std::vector<std::int64_t>(rows),
+                                         std::vector<std::int64_t>(rows)};
     std::vector<double> decoded[3] = {std::vector<double>(rows), std::vector<double>(rows), std::vector<double>(rows)};
     std::vector<double> ideal[3] = {std::vector<double>(rows), std::vector<double>(rows), std::vector<double>(rows)};
     std::vector<double> angle(rows), lsb(rows), norm(rows), shade8(rows);
@@ -89,7 +91,8 @@ py::dict reference_line(const py::dict& given) {
     const std::string text = header.str();
     const std::size_t last = text.rfind('\n', text.size() - 2);
     if (text.substr(last + 1) != names + "\n")
-        throw std::logic_error("normgen.reference_line: the columns " + names + " are not the CSV writer's " + text.substr(last + 1));
+        throw std::logic_error("normgen.reference_line: the columns " + names + " are not the CSV writer's " +
+                               text.substr(last + 1));
     return py::dict(py::arg("columns") = columns, py::arg("header") = header_keys(text));
 }
 }  // namespace

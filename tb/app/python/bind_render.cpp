@@ -22,7 +22,9 @@ namespace {
 py::dict errors(const render::MethodErrors& e) { return py::dict(py::arg("max") = e.max, py::arg("mean") = e.mean); }
 
 py::dict render_image(const py::dict& given) {
-    const OptionMap o({"--surface", "--size", "--form", "--width", "--cos-width", "--rounding", "--carry-in", "--specular-exp"}, given);
+    const OptionMap o(
+        {"--surface", "--size", "--form", "--width", "--cos-width", "--rounding", "--carry-in", "--specular-exp"},
+        given);
     if (!o.has("--surface")) throw InputError("--surface is required");
     if (!o.has("--size")) throw InputError("--size is required");
     const int size = static_cast<int>(o.integer("--size", 0, 8, 2048));
@@ -42,7 +44,8 @@ py::dict render_image(const py::dict& given) {
     const std::size_t pixels = static_cast<std::size_t>(size) * static_cast<std::size_t>(size);
     py::array_t<bool> covered(pixels);
     py::array_t<std::int64_t> span_pixels(pixels), span_t(pixels);
-    py::array_t<double> truth(pixels), exact(pixels), shade(pixels), renorm(pixels), gouraud(pixels), err(pixels), err_normal(pixels);
+    py::array_t<double> truth(pixels), exact(pixels), shade(pixels), renorm(pixels), gouraud(pixels), err(pixels),
+        err_normal(pixels);
     {
         py::gil_scoped_release unlocked;
         image = render::rasterise(scene, size, phong, device);
@@ -50,7 +53,8 @@ py::dict render_image(const py::dict& given) {
         bool* c = covered.mutable_data();
         std::int64_t *sp = span_pixels.mutable_data(), *st = span_t.mutable_data();
         double *tr = truth.mutable_data(), *ex = exact.mutable_data(), *dv = shade.mutable_data(),
-               *lr = renorm.mutable_data(), *gr = gouraud.mutable_data(), *e = err.mutable_data(), *en = err_normal.mutable_data();
+               *lr = renorm.mutable_data(), *gr = gouraud.mutable_data(), *e = err.mutable_data(),
+               *en = err_normal.mutable_data();
         for (std::size_t k = 0; k < pixels; ++k) {
             const render::PixelSample& p = image.pixels[k];
             c[k] = p.covered;
@@ -85,7 +89,8 @@ py::dict render_image(const py::dict& given) {
     info["form"] = form.name();
     info["width"] = arith.width;
     info["cos_width"] = form.uses_cos_width() ? py::object(py::int_(arith.cos_width)) : py::object(py::none());
-    info["rounding"] = form.uses_rounding() ? py::object(py::str(ref::to_string(arith.rounding))) : py::object(py::none());
+    info["rounding"] =
+        form.uses_rounding() ? py::object(py::str(ref::to_string(arith.rounding))) : py::object(py::none());
     info["carry_in"] = form.uses_carry_in() ? py::object(py::int_(arith.carry_in)) : py::object(py::none());
     info["specular_exp"] = phong.exponent;
     info["covered_pixels"] = summary.covered_pixels;
@@ -110,7 +115,9 @@ py::dict render_image(const py::dict& given) {
 
 void bind_render(py::module_& m) {
     m.def("_render", &render_image, "`normgen render --model ref` as arrays and its summary.");
-    m.def("_check_form", [](const std::string& spec) { explore::make_form(spec, "--form"); }, "ValueError unless `spec` is a form.");
+    m.def(
+        "_check_form", [](const std::string& spec) { explore::make_form(spec, "--form"); },
+        "ValueError unless `spec` is a form.");
 }
 
 }  // namespace normgen::python

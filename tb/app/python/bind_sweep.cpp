@@ -21,7 +21,8 @@ namespace py = pybind11;
 namespace normgen::python {
 
 namespace {
-using ProgressHook = std::function<void(long long points_done, long long points_total, long long normals_done, double seconds)>;
+using ProgressHook =
+    std::function<void(long long points_done, long long points_total, long long normals_done, double seconds)>;
 
 // The sweep's per-pixel rows are held in memory: at most this many (as `normgen sweep --per-pixel-csv`;
 // here the keyword per_pixel).
@@ -30,9 +31,9 @@ constexpr long long max_per_pixel_rows = 5000000;
 // The summary CSV, and with `per_pixel` the per-pixel CSV (else empty), as text.
 std::pair<std::string, std::string> sweep(const py::dict& given, const std::string& command, bool per_pixel,
                                           const ProgressHook& progress) {
-    const OptionMap o({"--forms", "--variant", "--widths", "--cos-widths", "--rounding", "--carry-in", "--pixels", "--psi-deg",
-                       "--random-pairs", "--lines", "--seed", "--threshold-shade8", "--threads", "--shard", "--setup",
-                       "--setup-guard-bits"},
+    const OptionMap o({"--forms", "--variant", "--widths", "--cos-widths", "--rounding", "--carry-in", "--pixels",
+                       "--psi-deg", "--random-pairs", "--lines", "--seed", "--threshold-shade8", "--threads", "--shard",
+                       "--setup", "--setup-guard-bits"},
                       given);
     const int setup_guard_bits = tb::parse_setup_guard_bits(o);
     const explore::SweepGrid grid = tb::sweep_grid_of(o);
@@ -73,8 +74,9 @@ std::pair<std::string, std::string> sweep(const py::dict& given, const std::stri
                                     {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"}};
         if (setup_guard_bits != ref::setup_exact) {
             keys.push_back({"setup", "device"});
-            keys.push_back({"setup_guard_bits", setup_guard_bits == ref::setup_auto_guard_bits ? std::string("auto")
-                                                                                                : std::to_string(setup_guard_bits)});
+            keys.push_back({"setup_guard_bits", setup_guard_bits == ref::setup_auto_guard_bits
+                                                    ? std::string("auto")
+                                                    : std::to_string(setup_guard_bits)});
         }
         explore::write_summary_csv(csv, lines, points, results, keys, plan.range.begin);
         if (per_pixel) explore::write_per_pixel_csv(pixel_csv, lines, points, results, keys, plan.range.begin);
@@ -84,7 +86,8 @@ std::pair<std::string, std::string> sweep(const py::dict& given, const std::stri
 }  // namespace
 
 void bind_sweep(py::module_& m) {
-    m.def("_sweep", &sweep, py::arg("options"), py::arg("command"), py::arg("per_pixel"), py::arg("progress") = ProgressHook(),
+    m.def("_sweep", &sweep, py::arg("options"), py::arg("command"), py::arg("per_pixel"),
+          py::arg("progress") = ProgressHook(),
           "`normgen sweep`'s summary CSV and per-pixel CSV (with per_pixel) as text.");
 }
 

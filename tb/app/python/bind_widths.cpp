@@ -50,7 +50,8 @@ std::string widths(const py::dict& given, const std::string& command, const Step
             throw InputError("--min-pixels " + std::to_string(min_pixels) + " exceeds --pixels " + std::to_string(n));
     const auto forms = explore::parse_forms(o.text("--forms", explore::default_widths_forms));
     for (const auto& form : forms) query.forms.push_back(form.get());
-    const std::vector<double> shades = explore::parse_real_list(o.text("--target-shade8", "0.5"), "--target-shade8", 1e-9, 255);
+    const std::vector<double> shades =
+        explore::parse_real_list(o.text("--target-shade8", "0.5"), "--target-shade8", 1e-9, 255);
     std::vector<std::optional<double>> angles{std::nullopt};
     if (auto text = o.value("--target-deg")) {
         angles.clear();
@@ -60,7 +61,8 @@ std::string widths(const py::dict& given, const std::string& command, const Step
         for (const auto& angle : angles) query.targets.push_back({shade, angle});
     long double work = 0;
     for (const long long n : query.pixels)
-        work += static_cast<long double>(n) * static_cast<long double>(forms.size()) * static_cast<long double>(query.targets.size());
+        work += static_cast<long double>(n) * static_cast<long double>(forms.size()) *
+                static_cast<long double>(query.targets.size());
     if (work > explore::max_widths_work)
         throw InputError("--pixels: the query has " + std::to_string(static_cast<long long>(work)) +
                          " pixels (the sum of n, times " + std::to_string(forms.size()) + " forms and " +
@@ -75,17 +77,21 @@ std::string widths(const py::dict& given, const std::string& command, const Step
 
     // The header of tb::widths_session.
     std::string ranges;
-    for (const long long n : query.pixels) ranges += (ranges.empty() ? "" : ",") + std::to_string(min_pixels) + ".." + std::to_string(n);
-    explore::HeaderKeys keys = {{"command", command},
-                                {"target_shade8_lsb", list_text(query.targets, false)},
-                                {"psi_range_deg", tb::real_text(psi_min) + ".." + tb::real_text(psi_max)},
-                                {"pixels_range", ranges},
-                                {"setup_error_lsb", tb::real_text(setup_error_lsb)},
-                                {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"},
-                                {"certified", "bound_shade8_lsb is proven for every line of pixels_range and psi_range_deg (docs/error-bound.md)"},
-                                {"unbroken", "no line the adversarial search tried exceeds the target: evidence, not proof"}};
+    for (const long long n : query.pixels)
+        ranges += (ranges.empty() ? "" : ",") + std::to_string(min_pixels) + ".." + std::to_string(n);
+    explore::HeaderKeys keys = {
+        {"command", command},
+        {"target_shade8_lsb", list_text(query.targets, false)},
+        {"psi_range_deg", tb::real_text(psi_min) + ".." + tb::real_text(psi_max)},
+        {"pixels_range", ranges},
+        {"setup_error_lsb", tb::real_text(setup_error_lsb)},
+        {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"},
+        {"certified",
+         "bound_shade8_lsb is proven for every line of pixels_range and psi_range_deg (docs/error-bound.md)"},
+        {"unbroken", "no line the adversarial search tried exceeds the target: evidence, not proof"}};
     if (query.targets.front().degrees) keys.emplace_back("target_deg", list_text(query.targets, true));
-    if (query.objective != explore::Objective::area) keys.emplace_back("objective", explore::to_string(query.objective));
+    if (query.objective != explore::Objective::area)
+        keys.emplace_back("objective", explore::to_string(query.objective));
     std::ostringstream csv;
     explore::write_widths_header(csv, keys);
     explore::WidthsSteps steps;

@@ -10,7 +10,8 @@
 namespace normgen::tb {
 
 RefRequest ref_request(const OptionValues& o) {
-    if (o.has("--lines") && !lines_from_file(o)) throw InputError("--lines takes a FILE of lines (write ./" + *o.value("--lines") + " for a file of that name)");
+    if (o.has("--lines") && !lines_from_file(o))
+        throw InputError("--lines takes a FILE of lines (write ./" + *o.value("--lines") + " for a file of that name)");
     RefRequest request;
     request.config = parse_device_config(o);
     request.lines = parse_line_setups(o, request.config, parse_line(o, request.config));

@@ -13,7 +13,8 @@ DeviceConfig simulated_config(const RenderOptions& r, const ref::ArithConfig& ar
     DeviceConfig config = DeviceConfig::preset("corrected");
     config.arith = arith;
     if (r.model == "ref") return config;
-    if (r.model != "pin" && r.model != "tlm") throw InputError("--model must be ref, pin or tlm, got '" + r.model + "'");
+    if (r.model != "pin" && r.model != "tlm")
+        throw InputError("--model must be ref, pin or tlm, got '" + r.model + "'");
     if (device.form().name() != "patent")
         throw InputError("--model " + r.model + " simulates the patent's device: it needs --form patent, got '" +
                          device.form().name() + "'");
@@ -30,8 +31,8 @@ void render_session(const RenderOptions& r, const std::string& command_line, std
     ref::ArithConfig arith = r.arith;
     arith.rounding = ref::parse_rounding(r.rounding);
     const render::SpanDevice device(explore::make_form(r.form, "--form"), arith);
-    RenderRequest request{command_line, r.surface, r.size, std::nullopt, simulated_config(r, arith, device),
-                  r.rounding, r.specular_exp, r.csv, "--csv"};
+    RenderRequest request{command_line, r.surface,      r.size, std::nullopt, simulated_config(r, arith, device),
+                          r.rounding,   r.specular_exp, r.csv,  "--csv"};
     if (r.model != "ref") request.model = model_named(r.model);  // pin or tlm, checked by simulated_config
     render_session(request, device, out);
 }

@@ -86,7 +86,8 @@ void render_session(const RenderRequest& r, const render::SpanDevice& device, st
     if (!r.model) {
         image = render::rasterise(scene, r.size, phong, device);
     } else {
-        SimulatedSpans spans(device, r.config, *r.model == Model::pin ? TlmTarget::pin_transactor : TlmTarget::tlm_model);
+        SimulatedSpans spans(device, r.config,
+                             *r.model == Model::pin ? TlmTarget::pin_transactor : TlmTarget::tlm_model);
         render::rasterise(scene, r.size, phong, spans);  // records the spans
         spans.simulate();
         image = render::rasterise(scene, r.size, phong, spans);

@@ -35,13 +35,14 @@ void SimulatedSpans::simulate() {
     }
     if (!bench.run()) throw std::runtime_error("the SystemC simulation of the spans did not finish in its time budget");
     const auto& outcomes = bench.initiator(0).outcomes();
-    if (outcomes.size() != setups.size()) throw std::runtime_error("the SystemC model returned a different number of lines");
+    if (outcomes.size() != setups.size())
+        throw std::runtime_error("the SystemC model returned a different number of lines");
     for (std::size_t i = 0; i < setups.size(); ++i) {
         std::vector<std::array<ref::code_t, 3>> codes = {setups[i].n0, setups[i].n1};
         for (const auto& normal : outcomes[i].normals) codes.push_back(normal.entry.code);
         if (static_cast<long long>(codes.size()) != setups[i].pixels)
-            throw std::runtime_error("the SystemC model strobed " + std::to_string(codes.size() - 2) + " normals for a " +
-                                     std::to_string(setups[i].pixels) + "-pixel span");
+            throw std::runtime_error("the SystemC model strobed " + std::to_string(codes.size() - 2) +
+                                     " normals for a " + std::to_string(setups[i].pixels) + "-pixel span");
         lines_.push_back(std::move(codes));
     }
 }

@@ -17,7 +17,8 @@ void add_misuse_options(CommandLine& c) {
             "the driver commits one protocol misuse on the first line, then runs the --repeat clean lines "
             "(docs/misuse.md): reset-mid-line, start-while-busy, load-while-busy, start-without-load (a second "
             "Start with no load; 2^K strobes from the wrapped counter 14), clock-stopped, load-held-low, "
-            "overlapping-writes", group);
+            "overlapping-writes",
+            group);
     c.value("--misuse-after", "S", "commit it after S strobes of the line (default 5; below the strobes)", group);
     c.value("--stop-cycles", "K", "clock-stopped: periods clock 32 stays stopped (default 4)", group);
     c.value("--reset-after", "S", "the same as --misuse reset-mid-line --misuse-after S", group);
@@ -28,13 +29,16 @@ void add_delay_options(CommandLine& c) {
     const char* const group = "Delays and timing checks";
     c.value("--delays", "zero|typical",
             "block propagation delays: zero (cycle view, default) or the typical 74LS figures of docs/timing.md "
-            "(gate 10, flip-flop 25, counter 16, register 21, mux 15, multiplier 100, adder 58 ns at W=16)", group);
+            "(gate 10, flip-flop 25, counter 16, register 21, mux 15, multiplier 100, adder 58 ns at W=16)",
+            group);
     c.value("--delay", "TYPE=TIME[,...]",
             "override one block type: gate, flip-flop, counter, register, mux, multiplier, adder; TIME like 10ns, "
-            "2.5ns, 800ps (bare number: ns)", group);
+            "2.5ns, 800ps (bare number: ns)",
+            group);
     c.value("--timing-limits", "K=TIME[,...]",
             "timing checks: setup, hold (window around every write / count / strobe edge), pulse (narrower pulses "
-            "on 34-37 are glitches); default 0 with zero delays (same-instant races only), else 20/5/20 ns", group);
+            "on 34-37 are glitches); default 0 with zero delays (same-instant races only), else 20/5/20 ns",
+            group);
 }
 
 void add_options(CommandLine& c) {
@@ -58,7 +62,8 @@ void add_options(CommandLine& c) {
             "fall (default), or the whole run");
     c.value("--csv", "FILE", "per-pixel CSV of the first line (docs/csv-format.md)");
     c.value("--rows", "R", "rows printed, 0 for none (default 40)");
-    c.value("--target-shade8", "S", "the closing verdict's accuracy target: worst error in 8-bit shade LSB, (0, 255] "
+    c.value("--target-shade8", "S",
+            "the closing verdict's accuracy target: worst error in 8-bit shade LSB, (0, 255] "
             "(default 0.5, as normgen widths; the exit code does not depend on it)");
     c.flag("--quiet", "no report on standard output, no 'wrote FILE' lines; errors and the exit code stay");
     add_misuse_options(c);
@@ -67,7 +72,8 @@ void add_options(CommandLine& c) {
     c.value("--model", "pin|tlm|rtl",
             "pin-level model with the Fig. 5 driver (default), the TLM-2.0 model through its register map "
             "(docs/tlm.md), or the generated Verilog, Verilated, on the same pins (zero delays; cache "
-            "NORMGEN_RTL_CACHE, docs/rtl.md)", group);
+            "NORMGEN_RTL_CACHE, docs/rtl.md)",
+            group);
     c.value("--quantum-ns", "Q", "--model tlm: run the initiator decoupled with this global quantum", group);
     c.value("--coverage", "FILE", "write the run's functional coverage to FILE, UCIS XML (docs/coverage.md)");
 }

@@ -21,19 +21,18 @@ sc_time parse_time(const std::string& text, const std::string& field, const std:
     char* end = nullptr;
     errno = 0;
     const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || end == text.c_str() || errno == ERANGE || !std::isfinite(value) || value < 0) throw fail(allowed);
+    if (text.empty() || end == text.c_str() || errno == ERANGE || !std::isfinite(value) || value < 0)
+        throw fail(allowed);
     std::string unit(end);
     unit.erase(0, unit.find_first_not_of(' '));
     double scale_ns = 1;
-    if (unit == "ps")
-        scale_ns = 1e-3;
-    else if (unit == "us")
-        scale_ns = 1e3;
-    else if (!unit.empty() && unit != "ns")
-        throw fail(allowed);
+    if (unit == "ps") scale_ns = 1e-3;
+    else if (unit == "us") scale_ns = 1e3;
+    else if (!unit.empty() && unit != "ns") throw fail(allowed);
     if (value * scale_ns > 1e9) throw fail(name + " times must be at most 1 s, got '" + text + "'");
     const sc_time t(value * scale_ns, sc_core::SC_NS);
-    if (value > 0 && t == sc_core::SC_ZERO_TIME) throw fail(name + " '" + text + "' is below the time resolution (1 ps)");
+    if (value > 0 && t == sc_core::SC_ZERO_TIME)
+        throw fail(name + " '" + text + "' is below the time resolution (1 ps)");
     return t;
 }
 
@@ -60,10 +59,8 @@ void for_each_pair(const std::string& list, const std::string& field,
 
 pin::DelayProfile delays_from_text(const std::string& profile, const std::optional<std::string>& overrides, int width) {
     pin::DelayProfile delays;
-    if (profile == "typical")
-        delays = pin::DelayProfile::typical(width);
-    else if (profile != "zero")
-        throw FieldError({"delays"}, "delays must be zero or typical, got '" + profile + "'");
+    if (profile == "typical") delays = pin::DelayProfile::typical(width);
+    else if (profile != "zero") throw FieldError({"delays"}, "delays must be zero or typical, got '" + profile + "'");
     if (!overrides) return delays;
     for_each_pair(*overrides, "delay", [&delays](const std::string& type, const std::string& time) {
         sc_time* field = delays.of(type);
@@ -85,7 +82,8 @@ TimingLimits limits_from_text(const pin::DelayProfile& delays, const std::option
         if (key == "setup") field = &limits.setup;
         if (key == "hold") field = &limits.hold;
         if (key == "pulse") field = &limits.min_pulse;
-        if (!field) throw FieldError({"timing_limits"}, "timing_limits: unknown key '" + key + "' (one of setup, hold, pulse)");
+        if (!field)
+            throw FieldError({"timing_limits"}, "timing_limits: unknown key '" + key + "' (one of setup, hold, pulse)");
         *field = parse_time(time, "timing_limits", key);
     });
     return limits;

@@ -9,9 +9,9 @@ namespace normgen::tb {
 
 namespace {
 const std::map<std::string, Misuse> kinds = {
-    {"reset-mid-line", Misuse::reset_mid_line},     {"start-while-busy", Misuse::start_while_busy},
-    {"load-while-busy", Misuse::load_while_busy},   {"start-without-load", Misuse::start_without_load},
-    {"clock-stopped", Misuse::clock_stopped},       {"load-held-low", Misuse::load_held_low},
+    {"reset-mid-line", Misuse::reset_mid_line},         {"start-while-busy", Misuse::start_while_busy},
+    {"load-while-busy", Misuse::load_while_busy},       {"start-without-load", Misuse::start_without_load},
+    {"clock-stopped", Misuse::clock_stopped},           {"load-held-low", Misuse::load_held_low},
     {"overlapping-writes", Misuse::overlapping_writes},
 };
 
@@ -32,9 +32,11 @@ Misuse parse_kind(const MisuseRequest& request) {
 MisusePlan plan_misuse(const MisuseRequest& request, const LineJob& clean, long long repeat, const DeviceConfig& config,
                        long long max_recorded_normals) {
     MisusePlan plan;
-    for (const auto& [given, field] : {std::pair{&request.misuse_after, "misuse_after"}, std::pair{&request.stop_cycles, "stop_cycles"}})
+    for (const auto& [given, field] :
+         {std::pair{&request.misuse_after, "misuse_after"}, std::pair{&request.stop_cycles, "stop_cycles"}})
         if (*given && !request.misuse)
-            throw FieldError({field, "misuse"}, std::string(field) + " needs misuse (it says when or how long to misuse the protocol)");
+            throw FieldError({field, "misuse"},
+                             std::string(field) + " needs misuse (it says when or how long to misuse the protocol)");
     if (!request.misuse && !request.reset_after) {
         plan.jobs.assign(static_cast<std::size_t>(repeat), clean);
         return plan;
@@ -46,9 +48,10 @@ MisusePlan plan_misuse(const MisuseRequest& request, const LineJob& clean, long 
     const long long strobes = clean.expected_strobes;
     if (is_mid_line(kind)) {
         const std::optional<std::string>& after = request.reset_after ? request.reset_after : request.misuse_after;
-        misused.after_strobes = !after ? (5 < strobes ? 5 : 0)
-                                       : parse_integer(request.reset_after ? "reset_after" : "misuse_after", *after, 0, strobes - 1,
-                                                       "the line has " + std::to_string(strobes) + " strobes");
+        misused.after_strobes =
+            !after ? (5 < strobes ? 5 : 0)
+                   : parse_integer(request.reset_after ? "reset_after" : "misuse_after", *after, 0, strobes - 1,
+                                   "the line has " + std::to_string(strobes) + " strobes");
     } else if (request.misuse_after) {
         throw FieldError({"misuse_after"}, "misuse_after applies to the mid-line kinds, not " + name);
     }
@@ -60,9 +63,9 @@ MisusePlan plan_misuse(const MisuseRequest& request, const LineJob& clean, long 
         // Counter 14 stopped at 0 wraps to 2^K - 1: the Start without a load gives 2^K strobes.
         constexpr int widest_replay = 22;
         if (config.counter_width > widest_replay)
-            throw FieldError({"misuse", "counter_width"}, "misuse start-without-load needs counter_width at most " +
-                                                              std::to_string(widest_replay) + " (it gives 2^K strobes), got " +
-                                                              std::to_string(config.counter_width));
+            throw FieldError({"misuse", "counter_width"},
+                             "misuse start-without-load needs counter_width at most " + std::to_string(widest_replay) +
+                                 " (it gives 2^K strobes), got " + std::to_string(config.counter_width));
         misused.expected_strobes = 1LL << config.counter_width;
         plan.jobs.push_back(clean);
     }

@@ -8,8 +8,8 @@ namespace normgen::tb {
 
 namespace {
 report::TimingFindings findings_of(const TimingChecker& c) {
-    return {c.limits(), c.record().checked_edges, c.record().ready_to_load, c.errors(), c.paths(), c.op10(),
-            c.watches_registers()};
+    return {c.limits(), c.record().checked_edges, c.record().ready_to_load, c.errors(), c.paths(),
+            c.op10(),   c.watches_registers()};
 }
 }  // namespace
 
@@ -28,7 +28,8 @@ report::RunOutcome run_pin(const RunRequest& r, std::ostream* vcd) {
     report::RunOutcome outcome;
     outcome.errors = result.errors;
     outcome.records = bench.take_records();
-    const auto shown = static_cast<std::size_t>(first) + (after && outcome.records.size() > static_cast<std::size_t>(first) + 1);
+    const auto shown =
+        static_cast<std::size_t>(first) + (after && outcome.records.size() > static_cast<std::size_t>(first) + 1);
     if (shown < outcome.records.size()) outcome.shown = shown;
     outcome.end_time = result.end_time;
     outcome.clock_period = options.clock_period;

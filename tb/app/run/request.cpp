@@ -32,9 +32,11 @@ Model parse_model(const OptionValues& o) {
             if (o.has(option))
                 throw InputError(std::string(option) + " applies to --model pin only (" + why_no_delays(*m) + ")");
     if (!has_pins(*m)) {
-        if (o.has("--vcd")) throw InputError(std::string("--vcd applies to --model pin only (") + why_no_delays(*m) + ")");
+        if (o.has("--vcd"))
+            throw InputError(std::string("--vcd applies to --model pin only (") + why_no_delays(*m) + ")");
         if (o.has("--misuse"))
-            throw InputError("--misuse applies to --model pin only (the TLM model has no pins); --reset-after works on both");
+            throw InputError(
+                "--misuse applies to --model pin only (the TLM model has no pins); --reset-after works on both");
     }
     return *m;
 }
@@ -45,7 +47,8 @@ RunFiles parse_files(const OptionValues& o) {
     if (o.has("--vcd")) files.vcd = NamedFile{*o.value("--vcd"), "--vcd"};
     if (o.has("--gtkw-view")) {
         const std::string view = *o.value("--gtkw-view");
-        if (view != "first-line" && view != "whole") throw InputError("--gtkw-view must be first-line or whole, got '" + view + "'");
+        if (view != "first-line" && view != "whole")
+            throw InputError("--gtkw-view must be first-line or whole, got '" + view + "'");
         if (!files.vcd) throw InputError("--gtkw-view applies with --vcd (it shapes the session FILE.gtkw)");
         if (view == "whole") files.gtkw_view = report::GtkwView::whole;
     }
@@ -61,19 +64,21 @@ RunRequest run_request(const OptionValues& o) {
     bench.clock_period = sc_core::sc_time(run_clock_ns(o, bench.config.arith.width), sc_core::SC_NS);
     const long long strobes = bench.config.variant.strobes_per_line(line.pixels);
     if (o.has("--lines") && !lines_from_file(o))
-        throw InputError("--lines takes a FILE of lines; a repeat count is --repeat " + *o.value("--lines") + " (write ./" +
-                         *o.value("--lines") + " for a file of that name)");
+        throw InputError("--lines takes a FILE of lines; a repeat count is --repeat " + *o.value("--lines") +
+                         " (write ./" + *o.value("--lines") + " for a file of that name)");
     const bool file = lines_from_file(o);
     for (const char* option : {"--misuse", "--reset-after", "--repeat"})
-        if (file && o.has(option)) throw InputError(std::string(option) + " applies to one line (--na/--nb), not to --lines FILE");
+        if (file && o.has(option))
+            throw InputError(std::string(option) + " applies to one line (--na/--nb), not to --lines FILE");
     const long long reset_after =
         o.integer("--reset-after", -1, 0, strobes - 1, "the line has " + std::to_string(strobes) + " strobes");
     // A line's record weighs about as much as 16 normals (docs/performance.md).
     const long long line_cost = line.pixels + 16;
     const long long repeats =
         file ? 1
-             : o.integer("--repeat", 1, 1, std::max(1LL, max_recorded_normals / line_cost - (reset_after >= 0)),
-                         "at most " + std::to_string(max_recorded_normals) + " normals per run, a line counting 16 more");
+             : o.integer(
+                   "--repeat", 1, 1, std::max(1LL, max_recorded_normals / line_cost - (reset_after >= 0)),
+                   "at most " + std::to_string(max_recorded_normals) + " normals per run, a line counting 16 more");
     report::RunReportLayout& layout = r.layout;
     layout.rows = static_cast<std::size_t>(o.integer("--rows", 40, 0, 1LL << 40));
     layout.line_table = file;
@@ -81,7 +86,8 @@ RunRequest run_request(const OptionValues& o) {
     layout.pixels = line.pixels;
     const std::vector<ref::LineSetup> setups = parse_line_setups(o, bench.config, line);
     r.model = parse_model(o);
-    const MisuseRequest ask{o.value("--misuse"), o.value("--misuse-after"), o.value("--stop-cycles"), o.value("--reset-after")};
+    const MisuseRequest ask{o.value("--misuse"), o.value("--misuse-after"), o.value("--stop-cycles"),
+                            o.value("--reset-after")};
     MisusePlan plan = plan_misuse(ask, LineJob{setups.front(), strobes}, repeats, bench.config, max_recorded_normals);
     if (file) {
         plan.jobs.clear();

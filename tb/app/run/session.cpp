@@ -69,8 +69,9 @@ int run_session(const RunRequest& request, std::ostream& out) {
     const report::RunOutcome outcome = request.model == Model::tlm ? run_tlm(request) : run_pin(request, vcd);
     report::print_run_report(out, config, outcome, request.layout);
     if (csv && outcome.shown) {
-        report::write_line_csv(csv->stream(), outcome.records[*outcome.shown],
-                               {{"clock_ns", std::to_string(request.bench.clock_period / sc_core::sc_time(1, sc_core::SC_PS) / 1000)}});
+        report::write_line_csv(
+            csv->stream(), outcome.records[*outcome.shown],
+            {{"clock_ns", std::to_string(request.bench.clock_period / sc_core::sc_time(1, sc_core::SC_PS) / 1000)}});
     } else if (csv) {
         out << "no line was recorded: no CSV written\n";
         outputs.discard(*csv);

@@ -17,15 +17,16 @@ constexpr std::uint32_t error_bits = tlm_model::status_bits::fifo_overflow | tlm
 // RESET when the LineDriver would: a quarter period after the S-th strobe (after 35 rises for S = 0).
 sc_time reset_offset(const RunRequest& r, const LineJob& job, const tlm_model::SequenceTiming& timing) {
     const tlm_model::ClockTimeline clock(r.bench.clock_period);
-    const tlm_model::LineTimes l =
-        tlm_model::line_times(sc_core::SC_ZERO_TIME, timing, r.bench.config.variant.start_edge, clock, job.setup.counter + 1);
+    const tlm_model::LineTimes l = tlm_model::line_times(
+        sc_core::SC_ZERO_TIME, timing, r.bench.config.variant.start_edge, clock, job.setup.counter + 1);
     const sc_time at = (job.after_strobes == 0 ? l.busy_rise : l.strobe(job.after_strobes - 1)) + clock.cycle() / 4;
     const sc_time start_done = tlm_model::start_command_duration(timing);
     return at > start_done ? at - start_done : sc_core::SC_ZERO_TIME;
 }
 
 // The strobed codes of one line with the reference's ideals and flags beside them.
-std::vector<ref::ReferenceNormal> as_strobes(const TlmLineOutcome& line, const std::vector<ref::ReferenceNormal>& reference) {
+std::vector<ref::ReferenceNormal> as_strobes(const TlmLineOutcome& line,
+                                             const std::vector<ref::ReferenceNormal>& reference) {
     std::vector<ref::ReferenceNormal> strobes;
     for (std::size_t k = 0; k < line.normals.size(); ++k) {
         ref::ReferenceNormal n = k < reference.size() ? reference[k] : ref::ReferenceNormal{};
@@ -38,12 +39,10 @@ std::vector<ref::ReferenceNormal> as_strobes(const TlmLineOutcome& line, const s
 
 void add_lines(TlmBench& bench, const RunRequest& r, const tlm_model::SequenceTiming& timing) {
     for (const LineJob& job : r.jobs) {
-        if (job.misuse == Misuse::none)
-            bench.add_line({job.setup, {}, {}, {}, {}});
+        if (job.misuse == Misuse::none) bench.add_line({job.setup, {}, {}, {}, {}});
         else if (job.misuse == Misuse::reset_mid_line)
             bench.add_line({job.setup, {}, {}, reset_offset(r, job, timing), {}});
-        else
-            throw InputError("the TLM model has no pins: it takes a reset mid-line, not another protocol misuse");
+        else throw InputError("the TLM model has no pins: it takes a reset mid-line, not another protocol misuse");
     }
 }
 }  // namespace
@@ -78,9 +77,11 @@ report::RunOutcome run_tlm(const RunRequest& r) {
         const auto reference = ref::reference_line(job.setup, r.bench.config.arith, expected);
         outcome.records.push_back(ref::make_record("tlm", r.bench.config, job.setup, as_strobes(line, reference)));
         t.normals += static_cast<long long>(line.normals.size());
-        if (static_cast<long long>(line.normals.size()) != expected || line.strobes != line.normals.size()) ++t.wrong_counts;
+        if (static_cast<long long>(line.normals.size()) != expected || line.strobes != line.normals.size())
+            ++t.wrong_counts;
         for (std::size_t k = 0; k < line.normals.size() && k < reference.size(); ++k)
-            if (line.normals[k].entry.code != reference[k].code || line.normals[k].entry.t != reference[k].t) ++t.mismatches;
+            if (line.normals[k].entry.code != reference[k].code || line.normals[k].entry.t != reference[k].t)
+                ++t.mismatches;
     }
     outcome.errors += t.mismatches + t.wrong_counts;
     if (shown) {

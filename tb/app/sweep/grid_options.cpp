@@ -10,9 +10,11 @@ namespace normgen::tb {
 
 namespace {
 template <typename T>
-std::vector<T> int_list(const OptionValues& o, const std::string& name, const std::string& fallback, long long min, long long max) {
+std::vector<T> int_list(const OptionValues& o, const std::string& name, const std::string& fallback, long long min,
+                        long long max) {
     std::vector<T> values;
-    for (const long long v : explore::parse_int_list(o.text(name, fallback), name, min, max)) values.push_back(static_cast<T>(v));
+    for (const long long v : explore::parse_int_list(o.text(name, fallback), name, min, max))
+        values.push_back(static_cast<T>(v));
     return values;
 }
 }  // namespace
@@ -28,7 +30,8 @@ explore::SweepGrid sweep_grid_of(const OptionValues& o) {
     g.widths = int_list<int>(o, "--widths", std::to_string(preset.width), ref::min_width, ref::max_width);
     g.cos_widths = int_list<int>(o, "--cos-widths", std::to_string(preset.cos_width), ref::min_width, ref::max_width);
     g.roundings.clear();
-    for (const std::string& name : explore::split_list(o.text("--rounding", ref::to_string(preset.rounding)), "--rounding"))
+    for (const std::string& name :
+         explore::split_list(o.text("--rounding", ref::to_string(preset.rounding)), "--rounding"))
         g.roundings.push_back(ref::parse_rounding(name));
     g.carry_ins = int_list<int>(o, "--carry-in", std::to_string(preset.carry_in), 0, 1);
     g.pixels = int_list<long long>(o, "--pixels", "256", 3, explore::max_sweep_pixels);

@@ -45,10 +45,12 @@ void sweep_session(const SweepRequest& request, std::ostream& out) {
     if (per_pixel) {
         long double rows = 0;
         for (const long long n : request.grid.pixels)
-            rows += static_cast<long double>(n) * static_cast<long double>(plan.grid_points / request.grid.pixels.size());
+            rows +=
+                static_cast<long double>(n) * static_cast<long double>(plan.grid_points / request.grid.pixels.size());
         if (rows > max_per_pixel_rows)
-            throw InputError(request.per_pixel_csv->name + ": the grid has " + std::to_string(static_cast<long long>(rows)) +
-                             " pixel rows, more than " + std::to_string(max_per_pixel_rows) + ": narrow the grid");
+            throw InputError(request.per_pixel_csv->name + ": the grid has " +
+                             std::to_string(static_cast<long long>(rows)) + " pixel rows, more than " +
+                             std::to_string(max_per_pixel_rows) + ": narrow the grid");
     }
     // Open the outputs before the work, so an unwritable or clashing path fails at once.
     output::OutputSet outputs;
@@ -75,7 +77,8 @@ void sweep_session(const SweepRequest& request, std::ostream& out) {
     if (request.setup_guard_bits != ref::setup_exact) {  // --setup device (docs/setup-unit.md)
         keys.push_back({"setup", "device"});
         keys.push_back({"setup_guard_bits", request.setup_guard_bits == ref::setup_auto_guard_bits
-                                                ? std::string("auto") : std::to_string(request.setup_guard_bits)});
+                                                ? std::string("auto")
+                                                : std::to_string(request.setup_guard_bits)});
     }
     explore::write_summary_csv(csv ? csv->stream() : out, lines, points, results, keys, plan.range.begin);
     if (pixel_csv) explore::write_per_pixel_csv(pixel_csv->stream(), lines, points, results, keys, plan.range.begin);

@@ -20,7 +20,8 @@ class CreatedDirectories {
 public:
     explicit CreatedDirectories(const std::string& dir) {
         if (dir.empty()) throw InputError("--out needs a directory name, got ''");
-        if (dir == "-") throw InputError("--out takes a directory, not '-' (the .v files cannot go to standard output)");
+        if (dir == "-")
+            throw InputError("--out takes a directory, not '-' (the .v files cannot go to standard output)");
         std::vector<fs::path> missing;
         std::error_code error;
         for (fs::path p = fs::path(dir).lexically_normal(); !p.empty(); p = p.parent_path()) {

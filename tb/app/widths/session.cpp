@@ -27,17 +27,21 @@ WidthsRequest widths_request(const WidthsOptions& r, const std::string& command_
     std::vector<std::optional<double>> angles{std::nullopt};
     if (r.target_deg) {
         angles.clear();
-        for (const double a : explore::parse_real_list(*r.target_deg, "--target-deg", 1e-12, 180)) angles.emplace_back(a);
+        for (const double a : explore::parse_real_list(*r.target_deg, "--target-deg", 1e-12, 180))
+            angles.emplace_back(a);
     }
     for (const double shade : shades)
         for (const auto& angle : angles) request.targets.push_back({shade, angle});
-    long double work = 0;  // the search's lines are at most n pixels long, per form and target: counted before any search
+    long double work =
+        0;  // the search's lines are at most n pixels long, per form and target: counted before any search
     for (const long long n : request.pixels)
-        work += static_cast<long double>(n) * static_cast<long double>(request.forms.size()) * static_cast<long double>(request.targets.size());
+        work += static_cast<long double>(n) * static_cast<long double>(request.forms.size()) *
+                static_cast<long double>(request.targets.size());
     if (work > max_widths_work)
         throw InputError("--pixels: the query has " + std::to_string(static_cast<long long>(work)) +
                          " pixels (the sum of n, times " + std::to_string(request.forms.size()) + " forms and " +
-                         std::to_string(request.targets.size()) + " targets), more than " + std::to_string(max_widths_work) + ": narrow --pixels, --forms or the targets");
+                         std::to_string(request.targets.size()) + " targets), more than " +
+                         std::to_string(max_widths_work) + ": narrow --pixels, --forms or the targets");
     request.objective = explore::parse_objective(r.objective);
     request.min_pixels = r.min_pixels;
     request.setup_error_lsb = r.setup_error_lsb;
@@ -75,7 +79,8 @@ public:
             const double seconds = elapsed() * (total_ - done_) / done_;
             eta = ", about " + std::to_string(static_cast<long long>(seconds + 0.5)) + " s left";
         }
-        std::fprintf(stderr, tty_ ? "\r\033[Knormgen widths: %s%s" : "normgen widths: %s%s\n", what.c_str(), eta.c_str());
+        std::fprintf(stderr, tty_ ? "\r\033[Knormgen widths: %s%s" : "normgen widths: %s%s\n", what.c_str(),
+                     eta.c_str());
         done_ += work;
     }
     void finish() {
@@ -95,17 +100,21 @@ void widths_session(const WidthsRequest& request, std::ostream& standard_output)
     output::OutputSet outputs;
     output::AtomicFile* csv = request.csv ? &outputs.add(request.csv->path, request.csv->name) : nullptr;
     std::string ranges;
-    for (const long long n : request.pixels) ranges += (ranges.empty() ? "" : ",") + std::to_string(request.min_pixels) + ".." + std::to_string(n);
-    explore::HeaderKeys keys = {{"command", request.command_line},
-                                {"target_shade8_lsb", list_text(request.targets, false)},
-                                {"psi_range_deg", real_text(request.psi_min_deg) + ".." + real_text(request.psi_max_deg)},
-                                {"pixels_range", ranges},
-                                {"setup_error_lsb", real_text(request.setup_error_lsb)},
-                                {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"},
-                                {"certified", "bound_shade8_lsb is proven for every line of pixels_range and psi_range_deg (docs/error-bound.md)"},
-                                {"unbroken", "no line the adversarial search tried exceeds the target: evidence, not proof"}};
+    for (const long long n : request.pixels)
+        ranges += (ranges.empty() ? "" : ",") + std::to_string(request.min_pixels) + ".." + std::to_string(n);
+    explore::HeaderKeys keys = {
+        {"command", request.command_line},
+        {"target_shade8_lsb", list_text(request.targets, false)},
+        {"psi_range_deg", real_text(request.psi_min_deg) + ".." + real_text(request.psi_max_deg)},
+        {"pixels_range", ranges},
+        {"setup_error_lsb", real_text(request.setup_error_lsb)},
+        {"shade8_lsb", "255*|N-ideal| (worst case of N.L over unit L)"},
+        {"certified",
+         "bound_shade8_lsb is proven for every line of pixels_range and psi_range_deg (docs/error-bound.md)"},
+        {"unbroken", "no line the adversarial search tried exceeds the target: evidence, not proof"}};
     if (request.targets.front().degrees) keys.emplace_back("target_deg", list_text(request.targets, true));
-    if (request.objective != explore::Objective::area) keys.emplace_back("objective", explore::to_string(request.objective));
+    if (request.objective != explore::Objective::area)
+        keys.emplace_back("objective", explore::to_string(request.objective));
     std::ostream* csv_out = request.csv_on_stdout ? &standard_output : csv ? &csv->stream() : nullptr;
     if (csv_out) explore::write_widths_header(*csv_out, keys);
 
@@ -113,10 +122,18 @@ void widths_session(const WidthsRequest& request, std::ostream& standard_output)
     table.domain = {request.min_pixels, 0, {request.psi_min_deg, request.psi_max_deg}, request.setup_error_lsb};
     table.objective = request.objective;
     double total_work = 0;
-    for (const long long n : request.pixels) total_work += static_cast<double>(n) * static_cast<double>(request.forms.size());
+    for (const long long n : request.pixels)
+        total_work += static_cast<double>(n) * static_cast<double>(request.forms.size());
     Progress progress(request.progress, total_work);
-    explore::WidthsQuery query{{}, request.pixels, request.targets, request.min_pixels, {request.psi_min_deg, request.psi_max_deg},
-                               request.setup_error_lsb, request.threads, request.seed, request.objective};
+    explore::WidthsQuery query{{},
+                               request.pixels,
+                               request.targets,
+                               request.min_pixels,
+                               {request.psi_min_deg, request.psi_max_deg},
+                               request.setup_error_lsb,
+                               request.threads,
+                               request.seed,
+                               request.objective};
     for (const auto& form : request.forms) query.forms.push_back(form.get());
     explore::WidthsSteps steps;
     steps.begin = [&](const explore::Form& form, long long n) {

@@ -32,7 +32,8 @@ void expect_rejected(const Case& c) {
     const std::string command = c.args.substr(0, c.args.find(' '));
     EXPECT_EQ(r.err.rfind("normgen " + command + ": error: ", 0), 0u) << c.args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": " << r.err;
-    for (const auto& fragment : c.message) EXPECT_NE(r.err.find(fragment), std::string::npos) << c.args << ": " << r.err;
+    for (const auto& fragment : c.message)
+        EXPECT_NE(r.err.find(fragment), std::string::npos) << c.args << ": " << r.err;
     EXPECT_EQ(r.out, "") << c.args << ": rejected input must be reported before any work";
 }
 
@@ -178,9 +179,7 @@ TEST(BadInput, MissingValueAtTheEnd) {
     });
 }
 
-TEST(BadInput, OptionGivenTwice) {
-    expect_all_rejected({{"run --pixels 8 --pixels 9", {"--pixels given twice"}}});
-}
+TEST(BadInput, OptionGivenTwice) { expect_all_rejected({{"run --pixels 8 --pixels 9", {"--pixels given twice"}}}); }
 
 TEST(BadInput, ZeroNegativeNanAndUnrepresentableClockPeriods) {
     expect_all_rejected({
@@ -316,12 +315,16 @@ TEST(BadInput, LimitsAreCheckedBeforeAnythingIsBuilt) {
     // Once built the whole grid before the cap, or ended in bad_alloc (docs/robustness.md, class 9).
     const auto start = std::chrono::steady_clock::now();
     expect_all_rejected({
-        {"sweep --no-progress --carry-in 0,1 --random-pairs 100000 --pixels 3..1000:10", {"the grid has 20000000 points, more than 10000000"}},
-        {"sweep --no-progress --carry-in 0,1 --random-pairs 1000000 --pixels 3..3000:100", {"the grid has 60000000 points"}},
-        {"sweep --no-progress --carry-in 0,1 --pixels 1000000,1000001 --psi-deg 10,20 --per-pixel-csv " + temp_path("pp.csv"),
+        {"sweep --no-progress --carry-in 0,1 --random-pairs 100000 --pixels 3..1000:10",
+         {"the grid has 20000000 points, more than 10000000"}},
+        {"sweep --no-progress --carry-in 0,1 --random-pairs 1000000 --pixels 3..3000:100",
+         {"the grid has 60000000 points"}},
+        {"sweep --no-progress --carry-in 0,1 --pixels 1000000,1000001 --psi-deg 10,20 --per-pixel-csv " +
+             temp_path("pp.csv"),
          {"--per-pixel-csv: the grid has 8000004 pixel rows"}},
         // 2^22 strobes of the wrapped counter 14 plus the line itself: past the record limit.
-        {"run --misuse start-without-load --counter-width 22", {"the run would record", "per-run record limit 4194304"}},
+        {"run --misuse start-without-load --counter-width 22",
+         {"the run would record", "per-run record limit 4194304"}},
     });
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
 }

@@ -56,7 +56,8 @@ std::vector<Shown> shown() {
     for (const char* command : {"run", "ref", "compare", "netlist", "verilog"}) {
         s.push_back({command, "--width", widths, std::to_string(device.arith.width)});
         s.push_back({command, "--cos-width", widths, std::to_string(device.arith.cos_width)});
-        s.push_back({command, "--counter-width", range(normgen::ref::min_counter_width, normgen::ref::max_counter_width),
+        s.push_back({command, "--counter-width",
+                     range(normgen::ref::min_counter_width, normgen::ref::max_counter_width),
                      std::to_string(device.counter_width)});
     }
     namespace explore = normgen::explore;

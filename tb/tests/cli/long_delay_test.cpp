@@ -10,9 +10,10 @@
 using normgen::test::run_normgen;
 
 TEST(LongDelays, DelaysLongerThanTheClockFailTheChecksWithoutCrashing) {
-    for (const std::string args : {"run --rows 0 --delay gate=100ns --pixels 4", "run --rows 0 --delay gate=1us --pixels 16",
-                                   "run --rows 0 --delays typical --clock-ns 10", "run --rows 0 --delays typical --clock-ns 30",
-                                   "run --rows 0 --delays typical --clock-ns 0.002"}) {
+    for (const std::string args :
+         {"run --rows 0 --delay gate=100ns --pixels 4", "run --rows 0 --delay gate=1us --pixels 16",
+          "run --rows 0 --delays typical --clock-ns 10", "run --rows 0 --delays typical --clock-ns 30",
+          "run --rows 0 --delays typical --clock-ns 0.002"}) {
         const auto r = run_normgen(args);
         EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.err;
         EXPECT_NE(r.out.find("result: FAIL"), std::string::npos) << args;

@@ -61,7 +61,8 @@ normgen::test::ProcessResult run_with_file_limit(const std::string& args, rlim_t
     }
     int status = 0;
     waitpid(pid, &status, 0);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_file(out), without_asan_stack_notice(read_file(err))};
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_file(out),
+            without_asan_stack_notice(read_file(err))};
 }
 
 // One error line, the last one on stderr (the checkers' findings of a simulation that ran may
@@ -69,7 +70,8 @@ normgen::test::ProcessResult run_with_file_limit(const std::string& args, rlim_t
 void expect_one_error_line(const normgen::test::ProcessResult& r, const std::string& fragment) {
     EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
     std::size_t errors = 0;
-    for (std::size_t at = r.err.find(": error: "); at != std::string::npos; at = r.err.find(": error: ", at + 1)) ++errors;
+    for (std::size_t at = r.err.find(": error: "); at != std::string::npos; at = r.err.find(": error: ", at + 1))
+        ++errors;
     EXPECT_EQ(errors, 1u) << r.err;
     const std::size_t last_line = r.err.rfind('\n', r.err.size() - 2);
     EXPECT_NE(r.err.substr(last_line == std::string::npos ? 0 : last_line).find(fragment), std::string::npos) << r.err;
@@ -79,7 +81,8 @@ void expect_one_error_line(const normgen::test::ProcessResult& r, const std::str
 TEST(OutputFiles, AFullDiskUnderTheVcdIsAnErrorAndLeavesNoFile) {
     const std::string dir = fresh_dir("full_vcd");
     // 200 pixels make a VCD of about 200 kB; the CSV and .gtkw fit in the 64 kB.
-    const auto r = run_with_file_limit("run --rows 0 --pixels 200 --vcd " + dir + "/l.vcd --csv " + dir + "/l.csv", 64 << 10);
+    const auto r =
+        run_with_file_limit("run --rows 0 --pixels 200 --vcd " + dir + "/l.vcd --csv " + dir + "/l.csv", 64 << 10);
     expect_one_error_line(r, "--vcd: cannot write '" + dir + "/l.vcd': File too large");
     EXPECT_EQ(entries(dir), std::vector<std::string>{}) << "no VCD, no .gtkw, no CSV, no temporary";
 }
@@ -88,10 +91,10 @@ TEST(OutputFiles, AFullDiskUnderACsvIsAnErrorAndLeavesNoFile) {
     const std::string dir = fresh_dir("full_csv");
     expect_one_error_line(run_with_file_limit("ref --rows 0 --pixels 5000 --csv " + dir + "/r.csv", 64 << 10),
                           "--csv: cannot write '" + dir + "/r.csv': File too large");
-    expect_one_error_line(run_with_file_limit("sweep --no-progress --pixels 2000 --csv " + dir + "/s.csv --per-pixel-csv " +
-                                                  dir + "/p.csv",
-                                              64 << 10),
-                          "--per-pixel-csv: cannot write '" + dir + "/p.csv': File too large");
+    expect_one_error_line(
+        run_with_file_limit(
+            "sweep --no-progress --pixels 2000 --csv " + dir + "/s.csv --per-pixel-csv " + dir + "/p.csv", 64 << 10),
+        "--per-pixel-csv: cannot write '" + dir + "/p.csv': File too large");
     EXPECT_EQ(entries(dir), std::vector<std::string>{}) << "the summary is not published without the per-pixel CSV";
 }
 
@@ -111,8 +114,8 @@ TEST(OutputFiles, StaleAndHostileNamesAtTheOldTemporariesAreLeftAlone) {
     struct stat s {};
     EXPECT_EQ(lstat((dir + "/l.csv.partial").c_str(), &s), 0);
     EXPECT_TRUE(S_ISLNK(s.st_mode));
-    EXPECT_EQ(entries(dir), (std::vector<std::string>{"l.csv", "l.csv.partial", "l.gtkw", "l.gtkw.partial", "l.partial.vcd",
-                                                      "l.vcd", "victim.txt"}));
+    EXPECT_EQ(entries(dir), (std::vector<std::string>{"l.csv", "l.csv.partial", "l.gtkw", "l.gtkw.partial",
+                                                      "l.partial.vcd", "l.vcd", "victim.txt"}));
     EXPECT_NE(read_file(dir + "/l.vcd").find("$enddefinitions"), std::string::npos);
 }
 
@@ -125,7 +128,8 @@ TEST(OutputFiles, TheSameFileUnderTwoNamesIsRejectedBeforeAnyWork) {
         {"run --csv " + dir + "/./x.vcd --vcd " + dir + "/x.vcd", "--csv and --vcd name the same file"},
         {"run --csv " + dir + "/x.gtkw --vcd " + dir + "/x", "--csv and --vcd name the same file"},
         {"run --csv " + dir + "/x.vcd --vcd " + dir + "/x", "--csv and --vcd name the same file"},
-        {"sweep --no-progress --csv " + dir + "/s.csv --per-pixel-csv " + dir + "/.." + dir.substr(dir.rfind('/')) + "/s.csv",
+        {"sweep --no-progress --csv " + dir + "/s.csv --per-pixel-csv " + dir + "/.." + dir.substr(dir.rfind('/')) +
+             "/s.csv",
          "--csv and --per-pixel-csv name the same file"},
         {"sweep --no-progress --csv " + dir + "/kept.csv --per-pixel-csv " + dir + "/hard.csv",
          "--csv and --per-pixel-csv name the same file"},
@@ -137,7 +141,8 @@ TEST(OutputFiles, TheSameFileUnderTwoNamesIsRejectedBeforeAnyWork) {
         const auto r = run_normgen(args);
         expect_one_error_line(r, message);
         EXPECT_EQ(r.out, "") << args;
-        EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2)) << args << ": found before the work";
+        EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2))
+            << args << ": found before the work";
     }
     EXPECT_EQ(read_file(dir + "/kept.csv"), "old");
     EXPECT_EQ(entries(dir), (std::vector<std::string>{"hard.csv", "kept.csv", "soft.csv"}));
@@ -145,7 +150,8 @@ TEST(OutputFiles, TheSameFileUnderTwoNamesIsRejectedBeforeAnyWork) {
 
 TEST(OutputFiles, ConcurrentRunsWritingOneCsvLeaveOneCompleteFile) {
     const std::string dir = fresh_dir("concurrent");
-    const std::string a_args = "ref --rows 0 --pixels 30000 --na 0,0,1 --nb 1,0,0", b_args = "ref --rows 0 --pixels 20000";
+    const std::string a_args = "ref --rows 0 --pixels 30000 --na 0,0,1 --nb 1,0,0",
+                      b_args = "ref --rows 0 --pixels 20000";
     ASSERT_EQ(run_normgen(a_args + " --csv " + dir + "/a.csv").exit_code, 0);
     ASSERT_EQ(run_normgen(b_args + " --csv " + dir + "/b.csv").exit_code, 0);
     const std::string a = read_file(dir + "/a.csv"), b = read_file(dir + "/b.csv");
@@ -177,14 +183,15 @@ TEST(OutputFiles, ADeviceAsVcdIsRejectedAndNothingIsCreatedBesideIt) {
     EXPECT_NE(stat("/dev/full.vcd", &s), 0);
     EXPECT_NE(stat("/dev/full.gtkw", &s), 0);
     // A CSV may go to a device (written in place); /dev/full then fails the write, not silently.
-    expect_one_error_line(run_normgen("ref --rows 0 --csv /dev/full"), "--csv: cannot write '/dev/full': No space left");
+    expect_one_error_line(run_normgen("ref --rows 0 --csv /dev/full"),
+                          "--csv: cannot write '/dev/full': No space left");
 }
 
 TEST(OutputFiles, ASignalMidRunRemovesTheTemporaries) {
     for (const int sig : {SIGTERM, SIGINT}) {
         const std::string dir = fresh_dir("signal");
-        const std::string command = std::string(NORMGEN_BINARY) + " run --rows 0 --pixels 60000 --repeat 60 --vcd " + dir +
-                                    "/big.vcd --csv " + dir + "/big.csv >/dev/null 2>&1";
+        const std::string command = std::string(NORMGEN_BINARY) + " run --rows 0 --pixels 60000 --repeat 60 --vcd " +
+                                    dir + "/big.vcd --csv " + dir + "/big.csv >/dev/null 2>&1";
         const pid_t pid = fork();
         if (pid == 0) {
             execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
@@ -196,7 +203,8 @@ TEST(OutputFiles, ASignalMidRunRemovesTheTemporaries) {
             std::this_thread::sleep_for(std::chrono::milliseconds(25));
             for (const auto& name : entries(dir)) {
                 struct stat s {};
-                if (name.rfind("big.vcd.partial-", 0) == 0 && stat((dir + "/" + name).c_str(), &s) == 0 && s.st_size > 0)
+                if (name.rfind("big.vcd.partial-", 0) == 0 && stat((dir + "/" + name).c_str(), &s) == 0 &&
+                    s.st_size > 0)
                     writing = true;
             }
         }

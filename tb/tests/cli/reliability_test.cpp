@@ -51,23 +51,31 @@ std::vector<std::string> entries(const std::string& dir) {
 TEST(Reliability, NonFiniteValuesFailTheRangeOfEveryFloatingOption) {
     for (const char* nan : {"nan", "-nan", "inf", "-inf"}) {
         const std::string v = nan;
-        expect_input_error("widths --pixels 8 --psi-max-deg " + v, "--psi-max-deg must be a number in [0, 179.9], got '" + v + "'");
-        expect_input_error("widths --pixels 8 --psi-min-deg " + v, "--psi-min-deg must be a number in [0, 179.9], got '" + v + "'");
-        expect_input_error("widths --pixels 8 --target-shade8 " + v, "--target-shade8 must list numbers in [1e-09, 255], got '" + v + "'");
-        expect_input_error("widths --pixels 8 --target-deg " + v, "--target-deg must list numbers in [1e-12, 180], got '" + v + "'");
+        expect_input_error("widths --pixels 8 --psi-max-deg " + v,
+                           "--psi-max-deg must be a number in [0, 179.9], got '" + v + "'");
+        expect_input_error("widths --pixels 8 --psi-min-deg " + v,
+                           "--psi-min-deg must be a number in [0, 179.9], got '" + v + "'");
+        expect_input_error("widths --pixels 8 --target-shade8 " + v,
+                           "--target-shade8 must list numbers in [1e-09, 255], got '" + v + "'");
+        expect_input_error("widths --pixels 8 --target-deg " + v,
+                           "--target-deg must list numbers in [1e-12, 180], got '" + v + "'");
         expect_input_error("render --surface sphere --size 8 --csv " + temp_path("r.csv") + " --specular-exp " + v,
                            "--specular-exp must be a number in [1, 1000], got '" + v + "'");
         expect_input_error("run --clock-ns " + v, "--clock-ns must be a number in (0, 1e+09], got '" + v + "'");
-        expect_input_error("sweep --threshold-shade8 " + v, "--threshold-shade8 must be a number in (0, 1e+09], got '" + v + "'");
+        expect_input_error("sweep --threshold-shade8 " + v,
+                           "--threshold-shade8 must be a number in (0, 1e+09], got '" + v + "'");
         expect_input_error("sweep --psi-deg " + v, "--psi-deg must list numbers in [0, 179.9], got '" + v + "'");
-        expect_input_error("compare --reset-fraction " + v, "--reset-fraction must be a number in [0, 1], got '" + v + "'");
+        expect_input_error("compare --reset-fraction " + v,
+                           "--reset-fraction must be a number in [0, 1], got '" + v + "'");
         expect_input_error("ref --na " + v + ",0,1", "--na components must be finite");
     }
     EXPECT_FALSE(fs::exists(temp_path("r.csv")));
     // The range as the code enforces it (it said "Value 0 not in range 0.000000 to 255.000000").
-    expect_input_error("widths --pixels 8 --target-shade8 0", "--target-shade8 must list numbers in [1e-09, 255], got '0'");
+    expect_input_error("widths --pixels 8 --target-shade8 0",
+                       "--target-shade8 must list numbers in [1e-09, 255], got '0'");
     expect_input_error("widths --pixels 8 --threads 0", "--threads must be an integer in [1, 256], got 0");
-    expect_input_error("render --surface sphere --size 7 --csv " + temp_path("r.csv"), "--size must be an integer in [8, 2048], got 7");
+    expect_input_error("render --surface sphere --size 7 --csv " + temp_path("r.csv"),
+                       "--size must be an integer in [8, 2048], got 7");
     // A line file's vectors are checked the same way.
     std::ofstream(temp_path("nan.lines")) << "nan,0,1 0,0,1\n";
     expect_input_error("ref --lines " + temp_path("nan.lines"), "must be finite");
@@ -156,7 +164,8 @@ pid_t child_named(pid_t parent, const std::string& name) {
         int ppid = 0;
         char state = 0;
         if (std::sscanf(stat.c_str() + close + 1, " %c %d", &state, &ppid) != 2 || ppid != parent) continue;
-        if (read_file(e.path().string() + "/cmdline").find(name) != std::string::npos) return std::stoi(e.path().filename());
+        if (read_file(e.path().string() + "/cmdline").find(name) != std::string::npos)
+            return std::stoi(e.path().filename());
     }
     return 0;
 }
@@ -172,7 +181,8 @@ TEST(Reliability, ASignalDuringTheFstConversionEndsTheConverterAndLeavesTheOldFi
     if (system("command -v vcd2fst >/dev/null") != 0) GTEST_SKIP() << "vcd2fst not installed (tools/setup.sh)";
     const std::string dir = fresh_dir("fst_signal");
     std::ofstream(dir + "/l.fst") << "old";
-    const pid_t pid = start_normgen({"run", "--pixels", "65538", "--repeat", "5", "--rows", "0", "--vcd", "l.fst"}, dir);
+    const pid_t pid =
+        start_normgen({"run", "--pixels", "65538", "--repeat", "5", "--rows", "0", "--vcd", "l.fst"}, dir);
     pid_t converter = 0;
     for (int i = 0; i < 1200 && !converter; ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -205,10 +215,12 @@ TEST(Reliability, SymlinksAreWrittenThroughAlsoWhenTheirTargetDoesNotExistYet) {
     expect_input_error("ref --pixels 3 --csv " + dir + "/nowhere.csv",
                        "(a symlink to '" + dir + "/nowhere/x.csv') directory '" + dir + "/nowhere' does not exist");
     fs::remove(dir + "/made.csv");
-    expect_input_error("sweep --csv " + dir + "/dangling.csv --per-pixel-csv " + dir + "/made.csv", "name the same file");
+    expect_input_error("sweep --csv " + dir + "/dangling.csv --per-pixel-csv " + dir + "/made.csv",
+                       "name the same file");
     EXPECT_FALSE(fs::exists(dir + "/made.csv"));
     std::ofstream(dir + "/made.csv") << "x";
-    EXPECT_EQ(entries(dir), (std::vector<std::string>{"dangling.csv", "existing.csv", "made.csv", "nowhere.csv", "to_existing.csv"}));
+    EXPECT_EQ(entries(dir),
+              (std::vector<std::string>{"dangling.csv", "existing.csv", "made.csv", "nowhere.csv", "to_existing.csv"}));
 }
 
 // Also seen: verilog --out - made a directory named '-'; verilog under a file; widths' work cap.

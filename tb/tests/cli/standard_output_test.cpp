@@ -20,13 +20,15 @@ namespace {
 normgen::test::ProcessResult run_into_dev_full(const std::string& args) {
     const std::string err = temp_path("dev_full_stderr.txt");
     const int status = std::system((std::string(NORMGEN_BINARY) + " " + args + " >/dev/full 2>" + err).c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), "", without_asan_stack_notice(read_file(err))};
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), "",
+            without_asan_stack_notice(read_file(err))};
 }
 }  // namespace
 
 TEST(StandardOutput, EveryCommandFailsWhenItsOutputIsLost) {
-    for (const std::string args : {"sweep --no-progress --pixels 20", "ref --rows 0", "netlist", "run --rows 0 --pixels 8",
-                                   "compare --lines 2 --max-pixels 8", "--help", "run --help", "sweep --help"}) {
+    for (const std::string args :
+         {"sweep --no-progress --pixels 20", "ref --rows 0", "netlist", "run --rows 0 --pixels 8",
+          "compare --lines 2 --max-pixels 8", "--help", "run --help", "sweep --help"}) {
         const auto r = run_into_dev_full(args);
         EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
         EXPECT_NE(r.err.find("error: cannot write standard output"), std::string::npos) << args << ": " << r.err;

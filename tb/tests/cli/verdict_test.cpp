@@ -18,7 +18,8 @@ namespace {
 std::string last_line(const std::string& text) {
     const std::size_t end = text.find_last_not_of('\n');
     const std::size_t begin = text.rfind('\n', end);
-    return text.substr(begin == std::string::npos ? 0 : begin + 1, end - (begin == std::string::npos ? 0 : begin + 1) + 1);
+    return text.substr(begin == std::string::npos ? 0 : begin + 1,
+                       end - (begin == std::string::npos ? 0 : begin + 1) + 1);
 }
 
 std::vector<std::string> split(const std::string& line) {
@@ -65,8 +66,9 @@ TEST(Verdict, RefSaysSixteenBitsMissTheTargetAndWhere) {
     ASSERT_EQ(r.exit_code, 0) << r.err;  // the verdict does not change the exit code
     const std::string verdict = last_line(r.out);
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(verdict, m, std::regex("^verdict: worst ([0-9.e+]+) shade LSB at t = ([0-9]+) "
-                                                         "\\(worst angle ([0-9.]+) deg\\): above the 0.5 target")))
+    ASSERT_TRUE(std::regex_search(verdict, m,
+                                  std::regex("^verdict: worst ([0-9.e+]+) shade LSB at t = ([0-9]+) "
+                                             "\\(worst angle ([0-9.]+) deg\\): above the 0.5 target")))
         << verdict;
     const Worst worst = worst_of_csv(csv);
     EXPECT_EQ(std::stoll(m[2]), worst.t);
@@ -90,8 +92,9 @@ TEST(Verdict, TheTargetDecidesAboveOrWithin) {
 TEST(Verdict, AccuracyLineNamesShadeFirstAndRegisterLsbAsSuch) {
     const auto r = run_normgen("run --pixels 16 --rows 0 --width 20");
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_TRUE(std::regex_search(r.out, std::regex("accuracy vs ideal slerp \\(t = 2..n-1\\): max [0-9.e-]+ shade LSB "
-                                                    "\\(8-bit\\) at t = [0-9]+, .*; register: max [0-9.]+ LSB of W=20\\n")))
+    EXPECT_TRUE(
+        std::regex_search(r.out, std::regex("accuracy vs ideal slerp \\(t = 2..n-1\\): max [0-9.e-]+ shade LSB "
+                                            "\\(8-bit\\) at t = [0-9]+, .*; register: max [0-9.]+ LSB of W=20\\n")))
         << r.out;
 }
 
@@ -113,7 +116,8 @@ TEST(QuietReport, NoEmptyReloadLineOnOneLineAndNoWarningsLineWithoutWarnings) {
     EXPECT_EQ(one.err.find("Warning"), std::string::npos);
     const auto two = run_normgen("run --pixels 8 --rows 0 --repeat 2");
     ASSERT_EQ(two.exit_code, 0) << two.err;
-    EXPECT_TRUE(std::regex_search(two.out, std::regex("  35 falls -> next load \\(27 rises\\): [0-9]+ ns\\n"))) << two.out;
+    EXPECT_TRUE(std::regex_search(two.out, std::regex("  35 falls -> next load \\(27 rises\\): [0-9]+ ns\\n")))
+        << two.out;
 }
 
 TEST(QuietReport, AnFstRunSaysWhenItReplacedTheSessionOfAVcd) {
@@ -132,7 +136,8 @@ TEST(QuietReport, AnFstRunSaysWhenItReplacedTheSessionOfAVcd) {
 TEST(QuietReport, GtkwViewIsCheckedBeforeAnyWork) {
     const auto without_vcd = run_normgen("run --pixels 4 --gtkw-view whole");
     EXPECT_EQ(without_vcd.exit_code, 2);
-    EXPECT_EQ(without_vcd.err, "normgen run: error: --gtkw-view applies with --vcd (it shapes the session FILE.gtkw)\n");
+    EXPECT_EQ(without_vcd.err,
+              "normgen run: error: --gtkw-view applies with --vcd (it shapes the session FILE.gtkw)\n");
     const std::string base = temp_path("verdict_view");
     const auto unknown = run_normgen("run --pixels 4 --gtkw-view all --vcd " + base);
     EXPECT_EQ(unknown.exit_code, 2);

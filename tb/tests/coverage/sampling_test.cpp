@@ -39,7 +39,9 @@ long long cross_count(const Covergroup& g, const std::string& bin) {
 
 // Strobes 34 once while 35 stays low: what the handshake forbids.
 struct FaultyDevice : sc_core::sc_module, pin::DevicePorts {
-    explicit FaultyDevice(sc_core::sc_module_name name) : sc_module(name) { pin::spawn_thread(*this, &FaultyDevice::run, "run"); }
+    explicit FaultyDevice(sc_core::sc_module_name name) : sc_module(name) {
+        pin::spawn_thread(*this, &FaultyDevice::run, "run");
+    }
     void run() {
         wait(100, sc_core::SC_NS);
         pin_34_valid.write(true);
@@ -87,7 +89,8 @@ namespace {
 struct RawInitiator : sc_core::sc_module {
     tlm_utils::simple_initiator_socket<RawInitiator> socket{"socket"};
     std::function<void(RawInitiator&)> body;
-    RawInitiator(sc_core::sc_module_name name, std::function<void(RawInitiator&)> b) : sc_module(name), body(std::move(b)) {
+    RawInitiator(sc_core::sc_module_name name, std::function<void(RawInitiator&)> b)
+        : sc_module(name), body(std::move(b)) {
         pin::spawn_thread(*this, &RawInitiator::run, "run");
     }
     void run() {

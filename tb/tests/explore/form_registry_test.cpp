@@ -25,11 +25,16 @@ TEST(FormRegistry, TheListsAndDefaultsAreTheTablesForms) {
     for (const FormEntry& e : form_table()) {
         listed += e.listed;
         EXPECT_NE(form_names_help.find(std::string(e.name) + (e.parameter ? std::string(":") + e.parameter : "")),
-                  std::string::npos) << e.name;
+                  std::string::npos)
+            << e.name;
     }
-    EXPECT_EQ(form_names_help, "patent, feedback, reinsch, reinsch-scaled:G, restart:K, lookahead:K, lyon, deering:T, linear-renorm, slerp");
-    EXPECT_EQ(listed_forms_help, "patent, feedback, reinsch, reinsch-scaled:G, restart:K, lyon, deering:T, linear-renorm, slerp");
-    EXPECT_EQ(default_widths_forms, "patent,feedback,reinsch,reinsch-scaled:12,restart:16,lyon,deering:256,linear-renorm,slerp");
+    EXPECT_EQ(
+        form_names_help,
+        "patent, feedback, reinsch, reinsch-scaled:G, restart:K, lookahead:K, lyon, deering:T, linear-renorm, slerp");
+    EXPECT_EQ(listed_forms_help,
+              "patent, feedback, reinsch, reinsch-scaled:G, restart:K, lyon, deering:T, linear-renorm, slerp");
+    EXPECT_EQ(default_widths_forms,
+              "patent,feedback,reinsch,reinsch-scaled:12,restart:16,lyon,deering:256,linear-renorm,slerp");
     EXPECT_EQ(parse_forms(default_widths_forms).size(), listed);
     EXPECT_EQ(default_sweep_forms, "patent");
 }

@@ -30,7 +30,8 @@ ref::code_t wrap(wide v, int bits) {
     return static_cast<ref::code_t>(x);
 }
 
-std::vector<std::array<ref::code_t, 3>> codes_of(const char* form_name, const ref::ArithConfig& a, const LinePoint& line) {
+std::vector<std::array<ref::code_t, 3>> codes_of(const char* form_name, const ref::ArithConfig& a,
+                                                 const LinePoint& line) {
     const auto form = make_form(form_name);
     const ref::LineSetup s = line_setup(line);
     const IdealLine ideal(s);
@@ -42,7 +43,8 @@ std::vector<std::array<ref::code_t, 3>> codes_of(const char* form_name, const re
 
 std::vector<LinePoint> some_lines(long long n) {
     std::vector<LinePoint> lines;
-    for (const double psi : {0.0, 0.3, 4.4, 33.0, 120.0, 179.9}) lines.push_back({n, psi, std::nullopt, psi_line_start(), psi_line_end(psi)});
+    for (const double psi : {0.0, 0.3, 4.4, 33.0, 120.0, 179.9})
+        lines.push_back({n, psi, std::nullopt, psi_line_start(), psi_line_end(psi)});
     for (std::uint64_t k = 0; k < 6; ++k) {
         const auto [a, b] = random_pair(900 + k);
         lines.push_back({n, 0, k, a, b});
@@ -106,7 +108,8 @@ TEST(ReinschScaledForm, EqualsItsDefinitionCodeForCode) {
 TEST(ReinschScaledForm, WithoutGuardBitsIsReinsch) {
     ref::ArithConfig a;
     a.width = 18, a.cos_width = 10;
-    for (const LinePoint& line : some_lines(150)) EXPECT_EQ(codes_of("reinsch-scaled:0", a, line), codes_of("reinsch", a, line));
+    for (const LinePoint& line : some_lines(150))
+        EXPECT_EQ(codes_of("reinsch-scaled:0", a, line), codes_of("reinsch", a, line));
 }
 
 // Error feedback and guard bits change how the rounding grows: at equal W, both beat their

@@ -67,18 +67,19 @@ bool exists(const std::string& path) {
 }  // namespace
 
 TEST(RenderCli, CsvContract) {
-    const RenderCsv csv = render("--surface sphere --size 40 --width 20 --cos-width 22 --rounding truncate --carry-in 1 "
-                                 "--specular-exp 8");
+    const RenderCsv csv = render(
+        "--surface sphere --size 40 --width 20 --cos-width 22 --rounding truncate --carry-in 1 "
+        "--specular-exp 8");
     for (const auto& [key, value] : std::map<std::string, std::string>{{"csv_version", "1"},
-                                                                         {"surface", "sphere"},
-                                                                         {"size", "40"},
-                                                                         {"model", "ref"},
-                                                                         {"form", "patent"},
-                                                                         {"width", "20"},
-                                                                         {"cos_width", "22"},
-                                                                         {"rounding", "truncate"},
-                                                                         {"carry_in", "1"},
-                                                                         {"specular_exp", "8"}})
+                                                                       {"surface", "sphere"},
+                                                                       {"size", "40"},
+                                                                       {"model", "ref"},
+                                                                       {"form", "patent"},
+                                                                       {"width", "20"},
+                                                                       {"cos_width", "22"},
+                                                                       {"rounding", "truncate"},
+                                                                       {"carry_in", "1"},
+                                                                       {"specular_exp", "8"}})
         EXPECT_EQ(csv.header.count(key) ? csv.header.at(key) : "(missing)", value) << key;
     const std::vector<std::string> leading = {"px", "py"};
     ASSERT_GE(csv.columns.size(), 2u);
@@ -91,8 +92,8 @@ TEST(RenderCli, CsvContract) {
             EXPECT_GE(csv.number(i, shade), 0);
             EXPECT_LE(csv.number(i, shade), 255);
         }
-        EXPECT_NEAR(csv.number(i, "err_shade8_lsb"), std::fabs(csv.number(i, "shade_device") - csv.number(i, "shade_exact")),
-                    2e-6);
+        EXPECT_NEAR(csv.number(i, "err_shade8_lsb"),
+                    std::fabs(csv.number(i, "shade_device") - csv.number(i, "shade_exact")), 2e-6);
         worst = std::max(worst, csv.number(i, "err_shade8_lsb"));
         EXPECT_GE(csv.number(i, "px"), 0);
         EXPECT_LT(csv.number(i, "px"), 40);

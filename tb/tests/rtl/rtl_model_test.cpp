@@ -42,7 +42,9 @@ TEST_P(RtlLockStep, TwentyLinesEqualThePinModelInEveryCodeAndEdge) { expect_lock
 
 class RegressionRtlLockStep : public testing::TestWithParam<Config> {};
 
-TEST_P(RegressionRtlLockStep, TenThousandLinesEqualThePinModel) { expect_lock_step(corrected(GetParam()), 10000, 1015); }
+TEST_P(RegressionRtlLockStep, TenThousandLinesEqualThePinModel) {
+    expect_lock_step(corrected(GetParam()), 10000, 1015);
+}
 
 const auto configs = testing::Values(Config{16, ref::Rounding::truncate}, Config{16, ref::Rounding::nearest},
                                      Config{24, ref::Rounding::truncate}, Config{24, ref::Rounding::nearest});

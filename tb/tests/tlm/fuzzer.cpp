@@ -29,8 +29,13 @@ public:
     tlm_utils::simple_initiator_socket<Fuzzer> socket;
 
     Fuzzer(sc_core::sc_module_name name, const FuzzOptions& o)
-        : sc_module(name), socket("socket"), options_(o), shadow_(o.config), generator_(o.seed, o.pin_transactor),
-          unsupported_(!tlm_model::unsupported_reason(o.config).empty()), buffer_(buffer_size) {
+        : sc_module(name),
+          socket("socket"),
+          options_(o),
+          shadow_(o.config),
+          generator_(o.seed, o.pin_transactor),
+          unsupported_(!tlm_model::unsupported_reason(o.config).empty()),
+          buffer_(buffer_size) {
         pin::spawn_thread(*this, &Fuzzer::run, "run");
     }
     const FuzzTally& tally() const { return tally_; }
@@ -38,10 +43,8 @@ public:
 private:
     void run() {
         for (long long k = 0; k < options_.transactions && !testing::Test::HasFatalFailure(); ++k) {
-            if (generator_.pick(20) == 0)
-                debug_access();
-            else
-                access(generator_.next());
+            if (generator_.pick(20) == 0) debug_access();
+            else access(generator_.next());
         }
         clean_line();
         sc_core::sc_stop();
@@ -74,7 +77,8 @@ private:
         read_value = std::uint32_t{buffer_[0]} | std::uint32_t{buffer_[1]} << 8 | std::uint32_t{buffer_[2]} << 16 |
                      std::uint32_t{buffer_[3]} << 24;
         const bool delivered = is_block_read(p) && tx.get_response_status() == tlm::TLM_OK_RESPONSE;
-        EXPECT_TRUE(canary_from(delivered ? p.length : 4)) << "bytes past the data were touched at address " << p.address;
+        EXPECT_TRUE(canary_from(delivered ? p.length : 4))
+            << "bytes past the data were touched at address " << p.address;
         if (p.command != tlm::TLM_READ_COMMAND || tx.get_response_status() != tlm::TLM_OK_RESPONSE) {
             EXPECT_EQ(read_value, p.value) << "a refused or non-read access changed the data, address " << p.address;
         }
@@ -88,7 +92,8 @@ private:
         // zero delay exactly those; one annotated later than now may find more.
         const bool burst = defined == tlm::TLM_OK_RESPONSE && is_block_read(p);
         const std::uint64_t records = p.length / reg::block_record;
-        if (burst && p.delay == sc_core::SC_ZERO_TIME && records > fifo_level()) defined = tlm::TLM_GENERIC_ERROR_RESPONSE;
+        if (burst && p.delay == sc_core::SC_ZERO_TIME && records > fifo_level())
+            defined = tlm::TLM_GENERIC_ERROR_RESPONSE;
         const bool either = burst && p.delay != sc_core::SC_ZERO_TIME && records > fifo_level();
         std::uint32_t got = 0;
         const tlm::tlm_response_status response = transact(p, got);
@@ -106,9 +111,10 @@ private:
             EXPECT_EQ(response, tlm::TLM_GENERIC_ERROR_RESPONSE);
             ++tally_.generic_starts;
         } else {
-            ASSERT_EQ(response, defined) << "command " << p.command << " address 0x" << std::hex << p.address << std::dec
-                                         << " length " << p.length << " streaming width " << p.streaming_width
-                                         << " byte enables " << p.byte_enables.size() << " null data " << p.null_data;
+            ASSERT_EQ(response, defined) << "command " << p.command << " address 0x" << std::hex << p.address
+                                         << std::dec << " length " << p.length << " streaming width "
+                                         << p.streaming_width << " byte enables " << p.byte_enables.size()
+                                         << " null data " << p.null_data;
         }
         if (response != tlm::TLM_OK_RESPONSE || p.command == tlm::TLM_IGNORE_COMMAND) return;
         ++tally_.ok;
@@ -263,15 +269,18 @@ private:
             ASSERT_LT(k, expected.size());
             EXPECT_EQ(read(reg::result_index), static_cast<std::uint32_t>(expected[k].t));
             for (int i = 0; i < 3; ++i) {
-                const std::uint64_t lo = read(reg::lo(reg::result_base, i)), hi = read(reg::lo(reg::result_base, i) + 4);
-                EXPECT_EQ(ref::from_raw(lo | hi << 32, options_.config.arith.width), expected[k].code[i]) << k << " " << i;
+                const std::uint64_t lo = read(reg::lo(reg::result_base, i)),
+                                    hi = read(reg::lo(reg::result_base, i) + 4);
+                EXPECT_EQ(ref::from_raw(lo | hi << 32, options_.config.arith.width), expected[k].code[i])
+                    << k << " " << i;
             }
             write(reg::control, ctl::pop);
             ++k;
         }
         EXPECT_EQ(read(reg::done), static_cast<std::uint32_t>(strobes));
         EXPECT_EQ(k, expected.size());
-        EXPECT_EQ(read(reg::status) & (bits::fifo_overflow | bits::fifo_underflow | bits::start_refused | bits::timeout), 0u);
+        EXPECT_EQ(
+            read(reg::status) & (bits::fifo_overflow | bits::fifo_underflow | bits::start_refused | bits::timeout), 0u);
     }
 
     FuzzOptions options_;
@@ -290,10 +299,11 @@ FuzzTally run_fuzzer(const FuzzOptions& o) {
     const sc_time clock(100, SC_NS);
     std::unique_ptr<tlm_model::RegisterTarget> target;
     if (o.pin_transactor)
-        target = std::make_unique<tb::PinTransactor>("target", o.config, clock, tlm_model::SequenceTiming{}, o.fifo_depth);
+        target =
+            std::make_unique<tb::PinTransactor>("target", o.config, clock, tlm_model::SequenceTiming{}, o.fifo_depth);
     else
         target = std::make_unique<tlm_model::NormalsTlmModel>("target", o.config, clock, tlm_model::SequenceTiming{},
-                                                             o.fifo_depth);
+                                                              o.fifo_depth);
     Fuzzer fuzzer("fuzzer", o);
     fuzzer.socket.bind(target->socket);
     const auto start = std::chrono::steady_clock::now();

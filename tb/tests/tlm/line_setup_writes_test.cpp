@@ -16,12 +16,14 @@ TEST(LineSetupWrites, EveryInputRegisterOnceAsTheMapSays) {
     s.cos_code = (ref::code_t{1} << 48) - 1;
     s.counter = 1021;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> writes;
-    tlm_model::write_line_setup(s, [&](std::uint32_t offset, std::uint32_t value) { writes.emplace_back(offset, value); });
+    tlm_model::write_line_setup(s,
+                                [&](std::uint32_t offset, std::uint32_t value) { writes.emplace_back(offset, value); });
 
     auto pair = [](std::uint32_t lo_offset, long long code) {
         const unsigned long long bits = static_cast<unsigned long long>(code);  // two's complement, 64 bits
         return std::vector<std::pair<std::uint32_t, std::uint32_t>>{
-            {lo_offset, static_cast<std::uint32_t>(bits & 0xFFFFFFFFu)}, {lo_offset + 4, static_cast<std::uint32_t>(bits >> 32)}};
+            {lo_offset, static_cast<std::uint32_t>(bits & 0xFFFFFFFFu)},
+            {lo_offset + 4, static_cast<std::uint32_t>(bits >> 32)}};
     };
     std::vector<std::pair<std::uint32_t, std::uint32_t>> expected;
     for (int axis = 0; axis < 3; ++axis) {

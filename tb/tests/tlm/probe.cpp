@@ -40,8 +40,8 @@ tlm::tlm_response_status Probe::write(std::uint32_t address, std::uint32_t value
 }
 
 tlm::tlm_response_status Probe::burst(tlm::tlm_command command, sc_dt::uint64 address, std::vector<unsigned char>& data,
-                                     unsigned int streaming_width, const std::vector<unsigned char>& enables,
-                                     bool null_data) {
+                                      unsigned int streaming_width, const std::vector<unsigned char>& enables,
+                                      bool null_data) {
     std::vector<unsigned char> be = enables;
     tlm::tlm_generic_payload tx;
     tx.set_command(command);

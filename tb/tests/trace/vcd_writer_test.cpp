@@ -53,8 +53,21 @@ struct Values : sc_core::sc_module {
     }
 
     void drive() {
-        const long signed_values[] = {0, 1, -1, 15, -16, 16, -17, 0x7fffff, -0x800000, 0x800000, 5, 5, 0,
-                                      std::numeric_limits<long>::max(), std::numeric_limits<long>::min()};
+        const long signed_values[] = {0,
+                                      1,
+                                      -1,
+                                      15,
+                                      -16,
+                                      16,
+                                      -17,
+                                      0x7fffff,
+                                      -0x800000,
+                                      0x800000,
+                                      5,
+                                      5,
+                                      0,
+                                      std::numeric_limits<long>::max(),
+                                      std::numeric_limits<long>::min()};
         const unsigned long unsigned_values[] = {0, 1, 2, 0xffff, 0x10000, 7, 7, ~0ul, 0};
         for (int step = 0; step < 40; ++step) {
             const long s = signed_values[step % std::size(signed_values)];
@@ -180,8 +193,11 @@ TEST(VcdWriter, DecimalCopiesBesideTheBusesLeaveTheRestAsSystemCWritesIt) {
     systemc->set_time_unit(1, sc_core::SC_NS);
     trace_values(&writer, values);
     trace_values(systemc, values);
-    writer.add_decimal_copies([](const std::string& name) { return name == "top.buses.bus_5" ? 3 : name == "top.buses.bus[24]" ? 22 : 0; },
-                              "_decimal");
+    writer.add_decimal_copies(
+        [](const std::string& name) { return name == "top.buses.bus_5"     ? 3
+                                             : name == "top.buses.bus[24]" ? 22
+                                                                           : 0; },
+        "_decimal");
     sc_core::sc_start(sc_time(100, SC_NS));
     writer.close();
     file.close();
@@ -200,7 +216,8 @@ TEST(VcdWriter, DecimalCopiesBesideTheBusesLeaveTheRestAsSystemCWritesIt) {
     // A copy changes with its bus, nan where the bus shows x.
     int copies = 0, nans = 0;
     for (const auto& block : value_blocks(text)) {
-        for (const auto& [bus, copy, bits, fraction] : {std::tuple{"aaaac", "aaaai", 5, 3}, std::tuple{"aaaad", "aaaaj", 24, 22}}) {
+        for (const auto& [bus, copy, bits, fraction] :
+             {std::tuple{"aaaac", "aaaai", 5, 3}, std::tuple{"aaaad", "aaaaj", 24, 22}}) {
             ASSERT_EQ(block.count(bus), block.count(copy));
             if (!block.count(bus)) continue;
             const std::string code = block.at(bus).substr(1);
