@@ -7,10 +7,10 @@ namespace normgen::coverage {
 namespace {
 enum When { before_start, first_strobes, mid_line, last_strobe };
 
-When when(const tb::LineJob& job) {
-    if (!tb::is_mid_line(job.misuse)) return before_start;
-    if (job.after_strobes >= job.expected_strobes - 1) return last_strobe;
-    return job.after_strobes < 2 ? first_strobes : mid_line;  // after strobe 0 or 1
+When when(const MisuseSeen& seen) {
+    if (!seen.mid_line) return before_start;
+    if (seen.after_strobes >= seen.expected_strobes - 1) return last_strobe;
+    return seen.after_strobes < 2 ? first_strobes : mid_line;  // after strobe 0 or 1
 }
 }  // namespace
 
@@ -36,11 +36,11 @@ Covergroup make_misuse() {
     return g;
 }
 
-void sample_misuse(const tb::LineJob& job, tb::LineEnd end) {
-    if (!active() || job.misuse == tb::Misuse::none) return;
-    model().misuse.sample({{"kind", static_cast<double>(job.misuse)},
-                           {"when", static_cast<double>(when(job))},
-                           {"line_end", static_cast<double>(end)}});
+void sample_misuse(const MisuseSeen& seen) {
+    if (!active() || seen.kind == 0) return;
+    model().misuse.sample({{"kind", static_cast<double>(seen.kind)},
+                           {"when", static_cast<double>(when(seen))},
+                           {"line_end", static_cast<double>(seen.line_end)}});
 }
 
 }  // namespace normgen::coverage

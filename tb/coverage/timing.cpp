@@ -15,11 +15,11 @@ Covergroup make_timing() {
     return g;
 }
 
-void sample_op10(const tb::Op10Capture& c) {
+void sample_op10(int figure_register, int outcome, bool by_reset) {
     if (!active()) return;
-    model().timing.sample({{"op10_register", static_cast<double>(c.figure_register)},
-                           {"op10_outcome", static_cast<double>(c.outcome)},
-                           {"op10_busy_fall", c.by_reset ? 1.0 : 0.0}});
+    model().timing.sample({{"op10_register", static_cast<double>(figure_register)},
+                           {"op10_outcome", static_cast<double>(outcome)},
+                           {"op10_busy_fall", by_reset ? 1.0 : 0.0}});
 }
 
 void sample_delay_profile(const pin::DelayProfile& d, int width) {

@@ -4,12 +4,13 @@
 // by a reset there, and the delay profile of each pin-level run (docs/timing.md).
 #include "coverage/covergroup.hpp"
 #include <normgen/pin/delay_profile.hpp>
-#include "sim/op10_capture.hpp"
 
 namespace normgen::coverage {
 
 Covergroup make_timing();
-void sample_op10(const tb::Op10Capture& capture);
+// One classified window: register 46 or 49, tb::Op10Outcome (sim/op10_capture.hpp) by its
+// number, whether 35 fell by a reset.
+void sample_op10(int figure_register, int outcome, bool by_reset);
 void sample_delay_profile(const pin::DelayProfile& delays, int width);
 
 }  // namespace normgen::coverage

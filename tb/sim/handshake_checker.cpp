@@ -20,8 +20,7 @@ std::string TimeRange::to_string() const {
     return *min == *max ? min->to_string() : min->to_string() + " .. " + max->to_string();
 }
 
-HandshakeChecker::HandshakeChecker(sc_core::sc_module_name name)
-    : sc_module(name) {
+HandshakeChecker::HandshakeChecker(sc_core::sc_module_name name) : sc_module(name) {
     using pin::FirstRun;
     pin::spawn_method(*this, &HandshakeChecker::on_start, "on_start", {pin_31_start_n.neg()}, FirstRun::on_trigger);
     pin::spawn_method(*this, &HandshakeChecker::on_reset_release, "on_reset_release", {pin_33_reset_n.pos()},
@@ -43,7 +42,8 @@ void HandshakeChecker::begin_line(const LineJob& job) {
 void HandshakeChecker::end_line(LineEnd how) {
     if (!job_) return;
     figures_.strobes_per_line.push_back(strobes_);
-    coverage::sample_misuse(*job_, how);
+    coverage::sample_misuse({static_cast<int>(job_->misuse), is_mid_line(job_->misuse), job_->after_strobes,
+                             job_->expected_strobes, static_cast<int>(how)});
     if (how == LineEnd::finished && strobes_ != job_->expected_strobes)
         errors_.error("strobe-count", "line of n=" + std::to_string(job_->setup.pixels) + " gave " +
                                           std::to_string(strobes_) + " strobes on 34, expected " +
@@ -53,14 +53,16 @@ void HandshakeChecker::end_line(LineEnd how) {
 
 void HandshakeChecker::on_start() {
     coverage::sample_start(pin_35_busy.read());
-    if (pin_35_busy.read()) errors_.error("start-while-busy", "Start on 31 at " + sc_time_stamp().to_string() + " while 35 = 1");
+    if (pin_35_busy.read())
+        errors_.error("start-while-busy", "Start on 31 at " + sc_time_stamp().to_string() + " while 35 = 1");
     start_seen_ = true;
     start_time_ = sc_time_stamp();
 }
 
 void HandshakeChecker::on_reset_release() {
     if (pin_35_busy.read())
-        errors_.error("busy-through-reset", "35 = 1 after the reset pulse on 33 ended at " + sc_time_stamp().to_string());
+        errors_.error("busy-through-reset",
+                      "35 = 1 after the reset pulse on 33 ended at " + sc_time_stamp().to_string());
     start_seen_ = false;
     reset_since_line_ = true;
 }
@@ -79,7 +81,8 @@ void HandshakeChecker::on_valid() {
         return;
     }
     if (!pin_35_busy.read()) errors_.error("strobe-while-idle", "34 rose at " + now.to_string() + " while 35 = 0");
-    if (!start_seen_) errors_.error("strobe-without-start", "34 rose at " + now.to_string() + " with no Start since 35 was last 0");
+    if (!start_seen_)
+        errors_.error("strobe-without-start", "34 rose at " + now.to_string() + " with no Start since 35 was last 0");
     if (strobe_in_line_) figures_.strobe_period.add(now - last_strobe_);
     strobe_in_line_ = true;
     strobe_rise_ = last_strobe_ = now;
@@ -90,10 +93,8 @@ void HandshakeChecker::on_busy() {
     const sc_time now = sc_time_stamp();
     sample_pins();
     if (pin_35_busy.read()) {
-        if (!start_seen_)
-            errors_.error("busy-without-start", "35 rose at " + now.to_string() + " with no Start on 31");
-        else
-            figures_.start_to_busy.add(now - start_time_);
+        if (!start_seen_) errors_.error("busy-without-start", "35 rose at " + now.to_string() + " with no Start on 31");
+        else figures_.start_to_busy.add(now - start_time_);
         return;
     }
     if (strobe_in_line_ && pin_33_reset_n.read()) figures_.last_strobe_to_idle.add(now - last_strobe_);

@@ -39,11 +39,16 @@ struct TimingChecker::RegisterWatch {
     }
 };
 
-TimingChecker::TimingChecker(sc_core::sc_module_name name, const pin::NormalsDevice* device,
-                             const pin::PinBundle& pins, const TimingLimits& limits, const pin::DelayProfile& delays,
-                             sc_time clock_period, const HandshakeChecker& handshake)
-    : sc_module(name), limits_(limits), period_(clock_period), handshake_(handshake), busy_(pins.pin_35_busy),
-      reset_n_(pins.pin_33_reset_n), paths_(clocked_paths(delays, clock_period, limits.setup)) {
+TimingChecker::TimingChecker(sc_core::sc_module_name name, const pin::NormalsDevice* device, const pin::PinBundle& pins,
+                             const TimingLimits& limits, const pin::DelayProfile& delays, sc_time clock_period,
+                             const HandshakeChecker& handshake)
+    : sc_module(name),
+      limits_(limits),
+      period_(clock_period),
+      handshake_(handshake),
+      busy_(pins.pin_35_busy),
+      reset_n_(pins.pin_33_reset_n),
+      paths_(clocked_paths(delays, clock_period, limits.setup)) {
     const char* axes[3] = {"x", "y", "z"};
     for (int i = 0; device && i < 3; ++i) {
         const pin::Slice& s = device->slice(i);
@@ -129,8 +134,7 @@ void TimingChecker::finish_clock_edge() {
         const RegisterWatch::Edge* race_edge = busy_fell ? p.reg->nearest(busy_fell_time_) : nullptr;
         if (race_edge && race_edge->time == p.violation.edge_time)
             errors_.note("op10-race");  // expected on every line: summarised by the OP10 report
-        else
-            errors_.error(p.violation.kind, p.violation.message());
+        else errors_.error(p.violation.kind, p.violation.message());
     }
     pending_.clear();
     for (const auto& w : registers_) {
@@ -140,14 +144,11 @@ void TimingChecker::finish_clock_edge() {
             const pin::bus_t feedback = ref::wrap_signed(e->data_2, w->width);
             const pin::bus_t pin = ref::wrap_signed(e->data_1, w->width);
             Op10Outcome outcome = Op10Outcome::neither;
-            if (feedback == pin && stored == pin)
-                outcome = Op10Outcome::indistinguishable;
-            else if (stored == feedback)
-                outcome = Op10Outcome::feedback;
-            else if (stored == pin)
-                outcome = Op10Outcome::pin_data;
+            if (feedback == pin && stored == pin) outcome = Op10Outcome::indistinguishable;
+            else if (stored == feedback) outcome = Op10Outcome::feedback;
+            else if (stored == pin) outcome = Op10Outcome::pin_data;
             op10_.push_back({w->name, w->figure_register, e->time, outcome, w->mux_change, busy_fell_by_reset_});
-            coverage::sample_op10(op10_.back());
+            coverage::sample_op10(w->figure_register, static_cast<int>(outcome), busy_fell_by_reset_);
         }
         w->edges.clear();
     }
@@ -196,8 +197,8 @@ void TimingChecker::check_handshake_limits() {
                                            ", the clock period is " + period_.to_string());
     const TimeRange& width = record_.strobe_width;
     if (width.samples && (*width.min != half || *width.max != half))
-        errors_.error("strobe-width", "strobe width on 34 is " + width.to_string() + ", the high phase of 32 is " +
-                                          half.to_string());
+        errors_.error("strobe-width",
+                      "strobe width on 34 is " + width.to_string() + ", the high phase of 32 is " + half.to_string());
     // Flip-flop 41 sets on the first falling edge of 32 after Start and clears on the first
     // falling edge after the borrow: both within a clock period of their cause plus the pulse.
     if (f.start_to_busy.samples && *f.start_to_busy.max > 2 * period_)
@@ -216,8 +217,7 @@ void TimingChecker::finish() {
     finish_clock_edge();
     check_handshake_limits();
     for (const TimingPath& p : paths_)
-        if (p.slack_ns() < 0)
-            errors_.error("path", describe(p));
+        if (p.slack_ns() < 0) errors_.error("path", describe(p));
 }
 
 const TimingRecord& TimingChecker::record() const {
