@@ -66,10 +66,10 @@ def test_directed_runs_close_line_misuse_configuration_and_timing(tmp_path):
     runs.run("--pixels", 40, "--delays", "typical", "--width", 16, "--cos-width", 16, ok=(0, 1))
     runs.run("--pixels", 40, "--delay", "gate=5ns", ok=(0, 1))
     runs.run("--pixels", 40, "--model", "tlm", "--quantum-ns", 1000)
-    runs.run("--pixels", 40, "--model", "tlm", "--lines", 3, "--reset-after", 4)
+    runs.run("--pixels", 40, "--model", "tlm", "--repeat", 3, "--reset-after", 4)
     runs.run("--pixels", 40, "--delays", "typical", "--width", 16, "--cos-width", 16, "--reset-after", 3, ok=(0, 1))
     # The generated Verilog with Verilator's line and toggle coverage, beside the run's own database.
-    runs.run("--model", "rtl", "--pixels", 40, "--lines", 3, "--width", 16, "--cos-width", 16)
+    runs.run("--model", "rtl", "--pixels", 40, "--repeat", 3, "--width", 16, "--cos-width", 16)
     vlt = dbs / f"run{runs.n:03d}-verilator.dat"
     assert vlt.is_file() and "toggle" in vlt.read_text()
     # pyucis reads both databases of an rtl run: the functional one and Verilator's.
