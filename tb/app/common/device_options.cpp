@@ -41,4 +41,12 @@ void add_setup_options(CommandLine& c) {
             group);
 }
 
+void add_report_options(CommandLine& c) {
+    c.value("--rows", "R", "rows printed, 0 for none (default 40)");
+    c.value("--target-shade8", "S",
+            "the closing verdict's accuracy target: worst error in 8-bit shade LSB, (0, 255] "
+            "(default 0.5, as normgen widths; the exit code does not depend on it)");
+    c.flag("--quiet", "no report on standard output, no 'wrote FILE' lines; errors and the exit code stay");
+}
+
 }  // namespace normgen::cli

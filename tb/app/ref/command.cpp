@@ -15,11 +15,7 @@ int command_ref(const Args& args) {
     o.value("--lines", "FILE",
             "lines, one row 'ax,ay,az bx,by,bz' each (# comments), of --pixels pixels, instead of --na/--nb");
     o.value("--csv", "FILE", "per-pixel CSV of the (first) line (docs/csv-format.md)");
-    o.value("--rows", "R", "rows printed, 0 for none (default 40)");
-    o.value("--target-shade8", "S",
-            "the closing verdict's accuracy target: worst error in 8-bit shade LSB, (0, 255] "
-            "(default 0.5, as normgen widths; the exit code does not depend on it)");
-    o.flag("--quiet", "no report on standard output, no 'wrote FILE' lines; errors and the exit code stay");
+    add_report_options(o);
     if (const auto done = o.parse(args)) return *done;
     const tb::RefRequest request = tb::ref_request(o);
     tb::ref_session(request, output::report_stream(o.flag("--quiet")));

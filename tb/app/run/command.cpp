@@ -61,11 +61,7 @@ void add_options(CommandLine& c) {
             "what FILE.gtkw opens on: the first line's loads, Start and first strobes, markers at Start and 35's "
             "fall (default), or the whole run");
     c.value("--csv", "FILE", "per-pixel CSV of the first line (docs/csv-format.md)");
-    c.value("--rows", "R", "rows printed, 0 for none (default 40)");
-    c.value("--target-shade8", "S",
-            "the closing verdict's accuracy target: worst error in 8-bit shade LSB, (0, 255] "
-            "(default 0.5, as normgen widths; the exit code does not depend on it)");
-    c.flag("--quiet", "no report on standard output, no 'wrote FILE' lines; errors and the exit code stay");
+    add_report_options(c);
     add_misuse_options(c);
     add_delay_options(c);
     const char* const group = "Model";
