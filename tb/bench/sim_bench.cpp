@@ -12,7 +12,6 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <set>
 #include <systemc>
 
 #include "bench/bench_report.hpp"
@@ -25,47 +24,53 @@ using namespace normgen;
 using namespace normgen::bench;
 
 namespace {
-const char* const help =
-    "usage: sim_bench [--out DIR] [--pixels N] [--lines K] [--vcd-lines K] [--repeat R] [--seed S]\n"
-    "                 [--quantum-ns Q] [--no-scaling] [--max-scaling-lines K]\n"
+const char* const description =
     "Measures normals/s of the scalar limit (a plain loop of the recurrence, no project code), the\n"
     "native reference, the TLM model (without and with a quantum keeper) and the pin-level\n"
     "testbench (plain, with VCD, with typical delays) on the same seeded lines, then the pin-level\n"
     "run's time and peak memory for n = 3 .. 65,536 and 1 .. 10^4 lines.\n"
     "Each measurement is a child process of its own; every case checks its normals bit-exactly.\n"
-    "  --out DIR          where sim_bench.json, sim_bench.csv (and the VCD while it runs) go\n"
-    "                     (default out/bench)\n"
-    "  --pixels N         pixels per line of the throughput cases, 3 .. 65538 (default 256)\n"
-    "  --lines K          lines per throughput case, 1 .. 1000000 (default 1000)\n"
-    "  --vcd-lines K      lines of the pin_vcd case, 1 .. 10000 (about 0.25 MB of VCD per\n"
-    "                     256-pixel line; default 100)\n"
-    "  --repeat R         runs of each throughput case, interleaved, 1 .. 100 (default 7)\n"
-    "  --seed S           seed of the lines, 0 .. 2^62 (default 1)\n"
-    "  --quantum-ns Q     global quantum of the tlm_qk case, ns, 0 < Q <= 1e9 (default 10000)\n"
-    "  --no-scaling       throughput cases only\n"
-    "  --max-scaling-lines K  largest line count of the line scaling, 1 .. 1000000 (default 10000)\n"
-    "  --case NAME        (internal) run one case and print its JSON line: limit, native, tlm, tlm_qk,\n"
-    "                     pin, pin_vcd, pin_delays, rtl\n"
-    "Exit status: 0 every case ran clean and bit-exact, 1 a case failed, 2 bad input.\n";
+    "Exit status: 0 every case ran clean and bit-exact, 1 a case failed, 2 bad input.";
 
-const std::set<std::string> value_options{"--out",    "--pixels", "--lines",      "--vcd-lines",
-                                          "--repeat", "--seed",   "--quantum-ns", "--max-scaling-lines",
-                                          "--case"};
+struct BenchOptions {
+    std::optional<std::string> out, name;
+    std::optional<long long> pixels, lines, vcd_lines, repeat, seed, max_scaling_lines;
+    std::optional<double> quantum_ns;
+    bool no_scaling = false;
+};
 
-CaseRequest parse_request(const cli::CommandLine& o) {
+const cli::TextOption out_option{"--out", "DIR", "where sim_bench.json, sim_bench.csv (and the VCD while it runs) go",
+                                 "out/bench"};
+const cli::IntegerOption pixels_option{
+    "--pixels", "N", "pixels per line of the throughput cases (counter 14 of 16 bits)", 3, 65538, 256};
+const cli::IntegerOption lines_option{"--lines", "K", "lines per throughput case", 1, 1000000, 1000};
+const cli::IntegerOption vcd_lines_option{
+    "--vcd-lines", "K", "lines of the pin_vcd case (about 0.25 MB of VCD per 256-pixel line)", 1, 10000, 100};
+const cli::IntegerOption repeat_option{"--repeat", "R", "runs of each throughput case, interleaved", 1, 100, 7};
+const cli::IntegerOption seed_option{"--seed", "S", "seed of the lines", 0, 1LL << 62, 1};
+const cli::NumberOption quantum_ns_option{"--quantum-ns",  "Q",  "global quantum of the tlm_qk case, ns", 0, 1e9,
+                                          tb::Lower::open, 10000};
+const cli::FlagOption no_scaling_option{"--no-scaling", "throughput cases only"};
+const cli::IntegerOption max_scaling_lines_option{
+    "--max-scaling-lines", "K", "largest line count of the line scaling", 1, 1000000, 10000};
+const cli::TextOption case_option{"--case", "NAME",
+                                  "(internal) run one case and print its JSON line: limit, native, tlm, tlm_qk, pin, "
+                                  "pin_vcd, pin_delays, rtl"};
+
+CaseRequest parse_request(const BenchOptions& o) {
     CaseRequest r;
-    r.pixels = o.integer("--pixels", 256, 3, 65538, "counter 14 of 16 bits");
-    r.lines = o.integer("--lines", 1000, 1, 1000000);
-    r.seed = static_cast<unsigned long long>(o.integer("--seed", 1, 0, 1LL << 62));
-    r.quantum_ns = o.real("--quantum-ns", 10000, 0.0, 1e9);
-    r.vcd_base = (std::filesystem::path(o.text("--out", "out/bench")) / "sim_bench").string();
+    r.pixels = pixels_option.read(o.pixels);
+    r.lines = lines_option.read(o.lines);
+    r.seed = static_cast<unsigned long long>(seed_option.read(o.seed));
+    r.quantum_ns = quantum_ns_option.read(o.quantum_ns);
+    r.vcd_base = (std::filesystem::path(out_option.read(o.out)) / "sim_bench").string();
     return r;
 }
 
 // Child mode: run one case, print its JSON line.
-int run_child_case(const cli::CommandLine& o) {
+int run_child_case(const BenchOptions& o) {
     CaseRequest r = parse_request(o);
-    r.name = o.text("--case", "");
+    r.name = *o.name;
     const auto& names = case_names();
     if (std::find(names.begin(), names.end(), r.name) == names.end())
         throw InputError("--case must be one of limit, native, tlm, tlm_qk, pin, pin_vcd, pin_delays, rtl, got '" +
@@ -114,13 +119,13 @@ std::string load_average() {
 
 class Orchestrator {
 public:
-    explicit Orchestrator(const cli::CommandLine& o)
+    explicit Orchestrator(const BenchOptions& o)
         : request_(parse_request(o)),
-          out_dir_(o.text("--out", "out/bench")),
-          vcd_lines_(o.integer("--vcd-lines", 100, 1, 10000)),
-          repeat_(o.integer("--repeat", 7, 1, 100)),
-          max_scaling_lines_(o.integer("--max-scaling-lines", 10000, 1, 1000000)),
-          scaling_(!o.flag("--no-scaling")) {}
+          out_dir_(out_option.read(o.out)),
+          vcd_lines_(vcd_lines_option.read(o.vcd_lines)),
+          repeat_(repeat_option.read(o.repeat)),
+          max_scaling_lines_(max_scaling_lines_option.read(o.max_scaling_lines)),
+          scaling_(!o.no_scaling) {}
 
     int run() {
         std::filesystem::create_directories(out_dir_);
@@ -197,13 +202,23 @@ private:
 
 int sc_main(int argc, char* argv[]) {
     try {
-        cli::CommandLine o("sim_bench", help);
-        for (const std::string& name : value_options) o.value(name, "VALUE", "");
-        o.flag("--no-scaling", "");
-        if (const auto done = o.parse(std::vector<std::string>(argv + 1, argv + argc))) return *done;
-        if (o.has("--case")) return run_child_case(o);
-        Orchestrator orchestrator(o);
-        return orchestrator.run();
+        cli::Command c("sim_bench", description);
+        BenchOptions o;
+        c.add(out_option, o.out);
+        c.add(pixels_option, o.pixels);
+        c.add(lines_option, o.lines);
+        c.add(vcd_lines_option, o.vcd_lines);
+        c.add(repeat_option, o.repeat);
+        c.add(seed_option, o.seed);
+        c.add(quantum_ns_option, o.quantum_ns);
+        c.add(no_scaling_option, o.no_scaling);
+        c.add(max_scaling_lines_option, o.max_scaling_lines);
+        c.add(case_option, o.name);
+        return c.run(std::vector<std::string>(argv + 1, argv + argc), [&] {
+            if (o.name) return run_child_case(o);
+            Orchestrator orchestrator(o);
+            return orchestrator.run();
+        });
     } catch (const InputError& e) {
         std::cerr << "sim_bench: " << e.what() << '\n';
         return 2;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bench/cpu_seconds.hpp"
+#include "app/common/threads.hpp"
 #include "app/widths/session.hpp"
 
 using namespace normgen;
@@ -32,8 +33,9 @@ Seconds run(tb::WidthsOptions request) {
 
 void query(const char* name, tb::WidthsOptions request) {
     const Seconds domain = run(request);
-    request.min_pixels = std::stoll(request.pixels.substr(request.pixels.rfind(',') + 1));  // lines of n only (one n)
-    const bool one_n = request.pixels.find(',') == std::string::npos;
+    const std::string& pixels = *request.pixels;
+    request.min_pixels = std::stoll(pixels.substr(pixels.rfind(',') + 1));  // lines of n only (one n)
+    const bool one_n = pixels.find(',') == std::string::npos;
     std::printf("%-44s 3..n: %6.1f s wall %6.1f s CPU", name, domain.wall, domain.cpu);
     if (one_n) {
         const Seconds exact = run(request);

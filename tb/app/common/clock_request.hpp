@@ -3,15 +3,16 @@
 // docs/timing.md).
 #include <systemc>
 
-#include "app/common/option_values.hpp"
+#include <optional>
 
 namespace normgen::tb {
 
-// --clock-ns: a period in (0, 1e9] ns that is a whole number of 2 ps, so both half periods of
-// clock 32 are whole 1 ps resolution units (otherwise the simulated clock differs from the one asked).
-double parse_clock_ns(const OptionValues& options);
+// --clock-ns (given, else its default; checked in (0, 1e9] as parsed): a whole number of 2 ps, so
+// both half periods of clock 32 are whole 1 ps resolution units (otherwise the simulated clock
+// differs from the one asked).
+double clock_ns(const std::optional<double>& given);
 
-// --quantum-ns: the initiator's global quantum, at least the 1 ps resolution.
-sc_core::sc_time parse_quantum(const OptionValues& options);
+// --quantum-ns (checked in (0, 1e9] as parsed): the initiator's global quantum, at least the 1 ps resolution.
+sc_core::sc_time quantum(double ns);
 
 }  // namespace normgen::tb

@@ -1,6 +1,10 @@
 #include "app/common/command_line.hpp"
 
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 #include <iostream>
+#include <regex>
 
 #include "app/common/field_text.hpp"
 #include <normgen/ref/input_error.hpp>
@@ -45,6 +49,12 @@ std::vector<std::string> checked_pairs(const CLI::App& app, const Args& args) {
 
 std::optional<int> parse(CLI::App& app, const Args& args) {
     const std::vector<std::string> pairs = checked_pairs(app, args);
+    // --help anywhere is the help, whatever else is given (a value is checked only when parsed).
+    if (std::find(pairs.begin(), pairs.end(), "--help") != pairs.end()) {
+        std::cout << app.help();
+        output::finish_standard_output();
+        return 0;
+    }
     std::vector<std::string> reversed(pairs.rbegin(), pairs.rend());  // CLI11 takes them last first
     try {
         app.parse(reversed);
@@ -66,7 +76,7 @@ CLI::Validator number_in(const std::string& name, double min, double max, tb::Lo
         std::string(lower == tb::Lower::open ? "(" : "[") + tb::real_text(min) + ", " + tb::real_text(max) + "]";
     return CLI::Validator(
         [=](std::string& text) {
-            tb::parse_number(name, text, min, max, lower);
+            text = tb::exact_text(tb::parse_number(name, text, min, max, lower));
             return std::string();
         },
         "in " + range);
@@ -76,13 +86,27 @@ CLI::Validator integer_in(const std::string& name, long long min, long long max)
     return CLI::Validator(
         [=](std::string& text) {
             try {
-                tb::parse_integer(name, text, min, max);
+                text = std::to_string(tb::parse_integer(name, text, min, max));
             } catch (const FieldError& e) {
                 throw InputError(e.what());  // named by its option already
             }
             return std::string();
         },
         "in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+}
+
+CLI::Validator integer_text(const std::string& name) {
+    return CLI::Validator(
+        [=](std::string& text) {
+            char* end = nullptr;
+            errno = 0;
+            const long long value = std::strtoll(text.c_str(), &end, 10);
+            if (text.empty() || *end != '\0' || errno == ERANGE)
+                throw InputError(name + " must be an integer, got '" + text + "'");
+            text = std::to_string(value);
+            return std::string();
+        },
+        "an integer");
 }
 
 std::string command_text(const std::string& program, const Args& args) {
@@ -116,17 +140,54 @@ void curate_help(CLI::App& app, const std::string& program) {
     app.formatter(std::make_shared<CuratedFormatter>());
 }
 
-CommandLine::CommandLine(const std::string& program, const std::string& description) : app_(description, program) {
+Command::Command(const std::string& program, const std::string& description) : app_(description, program) {
     curate_help(app_, program);
 }
 
-void CommandLine::value(const std::string& name, const std::string& value_name, const std::string& help,
-                        const std::string& group) {
-    app_.add_option(name, values_[name], help)->type_name(value_name)->group(group);
+CLI::Option* Command::declare(CLI::Option* option, const std::string& name, const std::string& field) {
+    option_of_field_[field] = name;
+    return option->group(group_);
 }
 
-void CommandLine::flag(const std::string& name, const std::string& help, const std::string& group) {
-    app_.add_flag(name, flags_[name], help)->group(group);
+CLI::Option* Command::add(const FlagOption& option, bool& slot) {
+    return declare(app_.add_flag(option.name, slot, option.help), option.name, field_of(option.name, ""));
+}
+
+CLI::Option* Command::add(const TextOption& option, std::optional<std::string>& slot) {
+    return declare(app_.add_option(option.name, slot, option.help_text())->option_text(option.value_name), option.name,
+                   field_of(option.name, option.field));
+}
+
+CLI::Option* Command::add(const IntegerOption& option, std::optional<long long>& slot) {
+    const bool now = option.checked == Checked::when_parsed;
+    return declare(app_.add_option(option.name, slot, option.help_text())
+                       ->option_text(option.value_name)
+                       ->transform(now ? integer_in(option.name, option.min, option.max) : integer_text(option.name)),
+                   option.name, field_of(option.name, option.field));
+}
+
+CLI::Option* Command::add(const NumberOption& option, std::optional<double>& slot) {
+    return declare(app_.add_option(option.name, slot, option.help_text())
+                       ->option_text(option.value_name)
+                       ->transform(number_in(option.name, option.min, option.max, option.lower)),
+                   option.name, field_of(option.name, option.field));
+}
+
+int Command::run(const Args& args, const std::function<int()>& body) {
+    if (const auto done = parse(args)) return *done;
+    return telling(body);
+}
+
+std::string Command::told(const InputError& error) const {
+    std::string text = error.what();
+    if (const auto* fields = dynamic_cast<const FieldError*>(&error))
+        for (const std::string& field : fields->fields()) {
+            const auto option = option_of_field_.find(field);
+            if (option == option_of_field_.end()) continue;  // no option of this command sets it
+            const std::regex whole("(^|[^A-Za-z0-9_-])" + field + "(?![A-Za-z0-9_-])");
+            text = std::regex_replace(text, whole, "$1" + option->second, std::regex_constants::format_first_only);
+        }
+    return text;
 }
 
 }  // namespace normgen::cli

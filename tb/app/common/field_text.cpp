@@ -1,6 +1,7 @@
 #include "app/common/field_text.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -22,6 +23,11 @@ long long parse_integer(const std::string& field, const std::string& text, long 
     return parsed;
 }
 
+long long integer_in_range(const std::string& field, long long value, long long min, long long max,
+                           const std::string& why) {
+    return parse_integer(field, std::to_string(value), min, max, why);
+}
+
 double parse_number(const std::string& name, const std::string& text, double min, double max, Lower lower) {
     char* end = nullptr;
     errno = 0;
@@ -31,6 +37,11 @@ double parse_number(const std::string& name, const std::string& text, double min
         throw InputError(name + " must be a number in " + (lower == Lower::open ? "(" : "[") + real_text(min) + ", " +
                          real_text(max) + "], got '" + text + "'");
     return parsed;
+}
+
+std::string exact_text(double value) {
+    char digits[32];
+    return std::string(digits, std::to_chars(digits, digits + sizeof digits, value).ptr);
 }
 
 std::string real_text(double value) {

@@ -9,6 +9,7 @@
 
 #include "app/common/commands.hpp"
 #include "app/common/error_line.hpp"
+#include <normgen/ref/input_error.hpp>
 #include "output/output_set.hpp"
 #include "app/common/report_handler.hpp"
 #include "output/standard_output.hpp"
@@ -43,14 +44,15 @@ void print_usage(std::ostream& out) {
 }
 
 // The exit-code contract around `body` (`who` is "normgen run"): its code once standard output is
-// written (a lost report is not a success), 2 and one line for bad input, 3 for anything else.
+// written (a lost report is not a success), 2 and one line for bad input (its fields told as options
+// by the command, cli::Command::run), 3 for anything else.
 int guarded(const std::string& who, const std::function<int()>& body) {
     try {
         const int code = body();
         output::finish_standard_output();
         return code;
     } catch (const InputError& e) {
-        std::cerr << who << ": error: " << cli::one_line(cli::option_message(e)) << '\n';
+        std::cerr << who << ": error: " << cli::one_line(e.what()) << '\n';
         return 2;
     } catch (const std::exception& e) {
         // Not an input the checks should have let through: say so rather than abort.

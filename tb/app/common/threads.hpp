@@ -1,11 +1,15 @@
 #pragma once
 // Worker threads by default (sweep and widths, on the command line and in the Python module):
-// every core, at most 256.
+// every core, at most max_threads.
 #include <algorithm>
 #include <thread>
 
 namespace normgen::tb {
 
-inline int all_cores() { return static_cast<int>(std::min(256u, std::max(1u, std::thread::hardware_concurrency()))); }
+constexpr long long max_threads = 256;
+
+inline int all_cores() {
+    return static_cast<int>(std::min<long long>(max_threads, std::max(1u, std::thread::hardware_concurrency())));
+}
 
 }  // namespace normgen::tb

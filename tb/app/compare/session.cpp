@@ -10,13 +10,8 @@
 
 namespace normgen::tb {
 
-namespace {
-// Both models' outcomes are kept, so the normals of a compare are bounded (docs/performance.md).
-constexpr long long max_compared_normals = 1LL << 24;
-}  // namespace
-
-CompareRequest compare_request(const OptionValues& o) {
-    const DeviceConfig config = parse_device_config(o);
+CompareRequest compare_request(const CompareOptions& o) {
+    const DeviceConfig config = device_config(o.device);
     if (const std::string why = tlm_model::unsupported_reason(config); !why.empty())
         throw InputError(
             "the TLM model does not imitate a device that cannot work (" + why +
@@ -26,20 +21,23 @@ CompareRequest compare_request(const OptionValues& o) {
     const long long most = std::min(config.max_pixels(), max_compared_normals);
     const std::string up_to =
         most == config.max_pixels() ? "the largest line counter 14 holds" : "the normals compare keeps";
-    random.min_pixels = o.integer("--min-pixels", 3, 3, most, "up to " + up_to);
-    random.max_pixels = o.integer("--max-pixels", std::clamp(1024LL, random.min_pixels, most), random.min_pixels, most,
-                                  "from --min-pixels up to " + up_to);
+    const cli::IntegerOption& min_pixels = cli::min_pixels_option;
+    const cli::IntegerOption& max_pixels = cli::max_pixels_option;
+    const cli::IntegerOption& lines = cli::compare_lines_option;
+    random.min_pixels = min_pixels.read(o.min_pixels, most, "up to " + up_to);
+    random.max_pixels =
+        max_pixels.read(o.max_pixels, random.min_pixels, most,
+                        std::clamp(*max_pixels.fallback, random.min_pixels, most), "from --min-pixels up to " + up_to);
     // Both initiators keep every normal: bound the worst case, every line of --max-pixels.
-    random.count =
-        o.integer("--lines", 1000, 1, std::max(1LL, std::min(10000000LL, max_compared_normals / random.max_pixels)),
-                  "at most " + std::to_string(max_compared_normals) + " normals of --max-pixels lines");
-    random.seed = static_cast<unsigned long long>(o.integer("--seed", 1, 0, 1LL << 62));
-    random.reset_fraction = o.real("--reset-fraction", 0.05, 0.0, 1.0, OptionValues::Lower::closed);
-    request.shown = static_cast<std::size_t>(o.integer("--show", 10, 0, 1000000));
+    random.count = lines.read(o.lines, std::max(1LL, std::min(lines.max, max_compared_normals / random.max_pixels)),
+                              "at most " + std::to_string(max_compared_normals) + " normals of --max-pixels lines");
+    random.seed = static_cast<unsigned long long>(cli::compare_seed_option.read(o.seed));
+    random.reset_fraction = cli::compare_reset_fraction_option.read(o.reset_fraction);
+    request.shown = static_cast<std::size_t>(cli::show_option.read(o.show));
     TlmBenchOptions& options = request.bench;
     options.config = config;
-    options.clock_period = sc_core::sc_time(parse_clock_ns(o), sc_core::SC_NS);
-    if (o.has("--quantum-ns")) options.quantum = parse_quantum(o);
+    options.clock_period = sc_core::sc_time(clock_ns(o.clock_ns), sc_core::SC_NS);
+    if (o.quantum_ns) options.quantum = quantum(*o.quantum_ns);
     return request;
 }
 

@@ -4,7 +4,7 @@
 // Returns the exit code (0 identical, 1 a difference).
 #include <ostream>
 
-#include "app/common/option_values.hpp"
+#include "app/compare/options.hpp"
 #include "tlm/random_tlm_lines.hpp"
 #include "tlm/tlm_bench.hpp"
 
@@ -16,8 +16,8 @@ struct CompareRequest {
     std::size_t shown = 10;  // differences printed
 };
 
-// The request of compare's options (its command.cpp declares them): the device, the random lines, the clock.
-CompareRequest compare_request(const OptionValues& options);
+// The request of compare's options (app/compare/options declares them): the device, the random lines, the clock.
+CompareRequest compare_request(const CompareOptions& options);
 
 int compare_session(const CompareRequest& request, std::ostream& out);
 

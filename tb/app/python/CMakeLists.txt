@@ -26,8 +26,8 @@ endif()
 # The readers of the command line's options (the SystemC-free parts of tb/app) and the per-pixel
 # CSV writer of tb/report, compiled in: the module reads its keywords through the
 # same code as the CLI and writes the same columns.
-set(tb_sources ../common/device_request.cpp ../common/field_text.cpp ../common/option.cpp ../common/option_values.cpp ../common/error_line.cpp
-    ../sweep/grid_options.cpp ${PROJECT_SOURCE_DIR}/tb/report/csv_writer.cpp)
+set(tb_sources ../common/device_request.cpp ../common/field_text.cpp ../common/option.cpp ../common/command_line.cpp ../common/device_options.cpp ${PROJECT_SOURCE_DIR}/tb/output/standard_output.cpp
+    ../sweep/grid_options.cpp ../widths/request.cpp ../render/options.cpp ${PROJECT_SOURCE_DIR}/tb/report/csv_writer.cpp)
 pybind11_add_module(_normgen MODULE module.cpp options.cpp columns.cpp bind_reference.cpp bind_sweep.cpp bind_widths.cpp
   bind_render.cpp ${tb_sources})
 target_include_directories(_normgen PRIVATE ${PROJECT_SOURCE_DIR}/tb)

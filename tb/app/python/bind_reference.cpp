@@ -15,14 +15,13 @@ namespace py = pybind11;
 namespace normgen::python {
 
 namespace {
-#define NORMGEN_DEVICE_OPTIONS \
-    "--variant", "--width", "--cos-width", "--rounding", "--carry-in", "--counter-width", "--ff-set", "--ff41-d", \
-        "--mux-select", "--start-edge", "--pin27-wiring", "--counter-load"
-
 // The configuration's `# key=value` header, as the CSVs carry it, and the longest line it draws.
 py::dict device_config(const py::dict& given) {
-    const OptionMap o({NORMGEN_DEVICE_OPTIONS}, given);
-    const DeviceConfig config = tb::parse_device_config(o);
+    tb::DeviceOptions o;
+    cli::Command c("normgen ref", "");
+    cli::add_device_options(c, o);
+    c.parse(command_line_of(given));
+    const DeviceConfig config = c.telling([&] { return tb::device_config(o); });
     py::dict keys;
     for (const auto& [key, value] : config.describe()) keys[py::str(key)] = py::str(value);
     keys["max_pixels"] = py::str(std::to_string(config.max_pixels()));
@@ -30,10 +29,19 @@ py::dict device_config(const py::dict& given) {
 }
 
 py::dict reference_line(const py::dict& given) {
-    const OptionMap o({NORMGEN_DEVICE_OPTIONS, "--na", "--nb", "--pixels", "--lines", "--setup", "--setup-guard-bits"},
-                      given);
-    const DeviceConfig config = tb::parse_device_config(o);
-    const ref::LineSetup setup = tb::parse_line_setups(o, config, tb::parse_line(o, config)).front();
+    tb::DeviceOptions device;
+    tb::LineOptions line;
+    tb::SetupOptions setup_options;
+    std::optional<std::string> lines;
+    cli::Command c("normgen ref", "");
+    cli::add_device_options(c, device);
+    cli::add_line_options(c, line);
+    cli::add_setup_options(c, setup_options);
+    c.add(cli::lines_file_option, lines);
+    c.parse(command_line_of(given));
+    const DeviceConfig config = c.telling([&] { return tb::device_config(device); });
+    const ref::LineSetup setup = c.telling(
+        [&] { return tb::line_setups(line, setup_options, lines, config, tb::line_request(line, config)).front(); });
     ref::LineRecord record;
     {
         py::gil_scoped_release unlocked;

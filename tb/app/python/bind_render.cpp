@@ -1,4 +1,5 @@
-// normgen.render: `normgen render --model ref`'s options read as tb/app/render/request.cpp reads them,
+// normgen.render: `normgen render --model ref`'s options read by the command's own declarations
+// (tb/app/render/options.cpp),
 // the image rasterised with the GIL released, every pixel's shades as size x size arrays (NaN, 0
 // where no span drew), and the figures of its summary.
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <pybind11/pybind11.h>
 
 #include "app/python/options.hpp"
+#include "app/render/options.hpp"
 #include <normgen/explore/form_registry.hpp>
 #include <normgen/render/rasteriser.hpp>
 #include <normgen/render/render_summary.hpp>
@@ -21,23 +23,13 @@ namespace normgen::python {
 namespace {
 py::dict errors(const render::MethodErrors& e) { return py::dict(py::arg("max") = e.max, py::arg("mean") = e.mean); }
 
-py::dict render_image(const py::dict& given) {
-    const OptionMap o(
-        {"--surface", "--size", "--form", "--width", "--cos-width", "--rounding", "--carry-in", "--specular-exp"},
-        given);
-    if (!o.has("--surface")) throw InputError("--surface is required");
-    if (!o.has("--size")) throw InputError("--size is required");
-    const int size = static_cast<int>(o.integer("--size", 0, 8, 2048));
-    const double specular_exp = o.real("--specular-exp", 20, 1, 1000, tb::Lower::closed);
-    ref::ArithConfig arith{24, 24, ref::Rounding::nearest, 1};  // the corrected device at its default widths
-    const long long int_max = std::numeric_limits<int>::max(), int_min = std::numeric_limits<int>::min();
-    arith.width = static_cast<int>(o.integer("--width", arith.width, int_min, int_max));
-    arith.cos_width = static_cast<int>(o.integer("--cos-width", arith.cos_width, int_min, int_max));
-    arith.carry_in = static_cast<int>(o.integer("--carry-in", arith.carry_in, int_min, int_max));
-    arith.rounding = ref::parse_rounding(o.text("--rounding", "nearest"));
-    const render::SpanDevice device(explore::make_form(o.text("--form", "patent"), "--form"), arith);
-    const render::Scene scene = render::make_scene(*o.value("--surface"));
-    const render::Phong phong = render::make_phong(specular_exp);
+py::dict render_of(const tb::RenderOptions& o) {
+    const tb::RenderImageRequest request = tb::render_image_request(o);
+    const int size = request.size;
+    const ref::ArithConfig& arith = request.arith;
+    const render::SpanDevice& device = *request.device;
+    const render::Scene& scene = request.scene;
+    const render::Phong& phong = request.phong;
 
     render::RenderImage image;
     render::RenderSummary summary;
@@ -110,6 +102,14 @@ py::dict render_image(const py::dict& given) {
         info["gouraud_vs_truth"] = errors(summary.gouraud_vs_truth);
     }
     return py::dict(py::arg("images") = images, py::arg("info") = info);
+}
+
+py::dict render_image(const py::dict& given) {
+    tb::RenderOptions o;
+    cli::Command c("normgen render", "");
+    cli::add_render_image_options(c, o);
+    c.parse(command_line_of(given));
+    return c.telling([&] { return render_of(o); });
 }
 }  // namespace
 

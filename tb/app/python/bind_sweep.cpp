@@ -29,18 +29,13 @@ using ProgressHook =
 constexpr long long max_per_pixel_rows = 5000000;
 
 // The summary CSV, and with `per_pixel` the per-pixel CSV (else empty), as text.
-std::pair<std::string, std::string> sweep(const py::dict& given, const std::string& command, bool per_pixel,
-                                          const ProgressHook& progress) {
-    const OptionMap o({"--forms", "--variant", "--widths", "--cos-widths", "--rounding", "--carry-in", "--pixels",
-                       "--psi-deg", "--random-pairs", "--lines", "--seed", "--threshold-shade8", "--threads", "--shard",
-                       "--setup", "--setup-guard-bits"},
-                      given);
-    const int setup_guard_bits = tb::parse_setup_guard_bits(o);
+std::pair<std::string, std::string> sweep_of(const tb::SweepOptions& o, const std::string& command, bool per_pixel,
+                                             const ProgressHook& progress) {
+    const int setup_guard_bits = tb::setup_guard_bits(o.setup);
     const explore::SweepGrid grid = tb::sweep_grid_of(o);
     explore::SweepOptions options;
-    options.threads = static_cast<int>(o.integer("--threads", tb::all_cores(), 1, 256));
-    explore::Shard shard;
-    if (auto text = o.value("--shard")) shard = explore::parse_shard(*text);
+    options.threads = tb::sweep_threads(o);
+    const explore::Shard shard = tb::sweep_shard_of(o);
     options.threshold_shade8 = grid.threshold_shade8;
     options.setup_guard_bits = setup_guard_bits;
     options.trace_pixels = per_pixel;
@@ -82,6 +77,15 @@ std::pair<std::string, std::string> sweep(const py::dict& given, const std::stri
         if (per_pixel) explore::write_per_pixel_csv(pixel_csv, lines, points, results, keys, plan.range.begin);
     }
     return {csv.str(), pixel_csv.str()};
+}
+
+std::pair<std::string, std::string> sweep(const py::dict& given, const std::string& command, bool per_pixel,
+                                          const ProgressHook& progress) {
+    tb::SweepOptions o;
+    cli::Command c("normgen sweep", "");
+    cli::add_sweep_options(c, o);
+    c.parse(command_line_of(given));
+    return c.telling([&] { return sweep_of(o, command, per_pixel, progress); });
 }
 }  // namespace
 

@@ -2,28 +2,25 @@
 
 #include <regex>
 
-#include "app/common/error_line.hpp"
 #include "output/one_line.hpp"
 
 namespace py = pybind11;
 
 namespace normgen::python {
 
-OptionMap::OptionMap(std::initializer_list<const char*> declared, const py::dict& given) {
-    for (const char* name : declared) {
-        values_[name] = std::nullopt;
-        flags_[name] = false;
-    }
+cli::Args command_line_of(const py::dict& given) {
+    cli::Args args;
     for (const auto& [key, value] : given) {
         const std::string name = py::cast<std::string>(key);
-        if (!values_.count(name)) throw std::logic_error("normgen: option " + name + " is not one of the command's");
-        if (py::isinstance<py::bool_>(value)) flags_[name] = py::cast<bool>(value);
-        else values_[name] = py::cast<std::string>(value);
+        // --name=value: a value may start with "--" (a file of that name).
+        if (!py::isinstance<py::bool_>(value)) args.push_back(name + "=" + py::cast<std::string>(value));
+        else if (py::cast<bool>(value)) args.push_back(name);
     }
+    return args;
 }
 
 std::string keyword_message(const InputError& error) {
-    const std::string text = cli::option_message(error);  // the CLI's text, fields told as options
+    const std::string text = error.what();
     // Every option as its keyword: --cos-width -> cos_width.
     std::string out;
     const std::regex option("(^|[^A-Za-z0-9_-])--([a-z][a-z0-9-]*)");

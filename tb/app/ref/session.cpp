@@ -9,17 +9,17 @@
 
 namespace normgen::tb {
 
-RefRequest ref_request(const OptionValues& o) {
-    if (o.has("--lines") && !lines_from_file(o))
-        throw InputError("--lines takes a FILE of lines (write ./" + *o.value("--lines") + " for a file of that name)");
+RefRequest ref_request(const RefOptions& o) {
+    if (o.lines && !lines_from_file(o.lines))
+        throw InputError("--lines takes a FILE of lines (write ./" + *o.lines + " for a file of that name)");
     RefRequest request;
-    request.config = parse_device_config(o);
-    request.lines = parse_line_setups(o, request.config, parse_line(o, request.config));
+    request.config = device_config(o.device);
+    request.lines = line_setups(o.line, o.setup, o.lines, request.config, line_request(o.line, request.config));
     report::RunReportLayout& layout = request.layout;
-    layout.rows = static_cast<std::size_t>(o.integer("--rows", 40, 0, 1LL << 40));
-    layout.line_table = lines_from_file(o);
-    layout.target_shade8 = o.real("--target-shade8", 0.5, 0, 255, OptionValues::Lower::open);
-    if (o.has("--csv")) request.csv = NamedFile{*o.value("--csv"), "--csv"};
+    layout.rows = static_cast<std::size_t>(cli::rows_option.read(o.report.rows));
+    layout.line_table = lines_from_file(o.lines);
+    layout.target_shade8 = cli::target_shade8_option.read(o.report.target_shade8);
+    if (o.csv) request.csv = NamedFile{*o.csv, "--csv"};
     return request;
 }
 

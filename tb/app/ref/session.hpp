@@ -7,7 +7,7 @@
 
 #include <normgen/ref/device_config.hpp>
 #include <normgen/ref/line_setup.hpp>
-#include "app/common/option_values.hpp"
+#include "app/common/device_options.hpp"
 #include "report/run_report.hpp"
 #include "app/common/named_file.hpp"
 
@@ -20,8 +20,17 @@ struct RefRequest {
     std::optional<NamedFile> csv;
 };
 
-// The request of ref's options (its command.cpp declares them): the device, the lines, the layout, the CSV.
-RefRequest ref_request(const OptionValues& options);
+// What CLI11 fills from ref's options (its command.cpp declares them).
+struct RefOptions {
+    DeviceOptions device;
+    LineOptions line;
+    SetupOptions setup;
+    ReportOptions report;
+    std::optional<std::string> lines, csv;
+};
+
+// The request of ref's options: the device, the lines, the layout, the CSV.
+RefRequest ref_request(const RefOptions& options);
 
 void ref_session(const RefRequest& request, std::ostream& out);
 

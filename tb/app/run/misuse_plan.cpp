@@ -47,16 +47,15 @@ MisusePlan plan_misuse(const MisuseRequest& request, const LineJob& clean, long 
     misused.misuse = kind;
     const long long strobes = clean.expected_strobes;
     if (is_mid_line(kind)) {
-        const std::optional<std::string>& after = request.reset_after ? request.reset_after : request.misuse_after;
+        const std::optional<long long>& after = request.reset_after ? request.reset_after : request.misuse_after;
         misused.after_strobes =
-            !after ? (5 < strobes ? 5 : 0)
-                   : parse_integer(request.reset_after ? "reset_after" : "misuse_after", *after, 0, strobes - 1,
-                                   "the line has " + std::to_string(strobes) + " strobes");
+            !after ? (default_misuse_after < strobes ? default_misuse_after : 0)
+                   : integer_in_range(request.reset_after ? "reset_after" : "misuse_after", *after, 0, strobes - 1,
+                                      "the line has " + std::to_string(strobes) + " strobes");
     } else if (request.misuse_after) {
         throw FieldError({"misuse_after"}, "misuse_after applies to the mid-line kinds, not " + name);
     }
-    if (kind == Misuse::clock_stopped)
-        misused.stop_cycles = request.stop_cycles ? parse_integer("stop_cycles", *request.stop_cycles, 2, 1000000) : 4;
+    if (kind == Misuse::clock_stopped) misused.stop_cycles = request.stop_cycles.value_or(default_stop_cycles);
     else if (request.stop_cycles)
         throw FieldError({"stop_cycles", "misuse"}, "stop_cycles applies to misuse clock-stopped only");
     if (kind == Misuse::start_without_load) {

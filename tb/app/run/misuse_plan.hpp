@@ -12,8 +12,12 @@
 
 namespace normgen::tb {
 
+// The defaults of --misuse-after (below the line's strobes, else 0) and --stop-cycles, and its range.
+constexpr long long default_misuse_after = 5, default_stop_cycles = 4, min_stop_cycles = 2, max_stop_cycles = 1000000;
+
 struct MisuseRequest {
-    std::optional<std::string> misuse, misuse_after, stop_cycles, reset_after;  // as given
+    std::optional<std::string> misuse;                             // the kind, as given
+    std::optional<long long> misuse_after, stop_cycles, reset_after;  // as given (each in its option's range)
 };
 
 struct MisusePlan {

@@ -1,5 +1,5 @@
 #pragma once
-// What `normgen run` asks, read from its options (its command.cpp declares them): the model, the
+// What `normgen run` asks, read from its options (app/run/options declares them): the model, the
 // device with the clock and the delays as the pin-level testbench takes them, the lines (with at
 // most one protocol misuse), the output files and the report's layout.
 #include <systemc>
@@ -9,7 +9,7 @@
 
 #include "app/common/model.hpp"
 #include "app/common/named_file.hpp"
-#include "app/common/option_values.hpp"
+#include "app/run/options.hpp"
 #include "report/gtkw_writer.hpp"
 #include "report/run_report.hpp"
 #include "sim/line_job.hpp"
@@ -38,6 +38,6 @@ struct RunRequest {
     report::RunReportLayout layout;
 };
 
-RunRequest run_request(const OptionValues& options);
+RunRequest run_request(const RunOptions& options);
 
 }  // namespace normgen::tb

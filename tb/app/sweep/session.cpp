@@ -13,16 +13,16 @@
 
 namespace normgen::tb {
 
-SweepRequest sweep_request(const OptionValues& o, const std::string& command_line) {
+SweepRequest sweep_request(const SweepCommandOptions& o, const std::string& command_line) {
     SweepRequest r;
-    r.setup_guard_bits = parse_setup_guard_bits(o);
-    r.grid = sweep_grid_of(o);
-    r.threads = static_cast<int>(o.integer("--threads", all_cores(), 1, 256));
-    r.progress = !o.flag("--no-progress");
-    if (auto shard = o.value("--shard")) r.shard = explore::parse_shard(*shard);
+    r.setup_guard_bits = setup_guard_bits(o.sweep.setup);
+    r.grid = sweep_grid_of(o.sweep);
+    r.threads = sweep_threads(o.sweep);
+    r.progress = !o.no_progress;
+    r.shard = sweep_shard_of(o.sweep);
     r.command_line = command_line;
-    if (o.has("--csv")) r.csv = NamedFile{*o.value("--csv"), "--csv"};
-    if (o.has("--per-pixel-csv")) r.per_pixel_csv = NamedFile{*o.value("--per-pixel-csv"), "--per-pixel-csv"};
+    if (o.csv) r.csv = NamedFile{*o.csv, "--csv"};
+    if (o.per_pixel_csv) r.per_pixel_csv = NamedFile{*o.per_pixel_csv, "--per-pixel-csv"};
     return r;
 }
 

@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-#include "app/common/option_values.hpp"
+#include "app/sweep/grid_options.hpp"
 #include "app/common/named_file.hpp"
 #include "app/common/threads.hpp"
 #include <normgen/explore/sweep_grid.hpp>
@@ -24,8 +24,15 @@ struct SweepRequest {
     int setup_guard_bits = -1;  // --setup: ref::setup_exact (-1), ref::setup_auto_guard_bits or G
 };
 
-// The request of sweep's options (its command.cpp declares them); `command_line` heads the CSV.
-SweepRequest sweep_request(const OptionValues& options, const std::string& command_line);
+// What CLI11 fills from sweep's options: the grid's (app/sweep/grid_options) and the outputs' (its command.cpp).
+struct SweepCommandOptions {
+    SweepOptions sweep;
+    std::optional<std::string> csv, per_pixel_csv;
+    bool no_progress = false;
+};
+
+// The request of sweep's options; `command_line` heads the CSV.
+SweepRequest sweep_request(const SweepCommandOptions& options, const std::string& command_line);
 
 void sweep_session(const SweepRequest& request, std::ostream& out);
 

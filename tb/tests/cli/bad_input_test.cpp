@@ -58,7 +58,7 @@ TEST(BadInput, NonNumericAndEmptyIntegers) {
         {"run --width abc", {"--width must be an integer in [6, 48], got 'abc'"}},
         {"run --width ''", {"--width must be an integer in [6, 48], got ''"}},
         {"run --width=", {"--width must be an integer in [6, 48], got ''"}},
-        {"ref --pixels 1e3", {"--pixels must be an integer in [3, ", "got '1e3'"}},
+        {"ref --pixels 1e3", {"--pixels must be an integer, got '1e3'"}},
         {"ref --pixels 99999999999999999999", {"--pixels must be an integer", "got '99999999999999999999'"}},
         {"run --rows -1", {"--rows must be an integer in [0, "}},
     });

@@ -11,7 +11,7 @@
 #include <normgen/explore/widths_query.hpp>
 #include <normgen/ref/device_config.hpp>
 #include <normgen/ref/fixed_point.hpp>
-#include "app/render/request.hpp"
+#include "app/render/options.hpp"
 #include "tests/cli/run_binary.hpp"
 
 namespace {
@@ -50,7 +50,6 @@ struct Shown {
 
 std::vector<Shown> shown() {
     const normgen::DeviceConfig device;
-    const normgen::tb::RenderOptions render;
     const std::string widths = range(normgen::ref::min_width, normgen::ref::max_width);
     std::vector<Shown> s;
     for (const char* command : {"run", "ref", "compare", "netlist", "verilog"}) {
@@ -67,12 +66,12 @@ std::vector<Shown> shown() {
     s.push_back({"sweep", "--psi-deg", "0.." + text(explore::max_psi_deg), ""});
     s.push_back({"sweep", "--random-pairs", range(1, explore::max_random_pairs), ""});
     s.push_back({"widths", "--pixels", range(3, explore::max_widths_pixels), ""});
-    s.push_back({"widths", "--psi-min-deg", "0.." + text(explore::max_psi_deg), "0"});
-    s.push_back({"widths", "--psi-max-deg", "0.." + text(explore::max_psi_deg), text(explore::max_psi_deg)});
+    s.push_back({"widths", "--psi-min-deg", "[0, " + text(explore::max_psi_deg) + "]", "0"});
+    s.push_back({"widths", "--psi-max-deg", "[0, " + text(explore::max_psi_deg) + "]", text(explore::max_psi_deg)});
     s.push_back({"render", "--size", range(normgen::tb::min_render_size, normgen::tb::max_render_size), ""});
-    s.push_back({"render", "--width", widths, std::to_string(render.arith.width)});
-    s.push_back({"render", "--cos-width", widths, std::to_string(render.arith.cos_width)});
-    s.push_back({"render", "--model", "up to " + std::to_string(normgen::tb::max_simulated_size), render.model});
+    s.push_back({"render", "--width", widths, std::to_string(device.arith.width)});
+    s.push_back({"render", "--cos-width", widths, std::to_string(device.arith.cos_width)});
+    s.push_back({"render", "--model", "up to " + std::to_string(normgen::tb::max_simulated_size), "ref"});
     return s;
 }
 
@@ -80,8 +79,9 @@ TEST(HelpConstants, EveryRangeAndDefaultShownIsTheCodesConstant) {
     for (const Shown& s : shown()) {
         const std::string line = help_line(s.command, s.option);
         EXPECT_NE(line.find(" " + s.range), std::string::npos) << s.command << ' ' << s.option << ": " << line;
-        if (!s.fallback.empty())
+        if (!s.fallback.empty()) {
             EXPECT_TRUE(shows_default(line, s.fallback)) << s.command << ' ' << s.option << ": " << line;
+        }
     }
 }
 

@@ -142,7 +142,7 @@ TEST(RenderCli, BadInputExits2WithOneLineAndNoFile) {
         {"--surface cube --size 32", "--surface must be one of"},
         {"--size 32", "--surface"},
         {"--surface sphere", "--size"},
-        {"--surface sphere --size 32 --width 5", "--width must be in [6, 48], got 5"},
+        {"--surface sphere --size 32 --width 5", "--width must be an integer in [6, 48], got 5"},
         {"--surface sphere --size 32 --cos-width 49", "--cos-width"},
         {"--surface sphere --size 32 --width abc", "--width"},
         {"--surface sphere --size 32 --form nope", "--form: unknown form 'nope'"},
