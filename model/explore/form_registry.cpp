@@ -16,6 +16,9 @@
 namespace normgen::explore {
 
 namespace {
+// Bad input in the list of forms names the field `forms` (the command line tells it as its option).
+FieldError forms_error(const std::string& message) { return FieldError({"forms"}, "forms" + message); }
+
 template <typename F>
 std::unique_ptr<Form> plain(long long) {
     return std::make_unique<F>();
@@ -23,7 +26,7 @@ std::unique_ptr<Form> plain(long long) {
 
 std::unique_ptr<Form> deering(long long size) {
     if (size & (size - 1))
-        throw InputError("--forms: the deering table size must be a power of two, got " + std::to_string(size));
+        throw forms_error(": the deering table size must be a power of two, got " + std::to_string(size));
     return std::make_unique<DeeringForm>(static_cast<int>(size));
 }
 
@@ -43,11 +46,15 @@ long long parameter(const std::string& spec, const std::string& form, const std:
                     long long max) {
     const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
     if (spec.size() <= form.size() + 1)
-        throw InputError("--forms: " + form + " needs " + what + ", e.g. " + form + ":" +
-                         std::to_string(min < 16 ? 16 : min));
-    const std::vector<long long> value =
-        parse_int_list(spec.substr(form.size() + 1), "--forms " + form + ":" + what, min, max);
-    if (value.size() != 1) throw InputError("--forms: " + form + " takes one " + what + ", got '" + spec + "'");
+        throw forms_error(": " + form + " needs " + what + ", e.g. " + form + ":" +
+                          std::to_string(min < 16 ? 16 : min));
+    std::vector<long long> value;
+    try {
+        value = parse_int_list(spec.substr(form.size() + 1), "forms " + form + ":" + what, min, max);
+    } catch (const InputError& e) {
+        throw FieldError({"forms"}, e.what());  // "forms restart:period K must list ...": its first word the field
+    }
+    if (value.size() != 1) throw forms_error(": " + form + " takes one " + what + ", got '" + spec + "'");
     return value.front();
 }
 }  // namespace
@@ -85,7 +92,7 @@ std::unique_ptr<Form> make_form(const std::string& spec) {
             return e.make(parameter(spec, name, e.what, e.min, e.max));
         }
     }
-    throw InputError("--forms: unknown form '" + spec + "' (one of " + form_names_help + ")");
+    throw forms_error(": unknown form '" + spec + "' (one of " + form_names_help + ")");
 }
 
 std::unique_ptr<Form> make_form(const std::string& spec, const std::string& option) {
@@ -93,15 +100,21 @@ std::unique_ptr<Form> make_form(const std::string& spec, const std::string& opti
         return make_form(spec);
     } catch (const InputError& e) {
         std::string message = e.what();
-        const std::string list_option = "--forms";
-        if (message.rfind(list_option, 0) == 0) message.erase(0, list_option.size());
+        const std::string field = "forms";
+        if (message.rfind(field, 0) == 0) message.erase(0, field.size());
         throw InputError(option + message);
     }
 }
 
 std::vector<std::unique_ptr<Form>> parse_forms(const std::string& list) {
     std::vector<std::unique_ptr<Form>> forms;
-    for (const std::string& spec : split_list(list, "--forms")) forms.push_back(make_form(spec));
+    std::vector<std::string> specs;
+    try {
+        specs = split_list(list, "forms");
+    } catch (const InputError& e) {
+        throw FieldError({"forms"}, e.what());
+    }
+    for (const std::string& spec : specs) forms.push_back(make_form(spec));
     return forms;
 }
 

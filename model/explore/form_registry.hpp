@@ -28,8 +28,9 @@ extern const std::string listed_forms_help;    // the listed forms, so
 extern const std::string default_widths_forms; // the listed forms with their example parameters, comma-separated
 extern const std::string default_sweep_forms;  // the patent's own form, the table's first
 
-std::unique_ptr<Form> make_form(const std::string& spec);  // throws InputError naming --forms
-// One form given by an option of its own (render's --form): its errors name that option.
+std::unique_ptr<Form> make_form(const std::string& spec);  // throws FieldError (forms)
+// One form given by an option of its own (render's --form): its errors name that option, given by
+// the command layer, instead of the field `forms`.
 std::unique_ptr<Form> make_form(const std::string& spec, const std::string& option);
 std::vector<std::unique_ptr<Form>> parse_forms(const std::string& list);
 

@@ -71,7 +71,10 @@ void interleaved_loop(std::vector<std::array<ref::code_t, 3>>& taps, ref::code_t
 
 void LookaheadForm::run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const {
     if (line.setup.device_guard_bits != ref::setup_exact)
-        throw InputError("--setup device: " + name() + " has no model of a set-up unit that computes cos(K phi); use --setup exact");
+        // `setup` twice: the error line tells each of its two appearances as the option.
+        throw FieldError(
+            {"setup", "setup"},
+            "setup device: " + name() + " has no model of a set-up unit that computes cos(K phi); use setup exact");
     const ref::LineSetup s = patent_setup(line.setup, arith);
     const long long k = k_, loads = std::min<long long>(s.pixels, 2 * k);
     std::vector<std::array<ref::code_t, 3>> taps(static_cast<std::size_t>(2 * k));
@@ -82,8 +85,7 @@ void LookaheadForm::run(const LineInput& line, const ref::ArithConfig& arith, Li
     const ref::code_t cos_code = lookahead_cos_code(s.phi, k_, arith);
     if (ref::narrow_step_exact(arith))
         interleaved_loop(taps, cos_code, k, s.pixels, arith, metrics, ref::slice_step_narrow);
-    else
-        interleaved_loop(taps, cos_code, k, s.pixels, arith, metrics, ref::slice_step);
+    else interleaved_loop(taps, cos_code, k, s.pixels, arith, metrics, ref::slice_step);
 }
 
 // Sub-sequence r (pixels r, r + K, ...) is the patent's recurrence with step angle K phi from the
@@ -98,14 +100,17 @@ std::optional<ErrorBound> LookaheadForm::error_bound(const ref::ArithConfig& ari
     // K phi < 90 degrees, and on lines with more phi every pixel is loaded.
     const double stepping_phi_max = round_up(round_up(round_up(domain.psi.hi_deg * pi / 180) / (2 * k)));
     const auto terms = interval_terms(
-        name() + " cos C=" + std::to_string(arith.cos_width), domain, domain.pixels, [&](const PhiInterval& phi) {
-            if ((phi.span + k_ - 1) / k_ <= 2 || phi.lo > stepping_phi_max) return RecurrenceErrorModel{};  // loads only
-            return patent_coefficient_model(arith, round_down(k * phi.lo), round_up(k * std::min(phi.hi, stepping_phi_max)),
-                                            domain.setup_error_lsb);
+        name() + " cos C=" + std::to_string(arith.cos_width), domain, domain.pixels,
+        [&](const PhiInterval& phi) {
+            if ((phi.span + k_ - 1) / k_ <= 2 || phi.lo > stepping_phi_max)
+                return RecurrenceErrorModel{};  // loads only
+            return patent_coefficient_model(arith, round_down(k * phi.lo),
+                                            round_up(k * std::min(phi.hi, stepping_phi_max)), domain.setup_error_lsb);
         },
         k_);
     const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
-    ErrorBound bound = bound_over_terms(*terms, root3 * lsb * domain.setup_error_lsb, root3 * lsb * patent_step_error_lsb(arith));
+    ErrorBound bound =
+        bound_over_terms(*terms, root3 * lsb * domain.setup_error_lsb, root3 * lsb * patent_step_error_lsb(arith));
     if (!(bound.normal < 1 - lsb)) bound.normal = std::numeric_limits<double>::infinity();  // no register wraps
     return bound;
 }

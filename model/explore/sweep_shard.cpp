@@ -11,7 +11,8 @@ namespace normgen::explore {
 namespace {
 // A decimal number up to max_shards, or -1: digits only, so "+1", " 1" and "1e3" are malformed.
 long long shard_number(const std::string& text) {
-    if (text.empty() || text.size() > 8 || !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    if (text.empty() || text.size() > 8 ||
+        !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
         return -1;
     return std::stoll(text);
 }
@@ -22,8 +23,8 @@ Shard parse_shard(const std::string& text) {
     const long long k = slash == std::string::npos ? -1 : shard_number(text.substr(0, slash));
     const long long n = slash == std::string::npos ? -1 : shard_number(text.substr(slash + 1));
     if (k < 1 || n < k || n > max_shards)
-        throw InputError("--shard must be K/N with integers 1 <= K <= N <= " + std::to_string(max_shards) + ", got '" +
-                         text + "'");
+        throw FieldError({"shard"}, "shard must be K/N with integers 1 <= K <= N <= " + std::to_string(max_shards) +
+                                        ", got '" + text + "'");
     return {k, n};
 }
 
@@ -42,22 +43,25 @@ ShardPlan plan_shard(const SweepGrid& grid, const std::vector<FormPoint>& points
     }
     const long long lines = count_lines(grid);
     if (lines > max_grid_points)
-        throw InputError("the grid has " + std::to_string(lines) + " lines, more than " + std::to_string(max_grid_points) +
+        throw InputError("the grid has " + std::to_string(lines) + " lines, more than " +
+                         std::to_string(max_grid_points) +
                          " (every shard builds them all): narrow --pixels, --psi-deg, --random-pairs or --lines");
     // At most 1e7 lines times a points vector in memory: well inside long long.
     const long long total = lines * static_cast<long long>(points.size());
     const GridRange range = shard_range(shard, total);
     if (range.size() > max_grid_points)
-        throw InputError("--shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) + " has " +
-                         std::to_string(range.size()) + " of the grid's " + std::to_string(total) + " points, more than " +
-                         std::to_string(max_grid_points) + ": use at least " +
-                         std::to_string((total + max_grid_points - 1) / max_grid_points) + " shards");
+        throw FieldError({"shard"}, "shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
+                                        " has " + std::to_string(range.size()) + " of the grid's " +
+                                        std::to_string(total) + " points, more than " +
+                                        std::to_string(max_grid_points) + ": use at least " +
+                                        std::to_string((total + max_grid_points - 1) / max_grid_points) + " shards");
     return {total, range};
 }
 
 long long count_normals(const std::vector<LinePoint>& lines, const GridRange& range) {
     long long normals = 0;
-    for (long long i = range.begin; i < range.end; ++i) normals += lines[static_cast<std::size_t>(i) % lines.size()].pixels;
+    for (long long i = range.begin; i < range.end; ++i)
+        normals += lines[static_cast<std::size_t>(i) % lines.size()].pixels;
     return normals;
 }
 

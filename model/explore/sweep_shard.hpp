@@ -16,7 +16,7 @@ struct Shard {
     long long index = 1, count = 1;  // K of N, 1-based
 };
 
-// "K/N" in decimal digits with 1 <= K <= N <= max_shards; anything else is an InputError.
+// "K/N" in decimal digits with 1 <= K <= N <= max_shards; anything else is a FieldError (shard).
 Shard parse_shard(const std::string& text);
 
 // Grid-point indices [begin, end) in CSV order.

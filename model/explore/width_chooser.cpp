@@ -109,7 +109,7 @@ Objective parse_objective(const std::string& text) {
     if (text == "area") return Objective::area;
     if (text == "rate") return Objective::rate;
     if (text == "area-per-rate") return Objective::area_per_rate;
-    throw InputError("--objective: '" + text + "' is not one of area, rate, area-per-rate");
+    throw FieldError({"objective"}, "objective: '" + text + "' is not one of area, rate, area-per-rate");
 }
 
 std::string to_string(Objective objective) {

@@ -23,18 +23,18 @@ struct WidthTarget {
 struct Candidate {
     ref::ArithConfig arith;
     Cost cost;
-    double cost_ge = 0;        // the datapath
+    double cost_ge = 0;  // the datapath
     double total_cost_ge = 0;  // the datapath and its external unit: what "cheapest" ranks by
     std::optional<SetupNeeds> setup_needs;  // what the unit delivers (none: N_A, N_B passed through)
-    std::optional<SetupUnitPrice> setup;    // the unit that delivers it
-    BoundDomain domain;                     // the bound's domain, with the unit's proven errors
+    std::optional<SetupUnitPrice> setup;  // the unit that delivers it
+    BoundDomain domain;  // the bound's domain, with the unit's proven errors
     std::optional<ErrorBound> bound;
 };
 
 struct WidthAnswer {
-    std::string kind;                 // "certified" or "unbroken"
+    std::string kind;  // "certified" or "unbroken"
     std::optional<Candidate> choice;  // none: no configuration qualifies
-    SearchResult search;              // the full search on the choice (or on the richest candidate)
+    SearchResult search;  // the full search on the choice (or on the richest candidate)
     std::string note;
 };
 
@@ -42,7 +42,7 @@ struct WidthAnswer {
 // per second (rate), the lowest total_cost_ge per normal per second (area-per-rate); ties in area
 // order. Rates from depth_model.hpp.
 enum class Objective { area, rate, area_per_rate };
-Objective parse_objective(const std::string& text);  // throws InputError naming --objective
+Objective parse_objective(const std::string& text);  // throws FieldError (objective)
 std::string to_string(Objective objective);
 // `all` (in area order, as candidates() returns it) in the objective's order; stable.
 std::vector<Candidate> ordered_for(const std::vector<Candidate>& all, Objective objective);

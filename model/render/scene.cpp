@@ -22,7 +22,7 @@ Scene make_scene(const std::string& name) {
     if (name == "torus") return tessellated(make_torus(), 24, 12);
     if (name == "bulb") return tessellated(make_bulb(), 16, 10);
     if (name == "icosphere") return {name, make_icosphere(icosphere_subdivisions), std::nullopt};
-    throw InputError("--surface must be one of " + std::string(surface_names_help) + ", got '" + name + "'");
+    throw FieldError({"surface"}, "surface must be one of " + std::string(surface_names_help) + ", got '" + name + "'");
 }
 
 }  // namespace normgen::render

@@ -16,6 +16,6 @@ struct Scene {
 
 extern const char* const surface_names_help;  // "sphere, torus, bulb, icosphere"
 
-Scene make_scene(const std::string& name);  // throws InputError naming --surface
+Scene make_scene(const std::string& name);  // throws FieldError (surface)
 
 }  // namespace normgen::render

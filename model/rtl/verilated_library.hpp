@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iterator>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,12 +20,19 @@ namespace normgen::rtl {
 inline constexpr int glue_outputs = pin::device_driven_pins();
 inline constexpr int glue_inputs = static_cast<int>(std::size(pin::pin_table)) - glue_outputs;
 
+// The Verilated device could not be built or loaded (verilator or the compiler missing or failing, the
+// cache unusable): not bad input but the machine; the command line prefixes the model it was asked for.
+class LibraryError : public std::runtime_error {
+public:
+    explicit LibraryError(const std::string& what) : std::runtime_error(what) {}
+};
+
 // NORMGEN_RTL_CACHE if set, else $XDG_CACHE_HOME/normgen/rtl, else ~/.cache/normgen/rtl.
 std::filesystem::path rtl_cache_directory();
 
 // The shared object of `files` (device_verilog's output for `config`): found in the cache, or
 // built into a temporary directory beside the entries and renamed into place, so processes
-// building the same entry at once leave one complete entry. Throws std::runtime_error, one line,
+// building the same entry at once leave one complete entry. Throws LibraryError, one line,
 // when verilator or the compiler is missing or fails (the build log's path in the message).
 // `coverage`: Verilated with --coverage (line, toggle, branch points; its own cache entry), the
 // library then exports normgen_rtl_write_coverage.
@@ -41,9 +49,7 @@ public:
 
     // Sets the inputs (masked to their widths), settles the design, reads the outputs (buses
     // sign-extended as on the pin-level model's nets).
-    void eval(const std::uint64_t (&in)[glue_inputs], std::int64_t (&out)[glue_outputs]) {
-        eval_(instance_, in, out);
-    }
+    void eval(const std::uint64_t (&in)[glue_inputs], std::int64_t (&out)[glue_outputs]) { eval_(instance_, in, out); }
     // Verilator's coverage counts so far, as its coverage.dat, to `path`; false for a library
     // built without coverage.
     bool write_coverage(const std::string& path) const;

@@ -11,7 +11,7 @@
 namespace normgen::coverage {
 
 CommandCoverage::CommandCoverage(std::optional<std::string> path) : path_(std::move(path)) {
-    if (path_ && path_->empty()) throw InputError("--coverage: the file name is empty");
+    if (path_ && path_->empty()) throw FieldError({"coverage"}, "coverage: the file name is empty");
     if (path_) activate(*path_);
 }
 
@@ -19,7 +19,7 @@ int CommandCoverage::finish(int exit_status) const {
     if (exit_status != 0) mark_failed();
     if (!path_) return exit_status;
     if (!write_ucis_file(model(), *path_, command_line()))
-        throw InputError("--coverage: cannot write '" + *path_ + "': " + std::strerror(errno));
+        throw FieldError({"coverage"}, "coverage: cannot write '" + *path_ + "': " + std::strerror(errno));
     bool illegal = false;
     for (const Covergroup* g : model().all())
         for (const std::string& bin : g->illegal_hits()) {

@@ -56,7 +56,8 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
                                                           o.delays, o.clock_period, checker_);
     if (!o.vcd_path.empty()) {
         vcd_file_ = std::make_unique<std::ofstream>(vcd_file_path());
-        if (!*vcd_file_) throw InputError("--vcd: cannot write '" + vcd_file_path() + "': " + std::strerror(errno));
+        if (!*vcd_file_)
+            throw FieldError({"vcd"}, "vcd: cannot write '" + vcd_file_path() + "': " + std::strerror(errno));
     }
     if (std::ostream* vcd = vcd_file_ ? vcd_file_.get() : o.vcd_stream) {
         vcd_ = std::make_unique<trace::VcdWriter>(*vcd);
@@ -101,7 +102,7 @@ RunResult Testbench::run() {
     sc_core::sc_start(budget);
     restore_main_stack_bounds();
     if (vcd_) vcd_->close();  // its last time stamp is where the run ended
-    if (vcd_file_ && !vcd_file_->flush()) throw InputError("--vcd: writing '" + vcd_file_path() + "' failed");
+    if (vcd_file_ && !vcd_file_->flush()) throw FieldError({"vcd"}, "vcd: writing '" + vcd_file_path() + "' failed");
     RunResult r;
     r.finished = driver_.finished();
     r.end_time = sc_core::sc_time_stamp();

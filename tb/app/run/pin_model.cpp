@@ -1,6 +1,9 @@
 #include <algorithm>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
+#include <normgen/rtl/verilated_library.hpp>
 #include "app/run/model.hpp"
 #include "sim/testbench.hpp"
 
@@ -13,7 +16,7 @@ report::TimingFindings findings_of(const TimingChecker& c) {
 }
 }  // namespace
 
-report::RunOutcome run_pin(const RunRequest& r, std::ostream* vcd) {
+report::RunOutcome run_pin(const RunRequest& r, std::ostream* vcd) try {
     TestbenchOptions options = r.bench;
     options.vcd_stream = vcd;
     // A line cut short by reset shows the clean line after it; any other misuse shows itself.
@@ -36,6 +39,8 @@ report::RunOutcome run_pin(const RunRequest& r, std::ostream* vcd) {
     outcome.pin = report::PinFindings{bench.checker().figures(), {}, bench.scoreboard().summary()};
     if (const TimingChecker* timing = bench.timing_checker()) outcome.pin->timing = findings_of(*timing);
     return outcome;
+} catch (const rtl::LibraryError& e) {  // the Verilated device of --model rtl: not built or loaded
+    throw std::runtime_error("--model rtl: " + std::string(e.what()));
 }
 
 }  // namespace normgen::tb

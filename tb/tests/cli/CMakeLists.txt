@@ -6,6 +6,11 @@ target_compile_definitions(cli_tests PRIVATE NORMGEN_BINARY="$<TARGET_FILE:normg
 add_dependencies(cli_tests normgen)
 gtest_discover_tests(cli_tests NO_PRETTY_VALUES PROPERTIES LABELS "integration")
 
+# The error line's renaming of a model's FieldError to the option, on the errors of the layers below tb/app.
+add_executable(error_line_tests error_line_test.cpp)
+target_link_libraries(error_line_tests PRIVATE normgen_app normgen_sc_gtest_main GTest::gtest)
+gtest_discover_tests(error_line_tests NO_PRETTY_VALUES PROPERTIES LABELS "unit")
+
 # tools/plot_line.py, the quick start's plot, on CSVs of `run` and `ref`.
 add_test(NAME plot_line_tool
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_line_test.sh $<TARGET_FILE:normgen> ${PROJECT_SOURCE_DIR}/.venv/bin/python

@@ -16,8 +16,8 @@ namespace {
 std::string error_of(const std::string& text) {
     try {
         parse_shard(text);
-    } catch (const InputError& e) {
-        return e.what();
+    } catch (const FieldError& e) {  // naming the field shard, which the command line tells as --shard
+        return e.fields() == std::vector<std::string>{"shard"} ? e.what() : "";
     }
     return "";
 }
@@ -89,7 +89,7 @@ TEST(SweepShard, RejectsMalformedAndOutOfRangeWithOneMessage) {
     for (const char* text : {"0/0", "0/3", "3/2", "1/0", "1/10000001", "a/b", "1", "1/", "/2", "", "1/2/3", "-1/2",
                              "+1/2", " 1/2", "1/2 ", "1.0/2", "99999999999999999999/1"}) {
         const std::string message = error_of(text);
-        EXPECT_EQ(message, "--shard must be K/N with integers 1 <= K <= N <= 10000000, got '" + std::string(text) + "'")
+        EXPECT_EQ(message, "shard must be K/N with integers 1 <= K <= N <= 10000000, got '" + std::string(text) + "'")
             << text;
     }
 }
