@@ -29,14 +29,18 @@ std::array<ref::code_t, 3> reload_normal(const LineInput& line, long long t, con
 }
 
 // N(0), N(1) on W bits and register 13's cos phi on C, for every span the domain holds.
-std::optional<SetupNeeds> Form::setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const {
+SetupNeeds recurrence_setup_needs(const Form& form, const ref::ArithConfig& arith, const BoundDomain& domain) {
     SetupNeeds needs;
     needs.state_bits = arith.width;
-    needs.coef_bits = uses_cos_width() ? arith.cos_width : arith.width;
+    needs.coef_bits = form.uses_cos_width() ? arith.cos_width : arith.width;
     needs.pixels = domain.pixels;
     needs.error_lsb = domain.setup_error_lsb;
     needs.psi_max_rad = domain.psi.hi_deg * 3.14159265358979323846 / 180;
     return needs;
+}
+
+std::optional<SetupNeeds> Form::setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const {
+    return recurrence_setup_needs(*this, arith, domain);
 }
 
 std::array<ref::code_t, 3> quantize_normal(ref::Vec3 v, const ref::ArithConfig& arith) {

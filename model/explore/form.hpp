@@ -62,6 +62,10 @@ public:
     virtual void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const = 0;
 };
 
+// Form::setup_needs of a form whose unit loads N(0), N(1) and register 13: the base an override
+// adjusts (more normals per line, a coefficient k), a value rather than an optional.
+SetupNeeds recurrence_setup_needs(const Form& form, const ref::ArithConfig& arith, const BoundDomain& domain);
+
 // The patent's set-up (pins 16-23) for `arith`: codes of N(0), N(1) and cos phi, by
 // ref::setup_line with a counter wide enough for any line the sweep takes.
 ref::LineSetup patent_setup(ref::Vec3 na, ref::Vec3 nb, long long pixels, const ref::ArithConfig& arith);

@@ -44,7 +44,6 @@ std::string names(const char* separator, bool listed_only, bool examples) {
 
 long long parameter(const std::string& spec, const std::string& form, const std::string& what, long long min,
                     long long max) {
-    const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
     if (spec.size() <= form.size() + 1)
         throw forms_error(": " + form + " needs " + what + ", e.g. " + form + ":" +
                           std::to_string(min < 16 ? 16 : min));
@@ -107,13 +106,14 @@ std::unique_ptr<Form> make_form(const std::string& spec, const std::string& opti
 }
 
 std::vector<std::unique_ptr<Form>> parse_forms(const std::string& list) {
-    std::vector<std::unique_ptr<Form>> forms;
     std::vector<std::string> specs;
     try {
         specs = split_list(list, "forms");
     } catch (const InputError& e) {
         throw FieldError({"forms"}, e.what());
     }
+    std::vector<std::unique_ptr<Form>> forms;
+    forms.reserve(specs.size());
     for (const std::string& spec : specs) forms.push_back(make_form(spec));
     return forms;
 }

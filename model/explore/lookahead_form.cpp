@@ -39,8 +39,8 @@ Cost LookaheadForm::cost(const ref::ArithConfig& arith, long long pixels) const 
 }
 
 std::optional<SetupNeeds> LookaheadForm::setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const {
-    auto needs = Form::setup_needs(arith, domain);
-    needs->normals_per_line = std::min<long long>(domain.pixels, 2LL * k_);
+    SetupNeeds needs = recurrence_setup_needs(*this, arith, domain);
+    needs.normals_per_line = std::min<long long>(domain.pixels, 2LL * k_);
     return needs;
 }
 

@@ -103,10 +103,11 @@ RecurrenceErrorModel reinsch_coefficient_model(const ref::ArithConfig& arith, do
     return m;
 }
 
-std::optional<SetupNeeds> reinsch_setup_needs(const Form& form, const ref::ArithConfig& arith, const BoundDomain& domain) {
-    auto needs = form.Form::setup_needs(arith, domain);
-    needs->coef_is_k = true;
-    needs->coef_exp_bits = reinsch_exponent_bits;
+std::optional<SetupNeeds> reinsch_setup_needs(const Form& form, const ref::ArithConfig& arith,
+                                              const BoundDomain& domain) {
+    SetupNeeds needs = recurrence_setup_needs(form, arith, domain);
+    needs.coef_is_k = true;
+    needs.coef_exp_bits = reinsch_exponent_bits;
     return needs;
 }
 
@@ -114,7 +115,8 @@ std::optional<SetupNeeds> ReinschForm::setup_needs(const ref::ArithConfig& arith
     return reinsch_setup_needs(*this, arith, domain);
 }
 
-std::shared_ptr<const std::vector<IntervalTerms>> reinsch_terms(const ref::ArithConfig& arith, const BoundDomain& domain) {
+std::shared_ptr<const std::vector<IntervalTerms>> reinsch_terms(const ref::ArithConfig& arith,
+                                                                const BoundDomain& domain) {
     return interval_terms("k C=" + std::to_string(arith.cos_width), domain, domain.pixels, [&](const PhiInterval& phi) {
         return reinsch_coefficient_model(arith, phi.lo, phi.hi, domain);
     });
@@ -128,7 +130,8 @@ std::optional<ErrorBound> ReinschForm::error_bound(const ref::ArithConfig& arith
     ErrorBound bound = bound_over_terms(*reinsch_terms(arith, domain), root3 * lsb * domain.setup_error_lsb,
                                         root3 * lsb * (arith.rounding == ref::Rounding::nearest ? 0.5 : 1.0));
     // No register wraps: |N| <= 1 + bound, and |D| = |N(t) - N(t-1)| <= 2 sin(phi/2) + 2 bound <= sqrt 2 + 2 bound.
-    if (!(bound.normal < std::min(1 - lsb, (2 - lsb - std::sqrt(2.0)) / 2))) bound.normal = std::numeric_limits<double>::infinity();
+    if (!(bound.normal < std::min(1 - lsb, (2 - lsb - std::sqrt(2.0)) / 2)))
+        bound.normal = std::numeric_limits<double>::infinity();
     return bound;
 }
 

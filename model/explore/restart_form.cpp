@@ -12,8 +12,8 @@ Cost RestartForm::cost(const ref::ArithConfig& arith, long long pixels) const {
 }
 
 std::optional<SetupNeeds> RestartForm::setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const {
-    auto needs = Form::setup_needs(arith, domain);
-    needs->normals_per_line = 2 * ((domain.pixels + period_ - 1) / period_);
+    SetupNeeds needs = recurrence_setup_needs(*this, arith, domain);
+    needs.normals_per_line = 2 * ((domain.pixels + period_ - 1) / period_);
     return needs;
 }
 

@@ -17,8 +17,8 @@ Cost SlerpForm::cost(const ref::ArithConfig& arith, long long pixels) const {
 }
 
 std::optional<SetupNeeds> SlerpForm::setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const {
-    auto needs = Form::setup_needs(arith, domain);
-    needs->normals_per_line = domain.pixels;
+    SetupNeeds needs = recurrence_setup_needs(*this, arith, domain);
+    needs.normals_per_line = domain.pixels;
     return needs;
 }
 

@@ -13,7 +13,9 @@
 
 namespace normgen::explore {
 
-ref::LineSetup line_setup(const LinePoint& line) { return patent_setup(line.na, line.nb, line.pixels, ref::ArithConfig{}); }
+ref::LineSetup line_setup(const LinePoint& line) {
+    return patent_setup(line.na, line.nb, line.pixels, ref::ArithConfig{});
+}
 
 SweepResult run_point(const LineInput& line, const FormPoint& point, double threshold_shade8, bool trace_pixels) {
     SweepResult result;
@@ -57,8 +59,8 @@ public:
                 const std::size_t end = std::min(points_.size(), (chunk + 1) * chunk_size_);
                 Batch batch;
                 for (std::size_t p = chunk * chunk_size_; p < end && !stop_; ++p) {
-                    if (options_.lane_engine && !options_.trace_pixels && options_.setup_guard_bits == ref::setup_exact &&
-                        lane_eligible(points_[p])) {
+                    if (options_.lane_engine && !options_.trace_pixels &&
+                        options_.setup_guard_bits == ref::setup_exact && lane_eligible(points_[p])) {
                         batch.index[batch.count++] = p;
                         if (batch.count == lane_count) run_batch(input, line, batch);
                         continue;
@@ -103,7 +105,7 @@ public:
     SweepProgress progress(const std::chrono::steady_clock::time_point start) const {
         SweepProgress p;
         p.points_done = points_done_;
-        p.points_total = static_cast<long long>(lines_.size() * points_.size());
+        p.points_total = static_cast<long long>(lines_.size()) * static_cast<long long>(points_.size());
         p.normals_done = normals_done_;
         p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return p;

@@ -89,7 +89,7 @@ long long count_lines(const SweepGrid& grid) {
     const std::size_t per_pixel_count = !grid.file_lines.empty() ? grid.file_lines.size()
                                         : grid.random_pairs > 0  ? static_cast<std::size_t>(grid.random_pairs)
                                                                  : grid.psi_deg.size();
-    return static_cast<long long>(grid.pixels.size() * per_pixel_count);
+    return static_cast<long long>(grid.pixels.size()) * static_cast<long long>(per_pixel_count);
 }
 
 long long count_grid_points(const SweepGrid& grid, const std::vector<FormPoint>& points) {

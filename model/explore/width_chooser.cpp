@@ -194,7 +194,7 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Ca
     breaking.stop_at_break = true;
 
     WidthAnswer certified{"certified", cheapest_certified(all, q.target), {}, ""};
-    if (certified.choice) {
+    if (certified.choice && certified.choice->bound) {  // a certified choice has its bound
         SearchOptions own = full;
         own.probes = {*certified.choice->bound};
         certified.search = adversarial_search(form, certified.choice->arith, pixels, own);

@@ -70,16 +70,18 @@ void write_widths_header(std::ostream& out, const HeaderKeys& keys) {
 void write_widths_row(std::ostream& out, const WidthsRow& row) {
     const WidthAnswer& a = row.answer;
     out << std::setprecision(10) << row.form << ',' << row.pixels << ',' << a.kind << ',';
-    const bool chosen = a.choice.has_value();
+    const Candidate* choice = a.choice ? &*a.choice : nullptr;
     const bool searched = a.search.lines_tried > 0;
-    if (chosen) {
-        write_config_cells(out, *row.form_model, a.choice->arith);
+    if (choice) {
+        write_config_cells(out, *row.form_model, choice->arith);
     } else {
         out << ",,,";
     }
     out << ',' << row.target.shade8 << ',';
-    const bool bounded = chosen && a.choice->bound && a.choice->bound->normal < std::numeric_limits<double>::infinity();
-    if (bounded) out << a.choice->bound->shade8();
+    const ErrorBound* bound = choice && choice->bound && choice->bound->normal < std::numeric_limits<double>::infinity()
+                                  ? &*choice->bound
+                                  : nullptr;  // a finite proven bound
+    if (bound) out << bound->shade8();
     out << ',';
     if (searched) {
         out << a.search.worst.shade8 << ',' << a.search.worst.psi_deg << ',';
@@ -90,9 +92,9 @@ void write_widths_row(std::ostream& out, const WidthsRow& row) {
         out << ",,,";
     }
     out << ',';
-    if (chosen) {
-        const Cost& c = a.choice->cost;
-        out << a.choice->cost_ge << ',' << c.multipliers << ',' << c.adders << ',' << c.register_bits << ','
+    if (choice) {
+        const Cost& c = choice->cost;
+        out << choice->cost_ge << ',' << c.multipliers << ',' << c.adders << ',' << c.register_bits << ','
             << c.table_bits;
     } else {
         out << ",,,,";
@@ -100,12 +102,12 @@ void write_widths_row(std::ostream& out, const WidthsRow& row) {
     out << ',';
     if (row.target.degrees) out << *row.target.degrees;
     out << ',';
-    if (bounded) out << a.choice->bound->degrees();
+    if (bound) out << bound->degrees();
     out << ',';
     if (searched) out << a.search.worst.degrees;
     out << ',';
-    if (bounded) {
-        const ErrorBound& b = *a.choice->bound;
+    if (bound) {
+        const ErrorBound& b = *bound;
         out << ref::shade8_levels * b.setup << ',' << ref::shade8_levels * b.rounding << ','
             << ref::shade8_levels * b.coefficient;
     } else {
@@ -116,25 +118,25 @@ void write_widths_row(std::ostream& out, const WidthsRow& row) {
     out << ',' << row.domain.min_pixels << ',';
     if (searched) out << a.search.worst.line.pixels;
     out << ',';
-    if (bounded) out << a.choice->bound->span;
+    if (bound) out << bound->span;
     out << ',';
-    if (chosen) out << a.choice->total_cost_ge;
+    if (choice) out << choice->total_cost_ge;
     out << ',';
-    if (chosen && row.patent_total_cost_ge) out << a.choice->total_cost_ge / *row.patent_total_cost_ge;
+    if (choice && row.patent_total_cost_ge) out << choice->total_cost_ge / *row.patent_total_cost_ge;
     out << ',';
-    if (chosen) out << a.choice->domain.setup_error_lsb;
+    if (choice) out << choice->domain.setup_error_lsb;
     out << ',';
-    if (chosen && a.choice->setup) {
-        const SetupNeeds& needs = *a.choice->setup_needs;
-        const SetupUnitPrice& unit = *a.choice->setup;
+    if (choice && choice->setup && choice->setup_needs) {  // a unit is priced for its needs only
+        const SetupNeeds& needs = *choice->setup_needs;
+        const SetupUnitPrice& unit = *choice->setup;
         out << needs.state_bits << ',' << needs.coef_bits << ',' << needs.coef_exp_bits << ',' << unit.guard_bits << ','
             << unit.units << ',' << unit.cost_ge << ',' << unit.clocks;
     } else {
         out << ",,,,,,";
     }
     out << ',';
-    if (chosen) {
-        const Throughput rate = throughput(a.choice->cost);
+    if (choice) {
+        const Throughput rate = throughput(choice->cost);
         out << rate.depth_levels << ',' << rate.clock_mhz << ',' << rate.normals_per_s;
     } else {
         out << ",,";

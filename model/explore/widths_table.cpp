@@ -15,9 +15,7 @@ std::string fixed(double value, int decimals) {
     return text;
 }
 
-std::string configuration(const WidthsRow& row) {
-    const Candidate& k = *row.answer.choice;
-    const Form& f = *row.form_model;
+std::string configuration(const Form& f, const Candidate& k) {
     std::string text = "W " + std::to_string(k.arith.width);
     if (f.uses_cos_width()) text += " C " + std::to_string(k.arith.cos_width);
     if (f.uses_rounding()) text += k.arith.rounding == ref::Rounding::nearest ? " nearest" : " truncate";
@@ -27,7 +25,7 @@ std::string configuration(const WidthsRow& row) {
 
 // What the external unit delivers and costs: "N 19 b, cos 21 b within 0.531 LSB: 1 unit, 24817 GE".
 std::string setup(const Candidate& k) {
-    if (!k.setup) return "N_A, N_B passed through";
+    if (!k.setup || !k.setup_needs) return "N_A, N_B passed through";  // a unit is priced for its needs only
     const SetupNeeds& needs = *k.setup_needs;
     std::string coefficient = needs.coef_is_k ? "k " : "cos ";
     coefficient += std::to_string(needs.coef_bits) + " b";
@@ -43,7 +41,8 @@ void cells(std::ostream& out, const std::vector<std::string>& items, const std::
     std::string line;
     for (std::size_t i = 0; i < items.size(); ++i) {
         std::string item = items[i];
-        if (i + 1 < items.size()) item.resize(std::max<std::size_t>(item.size(), static_cast<std::size_t>(widths[i])), ' ');
+        if (i + 1 < items.size())
+            item.resize(std::max<std::size_t>(item.size(), static_cast<std::size_t>(widths[i])), ' ');
         line += (i ? "  " : "") + item;
     }
     while (!line.empty() && line.back() == ' ') line.pop_back();
@@ -61,7 +60,8 @@ void write_widths_table(std::ostream& out, const WidthsTable& t) {
         out << "best by " << to_string(t.objective) << "; levels: logic depth, MHz at " << fixed(gate_delay_ps, 0)
             << " ps a level + " << fixed(register_overhead_ps, 0) << " ps a register (docs/exploration.md).\n";
     std::vector<int> widths = {18, 5, 6, 9, 28, 7, 7, 6, 10, 7, 10};
-    std::vector<std::string> heads = {"form", "n", "target", "kind", "configuration", "bound", "worst", "at m", "total GE", "patent"};
+    std::vector<std::string> heads = {"form",  "n",     "target", "kind",     "configuration",
+                                      "bound", "worst", "at m",   "total GE", "patent"};
     if (rates) {
         widths.insert(widths.end() - 1, {6, 6, 9});
         heads.insert(heads.end(), {"levels", "MHz", "normals/s"});
@@ -76,13 +76,16 @@ void write_widths_table(std::ostream& out, const WidthsTable& t) {
             cells(out, items, widths);
             continue;
         }
-        items.push_back(configuration(row));
+        items.push_back(configuration(*row.form_model, *a.choice));
         const auto& bound = a.choice->bound;
-        items.push_back(bound && bound->normal < std::numeric_limits<double>::infinity() ? fixed(bound->shade8(), 3) : "-");
+        items.push_back(bound && bound->normal < std::numeric_limits<double>::infinity() ? fixed(bound->shade8(), 3)
+                                                                                         : "-");
         items.push_back(a.search.lines_tried > 0 ? fixed(a.search.worst.shade8, 3) : "-");
         items.push_back(a.search.lines_tried > 0 ? std::to_string(a.search.worst.line.pixels) : "-");
         items.push_back(fixed(a.choice->total_cost_ge, 0));
-        items.push_back(row.patent_total_cost_ge ? fixed(100 * a.choice->total_cost_ge / *row.patent_total_cost_ge, 0) + " %" : "-");
+        items.push_back(row.patent_total_cost_ge
+                            ? fixed(100 * a.choice->total_cost_ge / *row.patent_total_cost_ge, 0) + " %"
+                            : "-");
         if (rates) {
             const Throughput rate = throughput(a.choice->cost);
             char text[32];

@@ -320,7 +320,7 @@ fs::path verilated_library(const std::vector<VerilogFile>& files, const DeviceCo
 
     // A first use waits for verilator and the compiler: say so rather than sit silent.
     std::cerr << "normgen: building the Verilated device (first use of this configuration, about 15 s) into "
-              << entry.string() << std::endl;
+              << entry.string() << '\n';  // std::cerr is unit-buffered: shown before the wait
     const std::string root = first_line_of({"verilator", "--getenv", "VERILATOR_ROOT"});
     const fs::path runtime = runtime_objects(cache, tools, root, coverage);
     const fs::path dir = build_directory(cache);

@@ -42,7 +42,7 @@ std::string hierarchical_name(const sc_module& m) {
     if (auto* s = dynamic_cast<const pin::Slice*>(&m)) return std::string("slice_") + s->numbers.axis;
     if (auto* r = dynamic_cast<const pin::TwoInputRegister*>(&m))
         return r->storage().output() == pin::RegisterOutput::inverted ? "two_input_register_fig3"
-                                                                       : "two_input_register_fig4";
+                                                                      : "two_input_register_fig4";
     if (dynamic_cast<const pin::ControlUnit*>(&m)) return "control_unit";
     throw std::logic_error(std::string("no Verilog module for ") + m.name());
 }
@@ -74,12 +74,14 @@ class Writer {
 public:
     Writer(const pin::NormalsDevice& device, std::string header) : header_(std::move(header)) {
         nets_.collect(device);
-        for (const sc_port_base* p : ports_of(device)) (is_input(*p) ? nets_.driven : nets_.read).insert(channel_of(*p));
+        for (const sc_port_base* p : ports_of(device))
+            (is_input(*p) ? nets_.driven : nets_.read).insert(channel_of(*p));
         emit(device);
     }
 
     std::vector<VerilogFile> files() const {
         std::vector<VerilogFile> files;
+        files.reserve(leaf_order_.size() + hierarchical_.size() + 1);
         std::string list;
         for (const std::string& name : leaf_order_) files.push_back({name + ".v", header_ + leaf_module_source(name)});
         for (const auto& [name, text] : hierarchical_) files.push_back({name + ".v", header_ + text});
@@ -103,8 +105,9 @@ private:
         v << "// " << name << ": instances and nets as the pin model elaborates them.\nmodule " << name << " (\n";
         const auto ports = ports_of(m);
         for (std::size_t i = 0; i < ports.size(); ++i)
-            v << "    " << (is_input(*ports[i]) ? "input  wire " : "output wire ") << range(nets_.width.at(channel_of(*ports[i])))
-              << ports[i]->basename() << (i + 1 < ports.size() ? ",\n" : "\n");
+            v << "    " << (is_input(*ports[i]) ? "input  wire " : "output wire ")
+              << range(nets_.width.at(channel_of(*ports[i]))) << ports[i]->basename()
+              << (i + 1 < ports.size() ? ",\n" : "\n");
         v << ");\n";
         write_nets(m, v);
         for (const sc_module* c : modules_of(m)) write_instance(m, *c, child_module.at(c), v);
@@ -147,8 +150,9 @@ private:
         std::string found;
         for (const sc_port_base* p : ports_of(m)) {
             if (channel_of(*p) != channel) continue;
-            if (!found.empty()) throw std::logic_error(std::string("ports ") + found + " and " + p->basename() + " of " +
-                                                       m.name() + " share a net");
+            if (!found.empty())
+                throw std::logic_error(std::string("ports ") + found + " and " + p->basename() + " of " + m.name() +
+                                       " share a net");
             found = p->basename();
         }
         if (found.empty()) throw std::logic_error(std::string("a net of ") + m.name() + " leaves it through no port");

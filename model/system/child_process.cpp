@@ -14,6 +14,7 @@ namespace normgen::output {
 
 int run_child(const std::vector<std::string>& argv, const ChildOutput& output) {
     std::vector<char*> args;
+    args.reserve(argv.size() + 1);
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
     const pid_t parent = getpid();
@@ -41,7 +42,8 @@ int run_child(const std::vector<std::string>& argv, const ChildOutput& output) {
         if (getppid() != parent) _exit(127);  // normgen died before the line above
         if (!output.path.empty()) {
             const int fd = open(output.path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-            if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0 || (output.with_stderr && dup2(fd, STDERR_FILENO) < 0)) _exit(127);
+            if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0 || (output.with_stderr && dup2(fd, STDERR_FILENO) < 0))
+                _exit(127);
         }
         execvp(args[0], args.data());
         _exit(127);

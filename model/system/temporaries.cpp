@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdint>
 #include <cerrno>
 #include <iterator>
 #include <cstring>
@@ -20,7 +21,7 @@ namespace normgen::output {
 
 namespace {
 // Fixed storage, no allocation: the handler may only read it (async-signal-safe).
-enum class Kind { own_file, name, directory };
+enum class Kind : std::uint8_t { own_file, name, directory };
 struct Slot {
     std::atomic<int> state{0};  // 0 free, 1 being filled, 2 tracked
     char path[PATH_MAX];

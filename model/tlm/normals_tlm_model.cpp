@@ -11,7 +11,9 @@ using sc_core::sc_time_stamp;
 
 NormalsTlmModel::NormalsTlmModel(sc_core::sc_module_name name, const DeviceConfig& config, sc_time clock_period,
                                  const SequenceTiming& timing, std::uint64_t fifo_depth)
-    : RegisterTarget(name, config, fifo_depth), clock_(clock_period), timing_(timing),
+    : RegisterTarget(name, config, fifo_depth),
+      clock_(clock_period),
+      timing_(timing),
       unsupported_(unsupported_reason(config)) {
     if (!unsupported_.empty())
         SC_REPORT_WARNING("normgen/tlm", ("the TLM model cannot run this configuration: " + unsupported_).c_str());
@@ -72,6 +74,7 @@ void NormalsTlmModel::stall_until(sc_time event, sc_time& delay) {
 }
 
 void NormalsTlmModel::wait_for_result(sc_time& delay) {
+    if (!line_) return;  // no line: it is over, nothing to wait for
     const Line& l = *line_;
     stall_until(l.delivered < l.times.strobes ? l.times.strobe(l.delivered) : l.times.busy_fall, delay);
 }
