@@ -3,30 +3,35 @@ one per model of the device, one per normal component, the colour maps and the r
 
 Figures call `use()` once and take their colours from here, never from matplotlib's cycle.
 """
+import math
 import numbers
 import sys
 import zlib
 
 import matplotlib
+import matplotlib.colors
 
-# The forms of `normgen sweep --forms` (docs/exploration.md); parameterised ones by full name.
-FORM_COLOURS = {
-    "patent": "#1f77b4",
-    "reinsch": "#ff7f0e",
-    "reinsch-scaled:12": "#8c564b",
-    "restart:16": "#2ca02c",
-    "restart:64": "#bcbd22",
-    "lyon": "#9467bd",
-    "deering:256": "#d62728",
-    "deering:4096": "#e377c2",
-    "linear-renorm": "#7f7f7f",
-    "slerp": "#17becf",
-    "lookahead:2": "#fdae6b",
-    "lookahead:4": "#e7298a",
-    "lookahead:8": "#000000",
-}
-# Forms not listed above (another parameter) take a colour fixed by their name.
-SPARE_COLOURS = ["#393b79", "#637939", "#8c6d31", "#843c39", "#7b4173", "#3182bd", "#e6550d", "#31a354"]
+# Every form of the table (model/explore's form registry, `normgen sweep --forms`), in its order, a
+# parameterised one with its documented example: from the Python module when it is importable,
+# else this copy of it (tb/tests/python/test_plot_style.py checks that the two are equal).
+FALLBACK_FORMS = ("patent", "feedback", "reinsch", "reinsch-scaled:12", "restart:16", "lookahead:2", "lyon",
+                  "deering:256", "linear-renorm", "slerp")
+try:
+    import normgen
+
+    FORMS = tuple(normgen.FORMS)
+except ImportError:  # the figures are drawn from CSVs; the built module is not needed for them
+    FORMS = FALLBACK_FORMS
+# The forms' colours in the table's order: a form takes the one at its place (the test checks there
+# is one for every form).
+FORM_PALETTE = ["#1f77b4", "#393b79", "#ff7f0e", "#8c564b", "#2ca02c", "#fdae6b", "#9467bd", "#d62728", "#7f7f7f",
+                "#17becf", "#637939", "#843c39"]
+FORM_COLOURS = {spec.split(":")[0]: colour for spec, colour in zip(FORMS, FORM_PALETTE)}
+# The documented parameter of each parameterised form: it takes the form's colour, other parameters
+# a shade of it (darker above, lighter below), so one form's variants read as one family.
+FORM_EXAMPLES = {spec.split(":")[0]: int(spec.split(":")[1]) for spec in FORMS if ":" in spec}
+# Forms outside the table take a colour fixed by their name.
+SPARE_COLOURS = ["#8c6d31", "#7b4173", "#3182bd", "#e6550d", "#31a354", "#bcbd22", "#e377c2", "#000000"]
 # The patent's literal carry-in 0 is the same form drawn dashed.
 LITERAL_LINESTYLE = "--"
 # Normal components x, y, z (pins 24, 25, 26).
@@ -39,9 +44,20 @@ DPI = 110
 
 
 def form_colour(form: str) -> str:
-    if form in FORM_COLOURS:
-        return FORM_COLOURS[form]
-    return SPARE_COLOURS[zlib.crc32(form.encode()) % len(SPARE_COLOURS)]
+    """`patent`, `restart:16`, `restart:64`: the form's colour, its other parameters a shade of it."""
+    name, _, parameter = form.partition(":")
+    if name not in FORM_COLOURS:
+        return SPARE_COLOURS[zlib.crc32(form.encode()) % len(SPARE_COLOURS)]
+    if not parameter or name not in FORM_EXAMPLES or not parameter.isdigit():
+        return FORM_COLOURS[name]
+    # A quarter of the way to black (white) for every doubling (halving) of parameter + 1, at most 70 %.
+    ratio = (int(parameter) + 1) / (FORM_EXAMPLES[name] + 1)
+    if ratio == 1:
+        return FORM_COLOURS[name]
+    toward = 0.0 if ratio > 1 else 1.0
+    share = min(0.7, max(0.15, 0.25 * abs(math.log2(ratio))))
+    rgb = matplotlib.colors.to_rgb(FORM_COLOURS[name])
+    return matplotlib.colors.to_hex([c + (toward - c) * share for c in rgb])
 
 
 def form_line(form: str, carry_in=None) -> dict:

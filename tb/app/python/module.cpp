@@ -2,6 +2,8 @@
 // normgen/__init__.py gives the public functions their keywords, defaults and DataFrames.
 #include <pybind11/pybind11.h>
 
+#include <string>
+
 #include <normgen/explore/form_registry.hpp>
 #include "app/python/options.hpp"
 
@@ -31,4 +33,8 @@ PYBIND11_MODULE(_normgen, m) {
     python::bind_render(m);
     m.attr("__version__") = NORMGEN_VERSION;
     m.attr("default_widths_forms") = explore::default_widths_forms;
+    py::list forms;  // every form of the table in its order, a parameterised one with its documented example
+    for (const explore::FormEntry& e : explore::form_table())
+        forms.append(e.parameter ? std::string(e.name) + ":" + e.example : std::string(e.name));
+    m.attr("forms") = forms;
 }

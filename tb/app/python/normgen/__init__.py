@@ -32,10 +32,12 @@ from . import _normgen
 from ._normgen import __version__
 
 __all__ = ["DeviceConfig", "reference_line", "sweep", "widths", "render", "RenderResult", "run", "RunResult",
-           "read_sweep_csv", "read_widths_csv", "read_line_csv", "DEFAULT_WIDTHS_FORMS"]
+           "read_sweep_csv", "read_widths_csv", "read_line_csv", "DEFAULT_WIDTHS_FORMS", "FORMS"]
 
 # `normgen widths --forms` by default: the listed forms of the sweep with their documented parameters.
 DEFAULT_WIDTHS_FORMS = _normgen.default_widths_forms
+# Every form of the table (`normgen sweep --forms`), in its order; a parameterised one with its documented example.
+FORMS = tuple(_normgen.forms)
 _DEVICE_KEYWORDS = ("variant", "width", "cos_width", "rounding", "carry_in", "counter_width", "ff_set", "ff41_d",
                     "mux_select", "start_edge", "pin27_wiring", "counter_load")
 

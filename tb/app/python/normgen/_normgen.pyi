@@ -3,6 +3,7 @@ from typing import Callable, Optional
 
 __version__: str
 default_widths_forms: str
+forms: list[str]
 
 def _device_config(options: dict[str, str]) -> dict[str, str]: ...
 def _reference_line(options: dict[str, str]) -> dict: ...
