@@ -109,7 +109,7 @@ Objective parse_objective(const std::string& text) {
     if (text == "area") return Objective::area;
     if (text == "rate") return Objective::rate;
     if (text == "area-per-rate") return Objective::area_per_rate;
-    throw InputError("--objective: '" + text + "' is not one of area, rate, area-per-rate");
+    throw FieldError({"objective"}, "objective: '" + text + "' is not one of area, rate, area-per-rate");
 }
 
 std::string to_string(Objective objective) {
@@ -194,7 +194,7 @@ std::vector<WidthAnswer> choose_widths(const WidthQuery& q, const std::vector<Ca
     breaking.stop_at_break = true;
 
     WidthAnswer certified{"certified", cheapest_certified(all, q.target), {}, ""};
-    if (certified.choice) {
+    if (certified.choice && certified.choice->bound) {  // a certified choice has its bound
         SearchOptions own = full;
         own.probes = {*certified.choice->bound};
         certified.search = adversarial_search(form, certified.choice->arith, pixels, own);

@@ -11,6 +11,11 @@ add_executable(option_tests option_test.cpp)
 target_link_libraries(option_tests PRIVATE normgen_app normgen_sc_gtest_main GTest::gtest)
 gtest_discover_tests(option_tests NO_PRETTY_VALUES PROPERTIES LABELS "unit")
 
+# A model's FieldError told as the option that fills its field, on the errors of the layers below tb/app.
+add_executable(error_line_tests error_line_test.cpp)
+target_link_libraries(error_line_tests PRIVATE normgen_app normgen_sc_gtest_main GTest::gtest)
+gtest_discover_tests(error_line_tests NO_PRETTY_VALUES PROPERTIES LABELS "unit")
+
 # tools/plot_line.py, the quick start's plot, on CSVs of `run` and `ref`.
 add_test(NAME plot_line_tool
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_line_test.sh $<TARGET_FILE:normgen> ${PROJECT_SOURCE_DIR}/.venv/bin/python
