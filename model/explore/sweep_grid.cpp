@@ -95,9 +95,10 @@ long long count_lines(const SweepGrid& grid) {
 long long count_grid_points(const SweepGrid& grid, const std::vector<FormPoint>& points) {
     const long double total = static_cast<long double>(count_lines(grid)) * static_cast<long double>(points.size());
     if (total > max_grid_points)
-        throw InputError("the grid has " + std::to_string(static_cast<long long>(total)) + " points, more than " +
-                         std::to_string(max_grid_points) +
-                         ": narrow --widths, --cos-widths, --pixels, --psi-deg, --random-pairs or --lines");
+        throw FieldError({"widths", "cos_widths", "pixels", "psi_deg", "random_pairs", "lines"},
+                         "narrow widths, cos_widths, pixels, psi_deg, random_pairs or lines: the grid has " +
+                             std::to_string(static_cast<long long>(total)) + " points, more than " +
+                             std::to_string(max_grid_points));
     return static_cast<long long>(total);
 }
 

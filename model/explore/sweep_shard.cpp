@@ -43,9 +43,9 @@ ShardPlan plan_shard(const SweepGrid& grid, const std::vector<FormPoint>& points
     }
     const long long lines = count_lines(grid);
     if (lines > max_grid_points)
-        throw InputError("the grid has " + std::to_string(lines) + " lines, more than " +
-                         std::to_string(max_grid_points) +
-                         " (every shard builds them all): narrow --pixels, --psi-deg, --random-pairs or --lines");
+        throw FieldError({"pixels", "psi_deg", "random_pairs", "lines"},
+                         "narrow pixels, psi_deg, random_pairs or lines: the grid has " + std::to_string(lines) +
+                             " lines, more than " + std::to_string(max_grid_points) + " (every shard builds them all)");
     // At most 1e7 lines times a points vector in memory: well inside long long.
     const long long total = lines * static_cast<long long>(points.size());
     const GridRange range = shard_range(shard, total);

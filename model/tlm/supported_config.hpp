@@ -6,13 +6,16 @@
 // TLM_GENERIC_ERROR_RESPONSE). The literal arithmetic (OP1 carry-in 0, OP9 counter load n-2)
 // and the falling Start edge (OP6) work and are modelled.
 #include <string>
+#include <vector>
 
 #include <normgen/ref/device_config.hpp>
 
 namespace normgen::tlm_model {
 
-// Empty when the TLM model covers `config`; else one sentence per broken open point.
+// Empty when the TLM model covers `config`; else one sentence per broken open point, naming its
+// Variant field (flip_flop_set, ff41_data, mux_select, pin27_wiring) as unsupported_fields lists them.
 std::string unsupported_reason(const DeviceConfig& config);
+std::vector<std::string> unsupported_fields(const DeviceConfig& config);
 
 // The CONFIG_VARIANT register.
 std::uint32_t variant_register(const DeviceConfig& config);

@@ -13,9 +13,10 @@ namespace normgen::tb {
 CompareRequest compare_request(const CompareOptions& o) {
     const DeviceConfig config = device_config(o.device);
     if (const std::string why = tlm_model::unsupported_reason(config); !why.empty())
-        throw InputError(
+        throw FieldError(
+            tlm_model::unsupported_fields(config),
             "the TLM model does not imitate a device that cannot work (" + why +
-            "); compare a working configuration, e.g. --variant corrected --carry-in 0 --counter-load n-2");
+                "); compare a working configuration, e.g. --variant corrected --carry-in 0 --counter-load n-2");
     CompareRequest request;
     RandomLineOptions& random = request.lines;
     const long long most = std::min(config.max_pixels(), max_compared_normals);

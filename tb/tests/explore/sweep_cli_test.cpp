@@ -73,7 +73,8 @@ TEST(SweepCli, EveryInvalidOptionExitsTwoWithOneLineNamingIt) {
         {"--csv /nonexistent-dir/x.csv", "--csv: cannot write '/nonexistent-dir/x.csv': directory '/nonexistent-dir' does not exist"},
         {"--per-pixel-csv /tmp/x.csv --widths 6..48 --carry-in 0,1 --pixels 100000", "--per-pixel-csv: the grid has 8600000 pixel rows, more than 5000000"},
         {"--widths 6..48 --cos-widths 6..48 --rounding truncate,nearest --carry-in 0,1 --pixels 3..1000 --psi-deg 1,2,3",
-         "the grid has 22143624 points, more than 10000000"},
+         "narrow --widths, --cos-widths, --pixels, --psi-deg, --random-pairs or --lines: the grid has 22143624 points, "
+         "more than 10000000"},
         {"--bogus 1", "unknown option '--bogus'"},
         {"--widths", "--widths needs a value"},
     };
