@@ -16,7 +16,8 @@ namespace normgen::tb {
 
 namespace {
 const TestbenchOptions& checked(const TestbenchOptions& o) {
-    if (o.model == DeviceModel::rtl && !o.delays.is_zero())
+    if (o.model == Model::tlm) throw std::invalid_argument("the testbench's device slot holds the pin or rtl model");
+    if (o.model == Model::rtl && !o.delays.is_zero())
         throw std::invalid_argument("the rtl device has zero delays only (delays apply to the pin-level model)");
     if (!o.vcd_path.empty() && o.vcd_stream) throw std::invalid_argument("a VCD file or a VCD stream, not both");
     return o;
@@ -26,9 +27,8 @@ const TestbenchOptions& checked(const TestbenchOptions& o) {
 Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
     : sc_module(name),
       options_(checked(o)),
-      pin_device_(o.model == DeviceModel::pin ? std::make_unique<pin::NormalsDevice>("device", o.config, o.delays)
-                                              : nullptr),
-      rtl_device_(o.model == DeviceModel::rtl
+      pin_device_(o.model == Model::pin ? std::make_unique<pin::NormalsDevice>("device", o.config, o.delays) : nullptr),
+      rtl_device_(o.model == Model::rtl
                       ? std::make_unique<rtl::VerilatedDevice>("device", o.config, coverage::verilator_coverage_file())
                       : nullptr),
       clock_("clock_32", o.clock_period),
@@ -36,14 +36,14 @@ Testbench::Testbench(sc_core::sc_module_name name, const TestbenchOptions& o)
       monitor_("monitor"),
       checker_("handshake_checker"),
       protocol_checker_("protocol_checker", o.clock_period),
-      scoreboard_(o.config, o.keep_records, o.keep_rows, o.model == DeviceModel::rtl ? "rtl" : "pin") {
+      scoreboard_(o.config, o.keep_records, o.keep_rows, o.model == Model::rtl ? "rtl" : "pin") {
     pins_.bind(pin_device_ ? static_cast<sc_core::sc_module&>(*pin_device_) : *rtl_device_);
     for (sc_core::sc_module* user :
          std::initializer_list<sc_core::sc_module*>{&driver_, &monitor_, &checker_, &protocol_checker_})
         pins_.bind(*user);
     clock_.clock(pins_.pin_32_clock);
     coverage::sample_configuration(o.config,
-                                   o.model == DeviceModel::rtl ? coverage::DeviceSlot::rtl : coverage::DeviceSlot::pin);
+                                   o.model == Model::rtl ? coverage::DeviceSlot::rtl : coverage::DeviceSlot::pin);
     coverage::sample_delay_profile(o.delays, o.config.arith.width);
 
     driver_.set_clock(clock_);

@@ -12,6 +12,7 @@
 #include "sim/line_driver.hpp"
 #include "sim/protocol_checker.hpp"
 #include "sim/scoreboard.hpp"
+#include "sim/model.hpp"
 #include "sim/strobe_monitor.hpp"
 #include "sim/timing_checker.hpp"
 #include "trace/vcd_writer.hpp"
@@ -19,13 +20,9 @@
 
 namespace normgen::tb {
 
-// What sits in the device slot: the pin-level model (model/pin) or its generated Verilog,
-// Verilated (model/rtl, zero delays only).
-enum class DeviceModel { pin, rtl };
-
 struct TestbenchOptions {
     DeviceConfig config;
-    DeviceModel model = DeviceModel::pin;
+    Model model = Model::pin;  // the device slot: pin, or rtl (zero delays only)
     sc_core::sc_time clock_period = sc_core::sc_time(100, sc_core::SC_NS);
     DriverTiming timing;
     pin::DelayProfile delays;

@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
-namespace normgen::tb {
+#include "sim/model.hpp"
 
-enum class Model { pin, tlm, rtl };
+namespace normgen::tb {
 
 // "pin", "tlm", "rtl" as the model; anything else nullopt (each command words its own error).
 std::optional<Model> model_named(const std::string& name);

@@ -98,7 +98,7 @@ RunRequest run_request(const RunOptions& o) {
     if (!has_pins(r.model)) {
         if (o.quantum_ns) r.quantum = quantum(*o.quantum_ns);
     } else {
-        bench.model = r.model == Model::rtl ? DeviceModel::rtl : DeviceModel::pin;
+        bench.model = r.model;
         bench.delays = delays_from_text(cli::delays_option.read(o.delays), o.delay, bench.config.arith.width);
         bench.timing_checks = limits_from_text(bench.delays, o.timing_limits);
         if (!bench.delays.is_zero()) bench.timing = driver_timing_for_74ls();

@@ -68,7 +68,7 @@ TEST(RtlTestbench, ScoreboardAndCheckersPassWithAVcdOfThePins) {
     const DeviceConfig config = DeviceConfig::preset("corrected");
     tb::TestbenchOptions options;
     options.config = config;
-    options.model = tb::DeviceModel::rtl;
+    options.model = tb::Model::rtl;
     options.timing_checks = tb::TimingLimits{};
     options.vcd_path = "rtl_testbench";  // in the test's working directory, its build tree; removed below
     const auto jobs = random_lines(config, 16, 20, 3, 64);
