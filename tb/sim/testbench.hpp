@@ -12,7 +12,7 @@
 #include "sim/line_driver.hpp"
 #include "sim/protocol_checker.hpp"
 #include "sim/scoreboard.hpp"
-#include "sim/model.hpp"
+#include "sim/simulated_model.hpp"
 #include "sim/strobe_monitor.hpp"
 #include "sim/timing_checker.hpp"
 #include "trace/vcd_writer.hpp"

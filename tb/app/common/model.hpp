@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "sim/model.hpp"
+#include "sim/simulated_model.hpp"
 
 namespace normgen::tb {
 
