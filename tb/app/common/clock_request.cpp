@@ -10,6 +10,14 @@ namespace normgen::tb {
 
 using sc_core::sc_time;
 
+cli::NumberOption clock_ns_declaration(const std::string& help) {
+    return {"--clock-ns", "P", help, 0, max_clock_ns, Lower::open, default_clock_ns};
+}
+
+cli::NumberOption quantum_ns_declaration(const std::string& help) {
+    return {"--quantum-ns", "Q", help, 0, max_quantum_ns, Lower::open, std::nullopt};
+}
+
 double clock_ns(const std::optional<double>& given) {
     const double ns = given.value_or(default_clock_ns);
     const double half_ps = ns * 1000 / 2;

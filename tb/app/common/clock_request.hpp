@@ -4,8 +4,15 @@
 #include <systemc>
 
 #include <optional>
+#include <string>
+
+#include "app/common/option.hpp"
 
 namespace normgen::tb {
+
+// --clock-ns and --quantum-ns, declared with the range and default above and the command's own help.
+cli::NumberOption clock_ns_declaration(const std::string& help);
+cli::NumberOption quantum_ns_declaration(const std::string& help);
 
 // --clock-ns (given, else its default; checked in (0, 1e9] as parsed): a whole number of 2 ps, so
 // both half periods of clock 32 are whole 1 ps resolution units (otherwise the simulated clock

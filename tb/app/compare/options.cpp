@@ -1,20 +1,15 @@
 #include "app/compare/options.hpp"
 
+#include "app/common/clock_request.hpp"
+
 namespace normgen::cli {
 
 namespace {
 constexpr long long most_lines = 10000000, default_max_pixels = 1024;
 
-const NumberOption clock_ns_option{
-    "--clock-ns",        "P", "period of clock 32 in ns, a multiple of 0.002", 0, tb::max_clock_ns, tb::Lower::open,
-    tb::default_clock_ns};
-const NumberOption quantum_ns_option{"--quantum-ns",
-                                     "Q",
-                                     "run the TLM model's initiator decoupled with this quantum, ns",
-                                     0,
-                                     tb::max_quantum_ns,
-                                     tb::Lower::open,
-                                     std::nullopt};
+const NumberOption clock_ns_option = tb::clock_ns_declaration("period of clock 32 in ns, a multiple of 0.002");
+const NumberOption quantum_ns_option =
+    tb::quantum_ns_declaration("run the TLM model's initiator decoupled with this quantum, ns");
 const FlagOption compare_quiet_option{"--quiet", "no report on standard output; errors and the exit code stay"};
 }  // namespace
 

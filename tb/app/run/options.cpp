@@ -2,26 +2,17 @@
 
 #include <string>
 
+#include "app/common/clock_request.hpp"
 #include "app/run/misuse_plan.hpp"
 
 namespace normgen::cli {
 
 namespace {
-const NumberOption clock_ns_option{"--clock-ns",
-                                   "P",
-                                   "period of clock 32 in ns, a multiple of 0.002 (with --delays/--delay: the shortest "
-                                   "period their paths allow unless given)",
-                                   0,
-                                   tb::max_clock_ns,
-                                   tb::Lower::open,
-                                   tb::default_clock_ns};
-const NumberOption quantum_ns_option{"--quantum-ns",
-                                     "Q",
-                                     "--model tlm: run the initiator decoupled with this global quantum",
-                                     0,
-                                     tb::max_quantum_ns,
-                                     tb::Lower::open,
-                                     std::nullopt};
+const NumberOption clock_ns_option = tb::clock_ns_declaration(
+    "period of clock 32 in ns, a multiple of 0.002 (with --delays/--delay: the shortest period their paths allow "
+    "unless given)");
+const NumberOption quantum_ns_option =
+    tb::quantum_ns_declaration("--model tlm: run the initiator decoupled with this global quantum");
 
 const TextOption lines_option{"--lines", "FILE",
                               "instead of --na/--nb, every line of FILE back to back, one row 'ax,ay,az bx,by,bz' each "
