@@ -63,7 +63,7 @@ void print_run_report(std::ostream& out, const DeviceConfig& config, const RunOu
     if (o.tlm) print_tlm_counts(out, *o.tlm);
     out << "simulated " << o.end_time.to_string() << " at a clock period of " << o.clock_period.to_string()
         << "\nresult: " << (o.errors == 0 ? "PASS" : "FAIL") << " (" << o.errors << " error(s))\n";
-    print_verdict(out, o.records, layout.target_shade8);
+    print_verdict(out, o.records, layout.target_shade8, layout.target_option, layout.widths_command);
 }
 
 }  // namespace normgen::report

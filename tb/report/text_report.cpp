@@ -71,7 +71,8 @@ void print_line_table(std::ostream& out, const std::vector<ref::LineRecord>& rec
     }
 }
 
-void print_verdict(std::ostream& out, const std::vector<ref::LineRecord>& records, double target_shade8) {
+void print_verdict(std::ostream& out, const std::vector<ref::LineRecord>& records, double target_shade8,
+                   const std::string& target_option, const std::string& widths_command) {
     const ref::LineRecord* worst = nullptr;
     std::size_t worst_line = 0;
     for (std::size_t k = 0; k < records.size(); ++k)
@@ -84,14 +85,16 @@ void print_verdict(std::ostream& out, const std::vector<ref::LineRecord>& record
     }
     const auto& a = worst->config.arith;
     const bool above = worst->max_shade8() > target_shade8;
-    out << format(
-        "verdict: worst %.3g shade LSB at t = %lld%s (worst angle %.3g deg): %s the %g target (--target-shade8)",
-        worst->max_shade8(), worst->max_shade8_t(),
-        records.size() > 1 ? format(" of line %zu", worst_line).c_str() : "", worst->max_angle_deg(),
-        above ? "above" : "within", target_shade8);
-    if (above)
-        out << format("; what W=%d, C=%d give on %lld pixels ('normgen widths --pixels %lld' chooses widths)", a.width,
-                      a.cos_width, worst->setup.pixels, worst->setup.pixels);
+    out << format("verdict: worst %.3g shade LSB at t = %lld%s (worst angle %.3g deg): %s the %g target",
+                  worst->max_shade8(), worst->max_shade8_t(),
+                  records.size() > 1 ? format(" of line %zu", worst_line).c_str() : "", worst->max_angle_deg(),
+                  above ? "above" : "within", target_shade8);
+    if (!target_option.empty()) out << " (" << target_option << ")";
+    if (above) {
+        out << format("; what W=%d, C=%d give on %lld pixels", a.width, a.cos_width, worst->setup.pixels);
+        if (!widths_command.empty())
+            out << format(" ('%s %lld' chooses widths)", widths_command.c_str(), worst->setup.pixels);
+    }
     out << '\n';
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The short human-readable report of one line: set-up, normals against the ideal slerp, summary.
 #include <ostream>
+#include <string>
 
 #include <normgen/ref/line_record.hpp>
 
@@ -14,6 +15,9 @@ void print_accuracy(std::ostream& out, const ref::LineRecord& record);
 void print_line_table(std::ostream& out, const std::vector<ref::LineRecord>& records);
 // The last line of `run` and `ref`: the worst in-line normal of every line in 8-bit shade LSB (and
 // degrees) against `target_shade8`, "above" or "within" it; the exit code does not depend on it.
-void print_verdict(std::ostream& out, const std::vector<ref::LineRecord>& records, double target_shade8);
+// `target_option` and `widths_command`, if not empty, are the command line's names for the target
+// and for the command that chooses widths ("--target-shade8", "normgen widths --pixels").
+void print_verdict(std::ostream& out, const std::vector<ref::LineRecord>& records, double target_shade8,
+                   const std::string& target_option = "", const std::string& widths_command = "");
 
 }  // namespace normgen::report

@@ -57,6 +57,8 @@ extern const IntegerOption setup_guard_bits_option;
 extern const IntegerOption rows_option;
 extern const NumberOption target_shade8_option;
 extern const FlagOption quiet_option;
+// The command that chooses widths for a line of N pixels, as the verdict of run and ref suggests it.
+inline const char* const widths_command = "normgen widths --pixels";
 extern const TextOption coverage_option;  // run, compare
 extern const IntegerOption threads_option;  // sweep, widths: 1..max_threads, default every core (all_cores)
 

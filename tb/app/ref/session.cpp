@@ -19,6 +19,8 @@ RefRequest ref_request(const RefOptions& o) {
     layout.rows = static_cast<std::size_t>(cli::rows_option.read(o.report.rows));
     layout.line_table = lines_from_file(o.lines);
     layout.target_shade8 = cli::target_shade8_option.read(o.report.target_shade8);
+    layout.target_option = cli::target_shade8_option.name;
+    layout.widths_command = cli::widths_command;
     if (o.csv) request.csv = NamedFile{*o.csv, "--csv"};
     return request;
 }
@@ -39,7 +41,7 @@ void ref_session(const RefRequest& request, std::ostream& out) {
     if (layout.rows > 0) report::print_normals(out, records.front(), layout.rows);
     report::print_accuracy(out, records.front());
     if (layout.line_table) report::print_line_table(out, records);
-    report::print_verdict(out, records, layout.target_shade8);
+    report::print_verdict(out, records, layout.target_shade8, layout.target_option, layout.widths_command);
     if (!csv) return;
     report::write_line_csv(csv->stream(), records.front());
     outputs.commit();

@@ -83,6 +83,8 @@ RunRequest run_request(const RunOptions& o) {
     layout.rows = static_cast<std::size_t>(cli::rows_option.read(o.report.rows));
     layout.line_table = file;
     layout.target_shade8 = cli::target_shade8_option.read(o.report.target_shade8);
+    layout.target_option = cli::target_shade8_option.name;
+    layout.widths_command = cli::widths_command;
     layout.pixels = line.pixels;
     const std::vector<ref::LineSetup> setups = line_setups(o.line, o.setup, o.lines, bench.config, line);
     r.model = parse_model(o);
