@@ -22,8 +22,8 @@ void Fig5Driver::on_pin_34() {
 }
 
 void Fig5Driver::run() {
-    for (sc_core::sc_out<bool>* control : {&pin_27_write_n0, &pin_28_write_n1, &pin_29_write_cos, &pin_30_load_n,
-                                           &pin_31_start_n, &pin_33_reset_n})
+    for (sc_core::sc_out<bool>* control :
+         {&pin_27_write_n0, &pin_28_write_n1, &pin_29_write_cos, &pin_30_load_n, &pin_31_start_n, &pin_33_reset_n})
         control->write(true);  // the active-low controls rest high
     wait(step_ns, sc_core::SC_NS);
     low_pulse(pin_33_reset_n);

@@ -42,7 +42,8 @@ int sc_main(int argc, char* argv[]) {
         const auto& got = driver.received()[k];
         long long equal = 0;
         for (std::size_t i = 0; i < got.size() && i < expected.size(); ++i)
-            equal += got[i][0] == expected[i].code[0] && got[i][1] == expected[i].code[1] && got[i][2] == expected[i].code[2];
+            equal += got[i][0] == expected[i].code[0] && got[i][1] == expected[i].code[1] &&
+                     got[i][2] == expected[i].code[2];
         const bool line_ok = got.size() == expected.size() && equal == static_cast<long long>(got.size());
         std::cout << "line of " << lines[k].pixels << " pixels: " << got.size() << " normals on 24-26, " << equal
                   << " equal to normgen::ref" << (line_ok ? "" : "  <-- MISMATCH") << '\n';

@@ -11,10 +11,8 @@ void Bus::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay) {
         socket->b_transport(tx, delay);
         tx.set_address(address);
     };
-    if (address >= ram_base && address < ram_base + ram_size)
-        forward(to_ram, ram_base);
+    if (address >= ram_base && address < ram_base + ram_size) forward(to_ram, ram_base);
     else if (address >= normgen_base && address < normgen_base + normgen::tlm_model::reg::size)
         forward(to_normgen, normgen_base);
-    else
-        tx.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    else tx.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
 }

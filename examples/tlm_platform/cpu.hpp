@@ -22,7 +22,8 @@ struct Cpu : sc_core::sc_module {
     tlm_utils::simple_initiator_socket<Cpu> socket{"socket"};
 
     // print_csv: also print the first line's normals as CSV rows t,x_code,y_code,z_code (as `normgen ref --csv`).
-    Cpu(sc_core::sc_module_name name, const normgen::DeviceConfig& config, std::vector<LineRequest> lines, bool print_csv);
+    Cpu(sc_core::sc_module_name name, const normgen::DeviceConfig& config, std::vector<LineRequest> lines,
+        bool print_csv);
     bool passed() const { return passed_; }
 
 private:

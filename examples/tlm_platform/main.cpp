@@ -17,7 +17,8 @@ int sc_main(int argc, char* argv[]) {
     normgen::tlm_model::NormalsTlmModel normals("normals", config, sc_core::sc_time(10, sc_core::SC_NS));
     Memory ram("ram", Bus::ram_size);
     Bus bus("bus");
-    Cpu cpu("cpu", config, {{{0, 0, 1}, {1, 0, 0}, 8}, {{0.2, 0.3, 0.9}, {-0.5, 0.1, 0.8}, 64}, {{1, 1, 0}, {0, 1, 1}, 120}},
+    Cpu cpu("cpu", config,
+            {{{0, 0, 1}, {1, 0, 0}, 8}, {{0.2, 0.3, 0.9}, {-0.5, 0.1, 0.8}, 64}, {{1, 1, 0}, {0, 1, 1}, 120}},
             print_csv);
     cpu.socket.bind(bus.cpu_side);
     bus.to_ram.bind(ram.socket);

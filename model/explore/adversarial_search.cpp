@@ -32,12 +32,8 @@ std::vector<Plane> search_planes() {
     const ref::Vec3 diagonal = unit({1, 1, 1});
     // The diagonal first: all three components round alike there, the worst case of the bound,
     // so a search that stops at the first break ends soonest.
-    return {{diagonal, unit({1, -1, 0})},
-            {sweep_start, sweep_axis},
-            {unit({0, 0.6, 0.8}), unit({1, 0, 0})},
-            {{1, 0, 0}, {0, 1, 0}},
-            {{0, 1, 0}, {0, 0, 1}},
-            {{0, 0, 1}, {1, 0, 0}}};
+    return {{diagonal, unit({1, -1, 0})}, {sweep_start, sweep_axis}, {unit({0, 0.6, 0.8}), unit({1, 0, 0})},
+            {{1, 0, 0}, {0, 1, 0}},       {{0, 1, 0}, {0, 0, 1}},    {{0, 0, 1}, {1, 0, 0}}};
 }
 
 // Angles, degrees: fine where the patent's error peaks (small psi), coarser above.
@@ -128,7 +124,8 @@ std::vector<TestLine> probe_lines(const SearchOptions& o, long long pixels) {
                 if (m < shortest || m > pixels) continue;
                 const double psi = std::min(o.psi.hi_deg, static_cast<double>(m - 1) * phi / radians_per_degree);
                 if (psi < o.psi.lo_deg) continue;
-                for (const Plane& p : planes) lines.push_back({p.start, turn(p.start, p.axis, psi * radians_per_degree), m});
+                for (const Plane& p : planes)
+                    lines.push_back({p.start, turn(p.start, p.axis, psi * radians_per_degree), m});
             }
     }
     return lines;
@@ -163,7 +160,8 @@ std::vector<TestLine> code_transition_lines(const SearchOptions& o, const ref::A
 void random_lengths(std::vector<TestLine>& lines, long long min_pixels, long long pixels, std::uint64_t seed) {
     if (min_pixels <= 0 || min_pixels >= pixels) return;
     std::mt19937_64 rng(seed * 31 + 17);
-    std::uniform_real_distribution<double> uniform(std::log(static_cast<double>(min_pixels)), std::log(static_cast<double>(pixels) + 1));
+    std::uniform_real_distribution<double> uniform(std::log(static_cast<double>(min_pixels)),
+                                                   std::log(static_cast<double>(pixels) + 1));
     for (std::size_t i = 1; i < lines.size(); i += 2)
         lines[i].pixels = std::clamp(static_cast<long long>(std::exp(uniform(rng))), min_pixels, pixels);
 }
@@ -198,7 +196,8 @@ LineError local_search(const Form& form, const ref::ArithConfig& arith, long lon
             improved |= try_line({base.na, turn(base.nb, b_v, sign * step), base.pixels});
             // The span's length, where the domain has more than one.
             const long long length = base.pixels + static_cast<long long>(sign) * std::max(1LL, base.pixels / 64);
-            if (shortest < pixels && length >= shortest && length <= pixels) improved |= try_line({base.na, base.nb, length});
+            if (shortest < pixels && length >= shortest && length <= pixels)
+                improved |= try_line({base.na, base.nb, length});
         }
         for (int k = 0; k < 4; ++k) {
             const TestLine base = best.line;
@@ -275,8 +274,7 @@ SearchResult worst_of(const Form& form, const ref::ArithConfig& arith, const std
         for (std::size_t i; !stop && (i = next++) < lines.size() && i <= first_break;) {
             errors[i] = measure_line(form, arith, lines[i]);
             if (!options.stop_at_break || !options.target.broken_by(errors[i])) continue;
-            for (std::size_t seen = first_break; i < seen && !first_break.compare_exchange_weak(seen, i);) {
-            }
+            for (std::size_t seen = first_break; i < seen && !first_break.compare_exchange_weak(seen, i);) {}
         }
     };
     const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(lines.size())));
@@ -327,9 +325,12 @@ SearchResult adversarial_search(const Form& form, const ref::ArithConfig& arith,
     std::vector<LineError> starts{total.worst};
     const std::vector<TestLine> bands = dense_lines(options.psi, pixels, std::min(0.25, options.density));
     for (int k = 1; k < options.local_starts && !bands.empty(); ++k) {
-        const std::size_t begin = bands.size() * static_cast<std::size_t>(k - 1) / static_cast<std::size_t>(options.local_starts);
-        const std::size_t end = bands.size() * static_cast<std::size_t>(k) / static_cast<std::size_t>(options.local_starts);
-        const std::vector<TestLine> band(bands.begin() + static_cast<long>(begin), bands.begin() + static_cast<long>(end));
+        const std::size_t begin =
+            bands.size() * static_cast<std::size_t>(k - 1) / static_cast<std::size_t>(options.local_starts);
+        const std::size_t end =
+            bands.size() * static_cast<std::size_t>(k) / static_cast<std::size_t>(options.local_starts);
+        const std::vector<TestLine> band(bands.begin() + static_cast<long>(begin),
+                                         bands.begin() + static_cast<long>(end));
         SearchOptions quiet = options;
         quiet.stop_at_break = false;
         quiet.threads = 1;
@@ -342,7 +343,8 @@ SearchResult adversarial_search(const Form& form, const ref::ArithConfig& arith,
     std::atomic<std::size_t> next{0};
     auto work = [&] {
         for (std::size_t i; (i = next++) < starts.size();)
-            found[i] = local_search(form, arith, pixels, starts[i], options, options.seed + 7919 * (i + 1), evaluations[i]);
+            found[i] =
+                local_search(form, arith, pixels, starts[i], options, options.seed + 7919 * (i + 1), evaluations[i]);
     };
     run_workers(std::min<int>(options.threads, static_cast<int>(starts.size())), work);
     for (std::size_t i = 0; i < found.size(); ++i) {

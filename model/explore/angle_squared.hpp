@@ -11,9 +11,8 @@ namespace normgen::explore {
 namespace atan_kernel {
 // Cephes' atan (S. L. Moshier): atan(u) = u + u^3 P(u^2) / Q(u^2) for |u| <= 0.66, peak
 // relative error 2.6e-18 in exact arithmetic. Q is monic.
-constexpr double p4 = -8.750608600031904122785e-1, p3 = -1.615753718733365076637e1,
-                 p2 = -7.500855792314704667340e1, p1 = -1.228866684490136173410e2,
-                 p0 = -6.485021904942025371773e1;
+constexpr double p4 = -8.750608600031904122785e-1, p3 = -1.615753718733365076637e1, p2 = -7.500855792314704667340e1,
+                 p1 = -1.228866684490136173410e2, p0 = -6.485021904942025371773e1;
 constexpr double q4 = 2.485846490142306297962e1, q3 = 1.650270098316988542046e2, q2 = 4.328810604912902668951e2,
                  q1 = 4.853903996359136964868e2, q0 = 1.945506571482613964425e2;
 // pi/4 in two parts: k * pio4_hi is exact for k = 0..4 (pio4_hi has 50 significant bits).

@@ -27,7 +27,8 @@ const std::vector<ref::code_t>& DeeringForm::table(int cos_width) const {
             const double base = 0.25 * (1 << octave), cell = base / half;
             for (int i = 0; i < half; ++i) {
                 const double mid = base + (i + 0.5) * cell;
-                entries.push_back(ref::quantize(1.0 / std::sqrt(mid), cos_width - 1, 0, (ref::code_t{1} << cos_width) - 1));
+                entries.push_back(
+                    ref::quantize(1.0 / std::sqrt(mid), cos_width - 1, 0, (ref::code_t{1} << cos_width) - 1));
             }
         }
     });
@@ -64,7 +65,8 @@ std::array<ref::code_t, 3> DeeringForm::normalise(const std::array<ref::code_t, 
     const ref::code_t entry = table(arith.cos_width)[static_cast<std::size_t>(octave * (table_size_ / 2) + index)];
     std::array<ref::code_t, 3> out{};
     for (int i = 0; i < 3; ++i) {
-        const ref::wide_t scaled = cut_low_bits(ref::wide_t{n[i]} * entry, arith.cos_frac_bits() + exponent, arith.rounding);
+        const ref::wide_t scaled =
+            cut_low_bits(ref::wide_t{n[i]} * entry, arith.cos_frac_bits() + exponent, arith.rounding);
         overflow |= !ref::fits_signed(scaled, arith.width);
         out[i] = ref::wrap_signed(scaled, arith.width);
     }

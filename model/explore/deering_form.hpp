@@ -18,7 +18,9 @@ public:
     std::string name() const override { return "deering:" + std::to_string(table_size_); }
     bool uses_cos_width() const override { return true; }  // C = width of a table entry
     // Its external unit passes N_A and N_B through: no set-up to price.
-    std::optional<SetupNeeds> setup_needs(const ref::ArithConfig&, const BoundDomain&) const override { return std::nullopt; }
+    std::optional<SetupNeeds> setup_needs(const ref::ArithConfig&, const BoundDomain&) const override {
+        return std::nullopt;
+    }
     Cost cost(const ref::ArithConfig& arith, long long pixels) const override;
     void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const override;
 

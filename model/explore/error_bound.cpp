@@ -41,7 +41,8 @@ double ErrorBound::degrees() const {
 ChebyshevSums chebyshev_u_sums(long long pixels, double theta_lo, double theta_hi) {
     ChebyshevSums s;
     // sin theta >= min(sin lo, sin hi) on [lo, hi] within [0, pi].
-    const double min_sin = theta_lo > 0 ? round_down(std::min(std::sin(theta_lo), std::sin(std::min(theta_hi, pi)))) : 0;
+    const double min_sin =
+        theta_lo > 0 ? round_down(std::min(std::sin(theta_lo), std::sin(std::min(theta_hi, pi)))) : 0;
     const double max_difference = round_up(1 / std::cos(std::min(theta_hi, pi) / 2));
     double previous = 0;  // u_{j-1}
     // e(t), t <= n-1, takes u_{t-1}, u_{t-2} on the set-up and u_0 .. u_{t-2} on the steps.
@@ -91,10 +92,12 @@ ErrorBound combine(const ChebyshevSums& u, const RecurrenceErrorModel& m) {
 std::shared_ptr<const std::vector<IntervalTerms>> interval_terms(const std::string& key, const BoundDomain& d,
                                                                  long long segment, const CoefficientModel& model,
                                                                  long long stride) {
-    using Key = std::tuple<std::string, long long, long long, double, double, double, double, double, long long, long long>;
+    using Key =
+        std::tuple<std::string, long long, long long, double, double, double, double, double, long long, long long>;
     static std::mutex mutex;
     static std::map<Key, std::shared_ptr<const std::vector<IntervalTerms>>> cache;
-    const Key k{key, d.min_pixels, d.pixels, d.psi.lo_deg, d.psi.hi_deg, d.setup_error_lsb, d.k_phi_min_rad, d.k_abs_error, segment, stride};
+    const Key k{key,           d.min_pixels, d.pixels, d.psi.lo_deg, d.psi.hi_deg, d.setup_error_lsb, d.k_phi_min_rad,
+                d.k_abs_error, segment,      stride};
     {
         const std::lock_guard<std::mutex> lock(mutex);
         if (const auto it = cache.find(k); it != cache.end()) return it->second;

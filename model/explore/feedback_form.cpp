@@ -47,8 +47,9 @@ std::optional<ErrorBound> FeedbackForm::error_bound(const ref::ArithConfig& arit
     // step) is not fed back and still adds up through U_j.
     const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
     const double residual = arith.rounding == ref::Rounding::nearest ? 0.5 : 1.0;
-    ErrorBound bound = bound_over_terms(*patent_terms(arith, domain, domain.pixels), root3 * lsb * domain.setup_error_lsb,
-                                        root3 * lsb * (1 - arith.carry_in), root3 * lsb * residual);
+    ErrorBound bound =
+        bound_over_terms(*patent_terms(arith, domain, domain.pixels), root3 * lsb * domain.setup_error_lsb,
+                         root3 * lsb * (1 - arith.carry_in), root3 * lsb * residual);
     if (!(bound.normal < 1 - lsb)) bound.normal = std::numeric_limits<double>::infinity();
     return bound;
 }

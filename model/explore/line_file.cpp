@@ -20,12 +20,13 @@ void check_end(const ref::Vec3& v, const std::string& where, const char* which) 
 bool next_row(std::istream& in, std::string& row, long long number, const std::string& file) {
     row.clear();
     if (number > max_file_rows && in.peek() != std::char_traits<char>::eof())
-        throw InputError(file + ": more than " + std::to_string(max_file_rows) + " rows (comments and blank rows count)");
+        throw InputError(file + ": more than " + std::to_string(max_file_rows) +
+                         " rows (comments and blank rows count)");
     for (int c; (c = in.get()) != std::char_traits<char>::eof();) {
         if (c == '\n') return true;
         if (row.size() >= static_cast<std::size_t>(max_row_chars))
-            throw InputError(file + " row " + std::to_string(number) + ": longer than " + std::to_string(max_row_chars) +
-                             " characters");
+            throw InputError(file + " row " + std::to_string(number) + ": longer than " +
+                             std::to_string(max_row_chars) + " characters");
         row.push_back(static_cast<char>(c));
     }
     return !row.empty();

@@ -12,7 +12,9 @@ public:
     std::string name() const override { return "linear-renorm"; }
     bool uses_cos_width() const override { return false; }
     // Its external unit passes N_A and N_B through: no set-up to price.
-    std::optional<SetupNeeds> setup_needs(const ref::ArithConfig&, const BoundDomain&) const override { return std::nullopt; }
+    std::optional<SetupNeeds> setup_needs(const ref::ArithConfig&, const BoundDomain&) const override {
+        return std::nullopt;
+    }
     Cost cost(const ref::ArithConfig& arith, long long pixels) const override;
     void run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const override;
 };

@@ -57,7 +57,8 @@ std::vector<std::string> split_list(const std::string& text, const std::string& 
     return items;
 }
 
-std::vector<long long> parse_int_list(const std::string& text, const std::string& option, long long min, long long max) {
+std::vector<long long> parse_int_list(const std::string& text, const std::string& option, long long min,
+                                      long long max) {
     const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
     std::vector<long long> values;
     for (const std::string& item : split_list(text, option)) {
@@ -67,13 +68,18 @@ std::vector<long long> parse_int_list(const std::string& text, const std::string
         } else {
             const std::size_t colon = item.find(':', dots);
             const long long first = parse_integer(item.substr(0, dots), option, range);
-            const long long last = parse_integer(item.substr(dots + 2, colon == std::string::npos ? std::string::npos : colon - dots - 2), option, range);
-            const long long step = colon == std::string::npos ? 1 : parse_integer(item.substr(colon + 1), option, range);
+            const long long last =
+                parse_integer(item.substr(dots + 2, colon == std::string::npos ? std::string::npos : colon - dots - 2),
+                              option, range);
+            const long long step =
+                colon == std::string::npos ? 1 : parse_integer(item.substr(colon + 1), option, range);
             if (step < 1) throw InputError(option + ": the step of '" + item + "' must be at least 1");
             if (first > last) throw InputError(option + ": the range '" + item + "' is empty (start after end)");
-            if (first < min || last > max) throw InputError(option + " must list integers in " + range + ", got '" + item + "'");
+            if (first < min || last > max)
+                throw InputError(option + " must list integers in " + range + ", got '" + item + "'");
             if (static_cast<unsigned long long>(last - first) / static_cast<unsigned long long>(step) >= max_items)
-                throw InputError(option + ": the range '" + item + "' has more than " + std::to_string(max_items) + " items");
+                throw InputError(option + ": the range '" + item + "' has more than " + std::to_string(max_items) +
+                                 " items");
             for (long long v = first; v <= last; v += step) values.push_back(v);
         }
         if (values.back() < min || values.back() > max)

@@ -41,13 +41,12 @@ void recurrence_loop(std::array<ref::code_t, 3> prev, std::array<ref::code_t, 3>
 }
 }  // namespace
 
-void run_recurrence(std::array<ref::code_t, 3> prev, std::array<ref::code_t, 3> cur, ref::code_t cos_code,
-                    long long t0, long long end, const ref::ArithConfig& arith, LineMetrics& metrics) {
+void run_recurrence(std::array<ref::code_t, 3> prev, std::array<ref::code_t, 3> cur, ref::code_t cos_code, long long t0,
+                    long long end, const ref::ArithConfig& arith, LineMetrics& metrics) {
     // 64-bit products where they are exact (tests: NarrowStep.*), 128-bit otherwise.
     if (ref::narrow_step_exact(arith))
         recurrence_loop(prev, cur, cos_code, t0, end, arith, metrics, ref::slice_step_narrow);
-    else
-        recurrence_loop(prev, cur, cos_code, t0, end, arith, metrics, ref::slice_step);
+    else recurrence_loop(prev, cur, cos_code, t0, end, arith, metrics, ref::slice_step);
 }
 
 void PatentForm::run(const LineInput& line, const ref::ArithConfig& arith, LineMetrics& metrics) const {
@@ -97,7 +96,7 @@ RecurrenceErrorModel patent_coefficient_model(const ref::ArithConfig& arith, dou
 }
 
 std::shared_ptr<const std::vector<IntervalTerms>> patent_terms(const ref::ArithConfig& arith, const BoundDomain& domain,
-                                                                long long segment) {
+                                                               long long segment) {
     return interval_terms("cos C=" + std::to_string(arith.cos_width), domain, segment, [&](const PhiInterval& phi) {
         return patent_coefficient_model(arith, phi.lo, phi.hi, domain.setup_error_lsb);
     });

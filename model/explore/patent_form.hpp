@@ -27,11 +27,11 @@ double patent_step_error_lsb(const ref::ArithConfig& arith);
 ErrorBound patent_recurrence_bound(const ref::ArithConfig& arith, const BoundDomain& domain, long long segment);
 // Its per-interval terms (register 13's code for C and the set-up error), shared with feedback.
 std::shared_ptr<const std::vector<IntervalTerms>> patent_terms(const ref::ArithConfig& arith, const BoundDomain& domain,
-                                                                long long segment);
+                                                               long long segment);
 
 // The recurrence from the loaded N(t0-1) = prev, N(t0) = cur, for pixels t0+1 .. end-1. Shared
 // with the restart form.
-void run_recurrence(std::array<ref::code_t, 3> prev, std::array<ref::code_t, 3> cur, ref::code_t cos_code,
-                    long long t0, long long end, const ref::ArithConfig& arith, LineMetrics& metrics);
+void run_recurrence(std::array<ref::code_t, 3> prev, std::array<ref::code_t, 3> cur, ref::code_t cos_code, long long t0,
+                    long long end, const ref::ArithConfig& arith, LineMetrics& metrics);
 
 }  // namespace normgen::explore

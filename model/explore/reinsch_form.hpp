@@ -32,9 +32,11 @@ public:
 RecurrenceErrorModel reinsch_coefficient_model(const ref::ArithConfig& arith, double phi_lo, double phi_hi,
                                                const BoundDomain& domain);
 // k on C significant bits and its exponent, N(0), N(1) on W: both Reinsch forms' external unit.
-std::optional<SetupNeeds> reinsch_setup_needs(const Form& form, const ref::ArithConfig& arith, const BoundDomain& domain);
+std::optional<SetupNeeds> reinsch_setup_needs(const Form& form, const ref::ArithConfig& arith,
+                                              const BoundDomain& domain);
 // Its per-interval terms over a domain (k's code for C and the set-up error).
-std::shared_ptr<const std::vector<IntervalTerms>> reinsch_terms(const ref::ArithConfig& arith, const BoundDomain& domain);
+std::shared_ptr<const std::vector<IntervalTerms>> reinsch_terms(const ref::ArithConfig& arith,
+                                                                const BoundDomain& domain);
 
 // Bits of the exponent register: frac_bits of k stays below 2^7 for every line the sweep accepts.
 constexpr int reinsch_exponent_bits = 7;

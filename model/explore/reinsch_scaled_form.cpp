@@ -20,7 +20,8 @@ Cost ReinschScaledForm::cost(const ref::ArithConfig& arith, long long) const {
     c.shifter_mux_bits = 3LL * (w + arith.cos_width) * reinsch_exponent_bits;
     c.pipeline_stages = 3;
     c.setup_normals = 2;
-    c.depth_levels = multiply_add_levels(d, arith.cos_width) + reinsch_exponent_bits + extra_adder_levels;  // as reinsch's
+    c.depth_levels =
+        multiply_add_levels(d, arith.cos_width) + reinsch_exponent_bits + extra_adder_levels;  // as reinsch's
     return c;
 }
 
@@ -35,9 +36,11 @@ void ReinschScaledForm::run(const LineInput& line, const ref::ArithConfig& arith
     for (long long t = 2; t < s.pixels; ++t) {
         bool overflow = false;
         for (int i = 0; i < 3; ++i) {
-            const ref::wide_t product = cut_low_bits(ref::wide_t{k.mantissa} * n[i], k.frac_bits - guard_bits_, arith.rounding);
+            const ref::wide_t product =
+                cut_low_bits(ref::wide_t{k.mantissa} * n[i], k.frac_bits - guard_bits_, arith.rounding);
             const ref::wide_t d_next = d[i] - product;
-            const ref::wide_t n_next = n[i] + cut_low_bits(ref::wrap_signed(d_next, d_width), guard_bits_, arith.rounding);
+            const ref::wide_t n_next =
+                n[i] + cut_low_bits(ref::wrap_signed(d_next, d_width), guard_bits_, arith.rounding);
             overflow |= !ref::fits_signed(d_next, d_width) || !ref::fits_signed(n_next, w);
             d[i] = ref::wrap_signed(d_next, d_width);
             n[i] = ref::wrap_signed(n_next, w);
@@ -46,11 +49,13 @@ void ReinschScaledForm::run(const LineInput& line, const ref::ArithConfig& arith
     }
 }
 
-std::optional<SetupNeeds> ReinschScaledForm::setup_needs(const ref::ArithConfig& arith, const BoundDomain& domain) const {
+std::optional<SetupNeeds> ReinschScaledForm::setup_needs(const ref::ArithConfig& arith,
+                                                         const BoundDomain& domain) const {
     return reinsch_setup_needs(*this, arith, domain);
 }
 
-std::optional<ErrorBound> ReinschScaledForm::error_bound(const ref::ArithConfig& arith, const BoundDomain& domain) const {
+std::optional<ErrorBound> ReinschScaledForm::error_bound(const ref::ArithConfig& arith,
+                                                         const BoundDomain& domain) const {
     const double lsb = arith.lsb(), root3 = std::sqrt(3.0);
     const double cut = arith.rounding == ref::Rounding::nearest ? 0.5 : 1.0;
     ErrorBound bound = bound_over_terms(*reinsch_terms(arith, domain), root3 * lsb * domain.setup_error_lsb,

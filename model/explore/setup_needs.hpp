@@ -20,23 +20,24 @@ struct SetupNeeds {
     // interpolation is ill-conditioned there), and k is relative, so proven for phi >= k_phi_min_rad.
     double psi_max_rad = 179.9 * 3.14159265358979323846 / 180;
     int counter_bits = 0;        // L: bits of t (0: the bits of pixels - 1)
-    double k_phi_min_rad = 0;    // coef_is_k: the smallest phi the k bound must cover (0: what the normals' guard bits give)
+    double k_phi_min_rad =
+        0;    // coef_is_k: the smallest phi the k bound must cover (0: what the normals' guard bits give)
 };
 struct SetupUnitPrice {
-    int guard_bits = 0;          // internal width = state_bits + guard_bits (F = max(W-2, C-1) + guard_bits fraction bits)
-    double error_lsb = 0.5;      // the proven total error per code that the unit at these widths achieves
-                                 // (above the request only where the double inputs' 2^-51 is the floor:
-                                 // W above about 36 with psi_max = 179.9 degrees, about 44 with 1.5 rad)
-    double cost_ge = 0;          // gate equivalents, priced with gate_cost.hpp's GatePrices
-    long long clocks = 0;        // clocks per line set-up on one unit (overlapping the previous line; the latency)
+    int guard_bits = 0;  // internal width = state_bits + guard_bits (F = max(W-2, C-1) + guard_bits fraction bits)
+    double error_lsb = 0.5;  // the proven total error per code that the unit at these widths achieves
+        // (above the request only where the double inputs' 2^-51 is the floor:
+        // W above about 36 with psi_max = 179.9 degrees, about 44 with 1.5 rad)
+    double cost_ge = 0;  // gate equivalents, priced with gate_cost.hpp's GatePrices
+    long long clocks = 0;  // clocks per line set-up on one unit (overlapping the previous line; the latency)
     // Added:
-    int frac_bits = 0;           // F
-    int iterations = 0;          // N = F + 1
-    long long units = 1;         // set-up units (for N(0), N(1), psi, phi, the coefficient) so that each has `pixels` clocks
+    int frac_bits = 0;  // F
+    int iterations = 0;  // N = F + 1
+    long long units = 1;  // set-up units (for N(0), N(1), psi, phi, the coefficient) so that each has `pixels` clocks
     long long reload_engines = 0;  // for normals beyond N(0), N(1): rotation engines sharing the unit's directions
     bool reload_unrolled = false;  // the engines are unrolled N-stage rotators (else iterative cores)
-    long long reload_clocks = 0;   // the further normals' work in clocks of one iterative engine, per line
-    double k_phi_min_rad = 0;    // coef_is_k: error_lsb holds for phi >= this (0 otherwise)
+    long long reload_clocks = 0;  // the further normals' work in clocks of one iterative engine, per line
+    double k_phi_min_rad = 0;  // coef_is_k: error_lsb holds for phi >= this (0 otherwise)
 };
 
 // The bits of t < pixels, as the unit holds phi to F + L fraction bits (SetupNeeds::counter_bits 0).

@@ -30,9 +30,15 @@ namespace {
 struct RtlWidths {
     long long word, angle, phi, numerator, divisor, mul_a, mul_b, shift_levels, steps;
     RtlWidths(int f, int n, int l)
-        : word(f + 4), angle(f + 4), phi(f + l + 2), numerator(std::max(2 * f + 2, f + l + 2)),
-          divisor(std::max(f + 4, l)), mul_a(std::max(f + 1, l)), mul_b(std::max<long long>(f + 4, f + l + 2)),
-          shift_levels(bits_for(n - 1)), steps(bits_for(100)) {}
+        : word(f + 4),
+          angle(f + 4),
+          phi(f + l + 2),
+          numerator(std::max(2 * f + 2, f + l + 2)),
+          divisor(std::max(f + 4, l)),
+          mul_a(std::max(f + 1, l)),
+          mul_b(std::max<long long>(f + 4, f + l + 2)),
+          shift_levels(bits_for(n - 1)),
+          steps(bits_for(100)) {}
 };
 }  // namespace
 
@@ -70,7 +76,8 @@ SetupUnitItems multiplier_items(int frac_bits, int counter_bits) {
 SetupUnitItems setup_unit_rtl_items(int frac_bits, int iterations, int counter_bits) {
     const RtlWidths r(frac_bits, iterations, counter_bits);
     SetupUnitItems c = cordic_core_items(frac_bits, iterations);
-    for (const SetupUnitItems& block : {divider_items(frac_bits, counter_bits), multiplier_items(frac_bits, counter_bits)}) {
+    for (const SetupUnitItems& block :
+         {divider_items(frac_bits, counter_bits), multiplier_items(frac_bits, counter_bits)}) {
         c.adder_bits += block.adder_bits;
         c.register_bits += block.register_bits;
         c.mux_bits += block.mux_bits;
@@ -109,7 +116,8 @@ SetupUnitItems unrolled_rotator_items(int frac_bits, int iterations) {
     return c;
 }
 
-long long setup_unit_clocks(int frac_bits, int iterations, int counter_bits, bool coef_is_k, long long normals_per_line) {
+long long setup_unit_clocks(int frac_bits, int iterations, int counter_bits, bool coef_is_k,
+                            long long normals_per_line) {
     const RtlWidths r(frac_bits, iterations, counter_bits);
     // A block call: its start, a pause, its iterations and the clock that sees `done`.
     const long long cordic = iterations + 3, divide = r.phi + 3, multiply = r.mul_a + 3;
@@ -140,8 +148,8 @@ SetupUnitPrice price_setup_unit(const SetupNeeds& needs) {
     const auto meets = [&](int g) {
         if (excess_at(g) > excess) return false;
         return !(needs.coef_is_k && needs.k_phi_min_rad > 0 &&
-                 ref::setup_unit_k_phi_min(ref::setup_unit_widths(register_frac, g, l), needs.coef_bits, needs.psi_max_rad,
-                                           excess) > needs.k_phi_min_rad);
+                 ref::setup_unit_k_phi_min(ref::setup_unit_widths(register_frac, g, l), needs.coef_bits,
+                                           needs.psi_max_rad, excess) > needs.k_phi_min_rad);
     };
     constexpr int max_frac = 200;
     int g = 0;
@@ -168,8 +176,8 @@ SetupUnitPrice price_setup_unit(const SetupNeeds& needs) {
     price.reload_clocks =
         setup_unit_clocks(price.frac_bits, price.iterations, l, needs.coef_is_k, needs.normals_per_line) - base_clocks;
     price.units = ceil_div(base_clocks, needs.pixels);
-    const SetupUnitItems items = setup_unit_items(price.frac_bits, price.iterations, l, needs.state_bits,
-                                                  needs.coef_bits + needs.coef_exp_bits);
+    const SetupUnitItems items =
+        setup_unit_items(price.frac_bits, price.iterations, l, needs.state_bits, needs.coef_bits + needs.coef_exp_bits);
     price.cost_ge = static_cast<double>(price.units) * items.ge();
     const long long extra = std::max<long long>(needs.normals_per_line - 2, 0);
     if (extra > 0) {
@@ -177,15 +185,16 @@ SetupUnitPrice price_setup_unit(const SetupNeeds& needs) {
         // Iterative engines (the calibrated core and multiplier, the normal's three words), or
         // unrolled N-stage rotators at one rotation a clock, whichever is cheaper.
         const long long iterative = ceil_div(extra * per_normal, needs.pixels);
-        const double iterative_ge =
-            static_cast<double>(iterative) * (cordic_core_items(price.frac_bits, price.iterations).ge() +
-                                              multiplier_items(price.frac_bits, l).ge() + 3 * 8.0 * (price.frac_bits + 4));
+        const double iterative_ge = static_cast<double>(iterative) *
+                                    (cordic_core_items(price.frac_bits, price.iterations).ge() +
+                                     multiplier_items(price.frac_bits, l).ge() + 3 * 8.0 * (price.frac_bits + 4));
         const long long unrolled = ceil_div(3 * extra, needs.pixels);
         // t phi by accumulation (exactly the product: t phi_fine held with F + 2L + 2 bits), one adder.
         const GatePrices prices;
         const double accumulator_ge = (prices.adder_bit + prices.register_bit) * (price.frac_bits + 2 * l + 2);
         const double unrolled_ge =
-            static_cast<double>(unrolled) * unrolled_rotator_items(price.frac_bits, price.iterations).ge() + accumulator_ge;
+            static_cast<double>(unrolled) * unrolled_rotator_items(price.frac_bits, price.iterations).ge() +
+            accumulator_ge;
         price.reload_engines = unrolled_ge < iterative_ge ? unrolled : iterative;
         price.reload_unrolled = unrolled_ge < iterative_ge;
         price.cost_ge += std::min(iterative_ge, unrolled_ge);

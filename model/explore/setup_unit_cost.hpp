@@ -31,6 +31,7 @@ SetupUnitItems divider_items(int frac_bits, int counter_bits);
 SetupUnitItems multiplier_items(int frac_bits, int counter_bits);
 // An unrolled rotation CORDIC, one rotation a clock (not generated: priced from the core's items).
 SetupUnitItems unrolled_rotator_items(int frac_bits, int iterations);
-long long setup_unit_clocks(int frac_bits, int iterations, int counter_bits, bool coef_is_k, long long normals_per_line);
+long long setup_unit_clocks(int frac_bits, int iterations, int counter_bits, bool coef_is_k,
+                            long long normals_per_line);
 
 }  // namespace normgen::explore

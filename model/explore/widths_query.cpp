@@ -21,7 +21,11 @@ void widths_rows(const WidthsQuery& query, const WidthsSteps& steps) {
             const std::vector<Candidate> all = candidates(*form, q.domain, true, query.threads);
             auto reference_n = patent_by_n.find(n);
             if (reference_n == patent_by_n.end())
-                reference_n = patent_by_n.emplace(n, form->name() == "patent" ? all : candidates(*patent_form, q.domain, true, query.threads)).first;
+                reference_n =
+                    patent_by_n
+                        .emplace(
+                            n, form->name() == "patent" ? all : candidates(*patent_form, q.domain, true, query.threads))
+                        .first;
             const std::vector<Candidate>& patent = reference_n->second;
             for (const WidthTarget& target : query.targets) {
                 q.target = target;

@@ -6,7 +6,12 @@
 namespace normgen::pin {
 
 Adder::Adder(sc_core::sc_module_name name, int width, sc_core::sc_time delay)
-    : sc_module(name), in_a("in_a"), in_b("in_b"), carry_in("carry_in"), out("out"), width_(width),
+    : sc_module(name),
+      in_a("in_a"),
+      in_b("in_b"),
+      carry_in("carry_in"),
+      out("out"),
+      width_(width),
       out_driver_(out, delay) {
     spawn_method(*this, &Adder::evaluate, "evaluate", {in_a, in_b, carry_in});
 }

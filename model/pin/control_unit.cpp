@@ -4,8 +4,13 @@ namespace normgen::pin {
 
 ControlUnit::ControlUnit(sc_core::sc_module_name name, const Variant& variant, const DelayProfile& delays)
     : sc_module(name),
-      in_1("in_1"), in_2("in_2"), in_3("in_3"), in_4("in_4"),
-      out_1("out_1"), out_2("out_2"), out_3("out_3"),
+      in_1("in_1"),
+      in_2("in_2"),
+      in_3("in_3"),
+      in_4("in_4"),
+      out_1("out_1"),
+      out_2("out_2"),
+      out_3("out_3"),
       and_38_("and_38", delays.gate),
       dff_39_("dff_39", variant.start_edge == StartEdge::rising ? ClockEdge::rising : ClockEdge::falling,
               delays.flip_flop),
@@ -13,9 +18,13 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, const Variant& variant, c
       dff_41_("dff_41", ClockEdge::rising, delays.flip_flop),
       and_42_("and_42", delays.gate),
       inverter_43_("inverter_43", delays.gate),
-      ground_("ground", false), logic_1_("logic_1", true),
-      and_38_out_("net_and_38_out"), q_39_("net_dff_39_q"), q_n_39_("net_dff_39_q_n"),
-      inverter_40_out_("net_inverter_40_out"), q_n_41_("net_dff_41_q_n") {
+      ground_("ground", false),
+      logic_1_("logic_1", true),
+      and_38_out_("net_and_38_out"),
+      q_39_("net_dff_39_q"),
+      q_n_39_("net_dff_39_q_n"),
+      inverter_40_out_("net_inverter_40_out"),
+      q_n_41_("net_dff_41_q_n") {
     // Open point 3: "S inputs grounded" (active-low S held active) or left inactive.
     Wire& set_inputs = variant.flip_flop_set == FlipFlopSet::grounded ? ground_ : logic_1_;
 

@@ -8,8 +8,13 @@ namespace normgen::pin {
 DataRegister::DataRegister(sc_core::sc_module_name name, int width, Coding coding, RegisterOutput output,
                            sc_core::sc_time delay)
     : sc_module(name),
-      data("data"), write("write"), out(output == RegisterOutput::inverted ? "out_n" : "out"),
-      width_(width), coding_(coding), output_(output), out_driver_(out, delay) {
+      data("data"),
+      write("write"),
+      out(output == RegisterOutput::inverted ? "out_n" : "out"),
+      width_(width),
+      coding_(coding),
+      output_(output),
+      out_driver_(out, delay) {
     // Initialised too: the output shows the power-up contents (0).
     spawn_method(*this, &DataRegister::store, "store", {write.pos()});
 }

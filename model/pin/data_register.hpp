@@ -16,8 +16,7 @@ public:
     WireIn write;
     BusOut out;
 
-    DataRegister(sc_core::sc_module_name name, int width, Coding coding, RegisterOutput output,
-                 sc_core::sc_time delay);
+    DataRegister(sc_core::sc_module_name name, int width, Coding coding, RegisterOutput output, sc_core::sc_time delay);
     int width() const { return width_; }
     RegisterOutput output() const { return output_; }
     const bus_t& stored() const { return stored_; }   // register contents (traced by reference in the VCD)

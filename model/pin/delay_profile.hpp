@@ -20,8 +20,8 @@ struct DelayProfile {
     sc_core::sc_time adder = sc_core::SC_ZERO_TIME;       // adders 1/5/9
 
     // The block-type names the command line uses (`--delay gate=10ns,...`), in field order.
-    static constexpr std::array<const char*, 7> block_types{"gate", "flip-flop", "counter", "register",
-                                                            "mux", "multiplier", "adder"};
+    static constexpr std::array<const char*, 7> block_types{"gate", "flip-flop",  "counter", "register",
+                                                            "mux",  "multiplier", "adder"};
 
     // The field of a block type, or nullptr for an unknown name.
     sc_core::sc_time* of(const std::string& type) {

@@ -8,7 +8,8 @@ NormalsDevice::NormalsDevice(sc_core::sc_module_name name, const DeviceConfig& c
       register_13_("register_13", config.arith.cos_width, Coding::unsigned_binary, RegisterOutput::direct, delays.reg),
       counter_14_("counter_14", config.counter_width, delays.counter),
       control_unit_15_("control_unit_15", config.variant, delays),
-      net_36_("net_36", true), net_37_("net_37", true),
+      net_36_("net_36", true),
+      net_37_("net_37", true),
       net_register_13_out_("net_register_13_out") {
     config_.validate();
     const SliceNumbers* numbers[3] = {&slice_x_numbers, &slice_y_numbers, &slice_z_numbers};

@@ -26,9 +26,9 @@ void trace_register(sc_core::sc_trace_file* f, const TwoInputRegister& r, const 
 
 void trace_pins(sc_core::sc_trace_file* f, const DeviceConfig& config, const PinBundle& pins) {
     const auto bits = [&config](Carries carries) {  // of a bus (a wire is traced as one bit)
-        return carries == Carries::cos ? config.arith.cos_width
+        return carries == Carries::cos     ? config.arith.cos_width
                : carries == Carries::count ? config.counter_width
-                                          : config.arith.width;
+                                           : config.arith.width;
     };
 #define NORMGEN_TRACE_PIN(name, carries, driven_by, idle) \
     trace_pin(f, pins.name, "device." #name, bits(Carries::carries));

@@ -6,8 +6,12 @@ namespace normgen::pin {
 
 Multiplexer::Multiplexer(sc_core::sc_module_name name, MuxSelect polarity, sc_core::sc_time delay)
     : sc_module(name),
-      in_1("in_1"), in_2("in_2"), select("select"), out("out"),
-      zero_selects_in_1_(polarity == MuxSelect::working), out_driver_(out, delay) {
+      in_1("in_1"),
+      in_2("in_2"),
+      select("select"),
+      out("out"),
+      zero_selects_in_1_(polarity == MuxSelect::working),
+      out_driver_(out, delay) {
     spawn_method(*this, &Multiplexer::evaluate, "evaluate", {in_1, in_2, select});
 }
 

@@ -12,20 +12,27 @@ std::string numbered(const char* prefix, int number, const char* suffix = "") {
 }
 }  // namespace
 
-Slice::Slice(sc_core::sc_module_name name, const SliceNumbers& n, const DeviceConfig& config, const DelayProfile& delays)
+Slice::Slice(sc_core::sc_module_name name, const SliceNumbers& n, const DeviceConfig& config,
+             const DelayProfile& delays)
     : sc_module(name),
-      pin_n0(numbered("pin_", n.pin_n0).c_str()), pin_n1(numbered("pin_", n.pin_n1).c_str()),
-      cos_phi("cos_phi"), write_prev("write_prev"), write_cur("write_cur"), net_36("net_36"), pin_35("pin_35"),
+      pin_n0(numbered("pin_", n.pin_n0).c_str()),
+      pin_n1(numbered("pin_", n.pin_n1).c_str()),
+      cos_phi("cos_phi"),
+      write_prev("write_prev"),
+      write_cur("write_cur"),
+      net_36("net_36"),
+      pin_35("pin_35"),
       pin_out(numbered("pin_", n.pin_out).c_str()),
       numbers(n),
       adder_(numbered("adder_", n.adder).c_str(), config.arith.width, delays.adder),
       multiplier_(numbered("multiplier_", n.multiplier).c_str(), config.arith, delays.multiplier),
       shift_(numbered("shift_wiring_", n.multiplier).c_str()),
-      register_prev_(numbered("register_", n.register_prev).c_str(), RegisterFigure::fig3_inverted,
-                     config.arith.width, config.variant.mux_select, delays),
+      register_prev_(numbered("register_", n.register_prev).c_str(), RegisterFigure::fig3_inverted, config.arith.width,
+                     config.variant.mux_select, delays),
       register_cur_(numbered("register_", n.register_cur).c_str(), RegisterFigure::fig4_direct, config.arith.width,
                     config.variant.mux_select, delays),
-      ground_("ground", false), logic_1_("logic_1", true),
+      ground_("ground", false),
+      logic_1_("logic_1", true),
       prev_out_n_(numbered("net_register_", n.register_prev, "_out_n").c_str()),
       cur_out_(numbered("net_register_", n.register_cur, "_out").c_str()),
       shifted_(numbered("net_shift_wiring_", n.multiplier, "_out").c_str()),

@@ -6,11 +6,14 @@ namespace {
 bool is_fig3(RegisterFigure f) { return f == RegisterFigure::fig3_inverted; }
 }  // namespace
 
-TwoInputRegister::TwoInputRegister(sc_core::sc_module_name name, RegisterFigure figure, int width,
-                                   MuxSelect polarity, const DelayProfile& delays)
+TwoInputRegister::TwoInputRegister(sc_core::sc_module_name name, RegisterFigure figure, int width, MuxSelect polarity,
+                                   const DelayProfile& delays)
     : sc_module(name),
-      data_1("data_1"), data_2("data_2"),
-      control_1("control_1"), control_2("control_2"), control_3("control_3"),
+      data_1("data_1"),
+      data_2("data_2"),
+      control_1("control_1"),
+      control_2("control_2"),
+      control_3("control_3"),
       out(is_fig3(figure) ? "out_n" : "out"),
       mux_(is_fig3(figure) ? "mux_44" : "mux_47", polarity, delays.mux),
       gate_(is_fig3(figure) ? "and_45" : "and_48", delays.gate),

@@ -24,9 +24,9 @@ public:
     void register_port(sc_core::sc_port_base& port, const char* if_type) override {
         if (std::string(if_type) != typeid(sc_core::sc_signal_inout_if<T>).name()) return;
         if (driver_)
-            SC_REPORT_ERROR("normgen/net", (std::string(this->name()) + " has two drivers: " + driver_->name() +
-                                            " and " + port.name())
-                                               .c_str());
+            SC_REPORT_ERROR(
+                "normgen/net",
+                (std::string(this->name()) + " has two drivers: " + driver_->name() + " and " + port.name()).c_str());
         driver_ = &port;
     }
 

@@ -28,7 +28,8 @@ Table make_table(int frac_bits, int iterations) {
     // Convergence: alpha_i <= sum_{j>i} alpha_j + alpha_{N-1}, so |z_N| <= alpha_{N-1} in rotation.
     wide_t tail = t.atan.back();
     for (int i = iterations - 1; i >= 0; --i) {
-        if (t.atan[i] > tail) throw std::logic_error("CORDIC table does not converge at F=" + std::to_string(frac_bits));
+        if (t.atan[i] > tail)
+            throw std::logic_error("CORDIC table does not converge at F=" + std::to_string(frac_bits));
         tail += t.atan[i];
     }
     return t;

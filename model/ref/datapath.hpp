@@ -58,7 +58,6 @@ inline StepResult slice_step(code_t prev, code_t cur, code_t cos_code, const Ari
     return {sum.code, product.overflow, sum.overflow, result_overflow};
 }
 
-
 // The same step in 64-bit arithmetic, for the sweep's inner loop: exact whenever the product of
 // the C-bit cos code and the (W+1)-bit shifted input fits, W + C <= 61 (checked by the caller).
 inline bool narrow_step_exact(const ArithConfig& cfg) { return cfg.width + cfg.cos_width <= 61; }
@@ -98,9 +97,7 @@ public:
     bool narrow() const { return narrow_; }
 
     // The W-bit code of any integer, sign-extended (wrap_signed without the mask and the xor).
-    code_t sign_extend(std::uint64_t v) const {
-        return static_cast<code_t>(v << shift_) >> shift_;
-    }
+    code_t sign_extend(std::uint64_t v) const { return static_cast<code_t>(v << shift_) >> shift_; }
     code_t next_narrow(code_t prev, code_t cur, code_t cos_code) const {
         const std::int64_t kept = (cos_code * (cur * 2) + round_) >> cut_;
         return sign_extend(static_cast<std::uint64_t>(kept) - static_cast<std::uint64_t>(prev) +

@@ -22,18 +22,16 @@ long long DeviceConfig::max_pixels() const {
 void DeviceConfig::validate() const {
     arith.validate();
     if (counter_width < ref::min_counter_width || counter_width > ref::max_counter_width)
-        throw FieldError({"counter_width"}, "counter_width must be in [" + std::to_string(ref::min_counter_width) + ", " +
-                         std::to_string(ref::max_counter_width) + "], got " + std::to_string(counter_width));
+        throw FieldError({"counter_width"}, "counter_width must be in [" + std::to_string(ref::min_counter_width) +
+                                                ", " + std::to_string(ref::max_counter_width) + "], got " +
+                                                std::to_string(counter_width));
 }
 
 std::vector<std::pair<std::string, std::string>> DeviceConfig::describe() const {
     std::vector<std::pair<std::string, std::string>> keys = {
-        {"width", std::to_string(arith.width)},
-        {"frac_bits", std::to_string(arith.frac_bits())},
-        {"cos_width", std::to_string(arith.cos_width)},
-        {"cos_frac_bits", std::to_string(arith.cos_frac_bits())},
-        {"rounding", ref::to_string(arith.rounding)},
-        {"carry_in", std::to_string(arith.carry_in)},
+        {"width", std::to_string(arith.width)},           {"frac_bits", std::to_string(arith.frac_bits())},
+        {"cos_width", std::to_string(arith.cos_width)},   {"cos_frac_bits", std::to_string(arith.cos_frac_bits())},
+        {"rounding", ref::to_string(arith.rounding)},     {"carry_in", std::to_string(arith.carry_in)},
         {"counter_width", std::to_string(counter_width)},
     };
     for (auto& kv : variant.describe()) keys.push_back(kv);

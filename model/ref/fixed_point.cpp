@@ -13,7 +13,7 @@ void ArithConfig::validate() const {
     auto check = [](int v, const char* field) {
         if (v < min_width || v > max_width)
             throw FieldError({field}, std::string(field) + " must be in [" + std::to_string(min_width) + ", " +
-                             std::to_string(max_width) + "], got " + std::to_string(v));
+                                          std::to_string(max_width) + "], got " + std::to_string(v));
     };
     check(width, "width");
     check(cos_width, "cos_width");

@@ -41,9 +41,7 @@ struct ArithConfig {
 std::string to_string(Rounding r);
 Rounding parse_rounding(const std::string& text);  // "truncate" | "nearest"
 
-inline std::uint64_t low_mask(int bits) {
-    return bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;
-}
+inline std::uint64_t low_mask(int bits) { return bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1; }
 
 // Two's complement wrap of any integer to `bits` bits, returned sign-extended.
 inline code_t wrap_signed(wide_t value, int bits) {

@@ -37,10 +37,13 @@ Vec3 LineSetup::ideal(long long t) const {
 
 LineSetup setup_line(Vec3 na, Vec3 nb, long long pixels, const DeviceConfig& config) {
     config.validate();
-    if (pixels < 3) throw FieldError({"pixels"}, "pixels must be at least 3 (the device emits N(2) onwards), got " + std::to_string(pixels));
+    if (pixels < 3)
+        throw FieldError({"pixels"},
+                         "pixels must be at least 3 (the device emits N(2) onwards), got " + std::to_string(pixels));
     if (pixels > config.max_pixels())
         throw FieldError({"pixels"}, "pixels must be at most " + std::to_string(config.max_pixels()) + " for a " +
-                         std::to_string(config.counter_width) + "-bit counter 14, got " + std::to_string(pixels));
+                                         std::to_string(config.counter_width) + "-bit counter 14, got " +
+                                         std::to_string(pixels));
     LineSetup s;
     s.pixels = pixels;
     s.na = unit(na, "na", s.na_was_normalised);
@@ -50,7 +53,8 @@ LineSetup setup_line(Vec3 na, Vec3 nb, long long pixels, const DeviceConfig& con
     const double sin_psi = norm(orthogonal);
     s.psi = std::atan2(sin_psi, d);
     if (s.psi > M_PI - antiparallel_limit_rad)
-        throw FieldError({"na", "nb"}, "na and nb are antiparallel (angle within 1e-6 rad of 180 degrees): the plane of "
+        throw FieldError({"na", "nb"},
+                         "na and nb are antiparallel (angle within 1e-6 rad of 180 degrees): the plane of "
                          "interpolation is undefined; split the line or perturb a normal");
     s.parallel = sin_psi < parallel_limit;
     if (s.parallel) s.psi = 0;

@@ -40,7 +40,8 @@ NormalError measure_error(const std::array<code_t, 3>& code, Vec3 ideal, const A
     const double length = norm(got);
     e.angle_deg = length > 0 ? angle_degrees(got, ideal) : 180.0;
     e.norm_error = length - 1.0;
-    for (int i = 0; i < 3; ++i) e.max_lsb = std::max(e.max_lsb, std::fabs(component(got, i) - component(ideal, i)) / lsb);
+    for (int i = 0; i < 3; ++i)
+        e.max_lsb = std::max(e.max_lsb, std::fabs(component(got, i) - component(ideal, i)) / lsb);
     return e;
 }
 

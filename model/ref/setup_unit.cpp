@@ -133,17 +133,21 @@ SetupUnit setup_unit_for(const LineSetup& setup, const ArithConfig& arith, int c
     const int register_frac = std::max(arith.frac_bits(), arith.cos_frac_bits());
     const int resolved = resolve_guard_bits(guard_bits, arith, counter_bits);
     const std::string at = " at W=" + std::to_string(arith.width) + ", C=" + std::to_string(arith.cos_width) +
-                           " (the set-up unit model holds at most " + std::to_string(cordic::max_frac_bits) + " fraction bits)";
+                           " (the set-up unit model holds at most " + std::to_string(cordic::max_frac_bits) +
+                           " fraction bits)";
     if (resolved < 0 || register_frac + resolved > cordic::max_frac_bits) {
         const std::string range = "[0, " + std::to_string(cordic::max_frac_bits - register_frac) + "]";
         if (guard_bits == setup_auto_guard_bits && resolved < 0)
-            throw FieldError({"setup_guard_bits"}, "setup_guard_bits: no guard bits give the default 1/32 LSB at W=" +
-                             std::to_string(arith.width) + ", C=" + std::to_string(arith.cos_width) +
-                             " (the double inputs' own error is the floor, docs/setup-unit.md); give it a value in " + range);
+            throw FieldError(
+                {"setup_guard_bits"},
+                "setup_guard_bits: no guard bits give the default 1/32 LSB at W=" + std::to_string(arith.width) +
+                    ", C=" + std::to_string(arith.cos_width) +
+                    " (the double inputs' own error is the floor, docs/setup-unit.md); give it a value in " + range);
         if (guard_bits == setup_auto_guard_bits)
-            throw FieldError({"setup_guard_bits"}, "setup_guard_bits: the default (1/32 LSB) needs " + std::to_string(resolved) +
-                             at + "; give it a value in " + range);
-        throw FieldError({"setup_guard_bits"}, "setup_guard_bits must be in " + range + at + ", got " + std::to_string(guard_bits));
+            throw FieldError({"setup_guard_bits"}, "setup_guard_bits: the default (1/32 LSB) needs " +
+                                                       std::to_string(resolved) + at + "; give it a value in " + range);
+        throw FieldError({"setup_guard_bits"},
+                         "setup_guard_bits must be in " + range + at + ", got " + std::to_string(guard_bits));
     }
     return SetupUnit(setup.na, setup.nb, setup.pixels, setup_unit_widths(register_frac, resolved, counter_bits));
 }

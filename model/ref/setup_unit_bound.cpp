@@ -108,7 +108,8 @@ double setup_unit_k_excess_lsb(const SetupUnitWidths& w, int cos_width, double p
 
 double setup_unit_k_phi_min(const SetupUnitWidths& w, int cos_width, double psi_max_rad, double excess_lsb) {
     double lo = 0, hi = half_pi;
-    if (setup_unit_k_excess_lsb(w, cos_width, psi_max_rad, hi) > excess_lsb) return std::numeric_limits<double>::infinity();
+    if (setup_unit_k_excess_lsb(w, cos_width, psi_max_rad, hi) > excess_lsb)
+        return std::numeric_limits<double>::infinity();
     for (int i = 0; i < 200; ++i) {
         const double mid = std::sqrt(lo * hi) > 0 ? std::sqrt(lo * hi) : hi / 1e30;
         (setup_unit_k_excess_lsb(w, cos_width, psi_max_rad, mid) <= excess_lsb ? hi : lo) = mid;

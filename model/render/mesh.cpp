@@ -15,10 +15,8 @@ void Mesh::add_triangle(int a, int b, int c) {
     const ref::Vec3 face = face_cross(*this, a, b, c);
     if (!(ref::norm(face) > 1e-14)) return;
     const ref::Vec3 normals = vertices[a].normal + vertices[b].normal + vertices[c].normal;
-    if (ref::dot(face, normals) < 0)
-        triangles.push_back({a, c, b});
-    else
-        triangles.push_back({a, b, c});
+    if (ref::dot(face, normals) < 0) triangles.push_back({a, c, b});
+    else triangles.push_back({a, b, c});
 }
 
 Mesh tessellate(const SurfaceOfRevolution& surface, int u_segments, int s_segments) {

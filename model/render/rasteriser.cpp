@@ -23,8 +23,9 @@ double lerp(double a, double b, double f) { return a + f * (b - a); }
 ref::Vec3 lerp(ref::Vec3 a, ref::Vec3 b, double f) { return a + f * (b - a); }
 
 EdgePoint along(const EdgePoint& a, const EdgePoint& b, double f) {
-    return {lerp(a.x, b.x, f),           lerp(a.y, b.y, f),           lerp(a.depth, b.depth, f),
-            lerp(a.u, b.u, f),           lerp(a.s, b.s, f),           slerp(a.normal, b.normal, f),
+    return {lerp(a.x, b.x, f),           lerp(a.y, b.y, f),
+            lerp(a.depth, b.depth, f),   lerp(a.u, b.u, f),
+            lerp(a.s, b.s, f),           slerp(a.normal, b.normal, f),
             lerp(a.linear, b.linear, f), lerp(a.gouraud, b.gouraud, f)};
 }
 
@@ -61,10 +62,8 @@ public:
             const EdgePoint on_long = along(v[0], v[2], (y - v[0].y) / (v[2].y - v[0].y));
             const EdgePoint on_short = y < v[1].y ? along(v[0], v[1], (y - v[0].y) / (v[1].y - v[0].y))
                                                   : along(v[1], v[2], (y - v[1].y) / (v[2].y - v[1].y));
-            if (on_long.x < on_short.x)
-                draw_span(row, on_long, on_short);
-            else
-                draw_span(row, on_short, on_long);
+            if (on_long.x < on_short.x) draw_span(row, on_long, on_short);
+            else draw_span(row, on_short, on_long);
         }
     }
 
@@ -85,8 +84,8 @@ private:
         image_.stats.longest_span = std::max(image_.stats.longest_span, n);
         image_.stats.pixels_drawn += n;
         const auto fraction = [&](long long column) { return (column + 0.5 - left.x) / (right.x - left.x); };
-        device_.run(slerp(left.normal, right.normal, fraction(first)), slerp(left.normal, right.normal, fraction(end - 1)),
-                    n, normals_);
+        device_.run(slerp(left.normal, right.normal, fraction(first)),
+                    slerp(left.normal, right.normal, fraction(end - 1)), n, normals_);
         for (long long t = 0; t < n; ++t) {
             const long long column = first + t;
             if (column < 0 || column >= view_.size()) continue;

@@ -32,7 +32,8 @@ void SpanDevice::run(ref::Vec3 na, ref::Vec3 nb, long long n, SpanNormals& out) 
     trace.reserve(static_cast<std::size_t>(n));
     explore::LineMetrics metrics(ideal, arith_.frac_bits(), unused_threshold_shade8, &trace);
     form_->run({setup, ideal}, arith_, metrics);
-    if (static_cast<long long>(trace.size()) != n) throw std::logic_error("form " + form_->name() + " gave a short line");
+    if (static_cast<long long>(trace.size()) != n)
+        throw std::logic_error("form " + form_->name() + " gave a short line");
     for (long long t = 0; t < n; ++t) {
         out.exact.push_back(ideal.vec(t));
         out.device.push_back(ref::decode_normal(trace[static_cast<std::size_t>(t)].code, arith_));

@@ -21,14 +21,16 @@ ref::Vec3 SurfaceOfRevolution::normal(double u, double s) const {
 }
 
 SurfaceOfRevolution make_sphere() {
-    return {"sphere", [](double s) { return ProfilePoint{std::sin(s), -std::cos(s), std::cos(s), std::sin(s)}; }, 0, M_PI};
+    return {"sphere", [](double s) { return ProfilePoint{std::sin(s), -std::cos(s), std::cos(s), std::sin(s)}; }, 0,
+            M_PI};
 }
 
 SurfaceOfRevolution make_torus() {
     constexpr double ring = 0.7, tube = 0.3;
     return {"torus",
             [](double s) {
-                return ProfilePoint{ring + tube * std::cos(s), tube * std::sin(s), -tube * std::sin(s), tube * std::cos(s)};
+                return ProfilePoint{ring + tube * std::cos(s), tube * std::sin(s), -tube * std::sin(s),
+                                    tube * std::cos(s)};
             },
             0, 2 * M_PI};
 }

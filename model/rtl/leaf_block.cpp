@@ -21,7 +21,8 @@ std::optional<LeafBlock> describe_leaf(const sc_core::sc_module& block) {
     if (auto* m = dynamic_cast<const Multiplier*>(&block)) {
         const int w = m->arith().width, c = m->arith().cos_width;
         const bool nearest = m->arith().rounding == ref::Rounding::nearest;
-        return LeafBlock{"multiplier", {{"W", w}, {"C", c}, {"NEAREST", nearest}}, {{"in_1", c}, {"in_2", w + 1}, {"out", w}}};
+        return LeafBlock{
+            "multiplier", {{"W", w}, {"C", c}, {"NEAREST", nearest}}, {{"in_1", c}, {"in_2", w + 1}, {"out", w}}};
     }
     if (auto* mux = dynamic_cast<const Multiplexer*>(&block)) {
         // The bus width is the register's: the multiplexer itself does not know it.
@@ -29,7 +30,8 @@ std::optional<LeafBlock> describe_leaf(const sc_core::sc_module& block) {
         int w = 0;
         for (auto* sibling : parent->get_child_objects())
             if (auto* r = dynamic_cast<const DataRegister*>(sibling)) w = r->width();
-        return LeafBlock{"multiplexer", {{"W", w}, {"ZERO_SELECTS_IN_1", mux->zero_selects_in_1()}},
+        return LeafBlock{"multiplexer",
+                         {{"W", w}, {"ZERO_SELECTS_IN_1", mux->zero_selects_in_1()}},
                          {{"in_1", w}, {"in_2", w}, {"out", w}}};
     }
     if (auto* s = dynamic_cast<const ShiftWiring*>(&block)) {

@@ -27,8 +27,9 @@ void component(std::ostringstream& v, const ref::ArithConfig& arith, int stages)
             v << "    wire signed [" << w + g << ":0] " << pp << " = tap_" << s - 1 << " * $signed({1'b0, cos_q["
               << lo + g - 1 << ':' << lo << "]});\n";
             const int extend = acc - (w + g + 1);  // sign bits up to the accumulator (none when K = 1)
-            const std::string wide = extend > 0 ? "{{" + std::to_string(extend) + "{" + pp + "[" + std::to_string(w + g) + "]}}, " + pp + "}"
-                                                : pp + "[" + std::to_string(acc - 1) + ":0]";
+            const std::string wide =
+                extend > 0 ? "{{" + std::to_string(extend) + "{" + pp + "[" + std::to_string(w + g) + "]}}, " + pp + "}"
+                           : pp + "[" + std::to_string(acc - 1) + ":0]";
             v << "    wire [" << acc - 1 << ":0] " << term << " = " << wide << " << " << lo + 1 << ";\n";
         } else {
             v << "    wire [" << acc - 1 << ":0] " << term << " = " << acc << "'d0;\n";
@@ -40,8 +41,8 @@ void component(std::ostringstream& v, const ref::ArithConfig& arith, int stages)
         } else {
             // The cut keeps bits C-1 .. C+W-2 (modulo 2^W), then adder 1/5/9: + ~N(t-2K) + carry-in.
             v << "    wire [" << acc - 1 << ":0] full = " << before << " + " << term << ";\n";
-            v << "    wire [" << w - 1 << ":0] next = full[" << acc - 1 << ':' << c - 1 << "] + ~tap_" << taps - 1 << " + " << w
-              << "'d" << arith.carry_in << ";\n";
+            v << "    wire [" << w - 1 << ":0] next = full[" << acc - 1 << ':' << c - 1 << "] + ~tap_" << taps - 1
+              << " + " << w << "'d" << arith.carry_in << ";\n";
         }
         lo += g;
     }

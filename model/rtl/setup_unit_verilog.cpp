@@ -116,26 +116,31 @@ std::string setup_unit_verilog(const ref::SetupUnitWidths& w) {
     auto rot = [&](const std::string& x0, const std::string& y0, const std::string& z0) {
         return "cmode <= 0; cx0 <= " + x0 + "; cy0 <= " + y0 + "; cz0 <= " + z0 + ";";
     };
-    p.raw("done <= 0; if (start) begin for (j = 0; j < 3; j = j + 1) begin s[j] <= b[j] + a[j]; d[j] <= b[j] - a[j]; end "
-          "e <= 0; pc <= 1; end");
+    p.raw(
+        "done <= 0; if (start) begin for (j = 0; j < 3; j = j + 1) begin s[j] <= b[j] + a[j]; d[j] <= b[j] - a[j]; end "
+        "e <= 0; pc <= 1; end");
     // K|S|: vectoring, times 1/K, vectoring.
     p.call("cgo", vec("mag(s[0])", "mag(s[1])"), "cdone", "");
     p.call("mgo", "ma <= INVK; mb <= cx;", "mdone", "");
     p.call("cgo", vec("mp >> " + std::to_string(f), "mag(s[2])"), "cdone", "qs <= cx;");
     for (int j = 0; j < 3; ++j)
         p.call("dgo", "dn <= mag(s[" + std::to_string(j) + "]) << " + std::to_string(f) + "; dd <= qs;", "ddone",
-               "sdir[" + std::to_string(j) + "] <= s[" + std::to_string(j) + "][" + std::to_string(wd - 1) + "] ? -dq : dq;");
+               "sdir[" + std::to_string(j) + "] <= s[" + std::to_string(j) + "][" + std::to_string(wd - 1) +
+                   "] ? -dq : dq;");
     const int check_parallel = p.reserve();
     // Block normalisation: D' = D 2^e, one bit a clock, while every |D_i| < 2^(F-1).
     const int normalise = p.next();
-    p.raw("if (mag(d[0]) < HALF && mag(d[1]) < HALF && mag(d[2]) < HALF) begin "
-          "for (j = 0; j < 3; j = j + 1) d[j] <= d[j] <<< 1; e <= e + 1; end else pc <= " + std::to_string(normalise + 1) + ";");
+    p.raw(
+        "if (mag(d[0]) < HALF && mag(d[1]) < HALF && mag(d[2]) < HALF) begin "
+        "for (j = 0; j < 3; j = j + 1) d[j] <= d[j] <<< 1; e <= e + 1; end else pc <= " +
+        std::to_string(normalise + 1) + ";");
     p.call("cgo", vec("mag(d[0])", "mag(d[1])"), "cdone", "");
     p.call("mgo", "ma <= INVK; mb <= cx;", "mdone", "");
     p.call("cgo", vec("mp >> " + std::to_string(f), "mag(d[2])"), "cdone", "qd <= cx; sh <= cx; ek <= 0;");
     for (int j = 0; j < 3; ++j)
         p.call("dgo", "dn <= mag(d[" + std::to_string(j) + "]) << " + std::to_string(f) + "; dd <= qd;", "ddone",
-               "ddir[" + std::to_string(j) + "] <= d[" + std::to_string(j) + "][" + std::to_string(wd - 1) + "] ? -dq : dq;");
+               "ddir[" + std::to_string(j) + "] <= d[" + std::to_string(j) + "][" + std::to_string(wd - 1) +
+                   "] ? -dq : dq;");
     // K|D| = K|D'| 2^-e, one bit a clock.
     const int unshift = p.next();
     p.raw("if (ek != e) begin sh <= sh >>> 1; ek <= ek + 1; end else pc <= " + std::to_string(unshift + 1) + ";");
@@ -144,8 +149,10 @@ std::string setup_unit_verilog(const ref::SetupUnitWidths& w) {
     // Sized literals: 2^(L-1) and 2^L, rounding phi to F bits and phi/2.
     auto power = [&](int e) { return std::to_string(ma + mb + 1) + "'h" + hex(ref::wide_t{1} << e); };
     const int trig = p.next();
-    p.call("cgo", rot("INVK", "0", "(phi_fine + " + power(l - 1) + ") >> " + std::to_string(l)), "cdone", "cos_val <= cx;");
-    p.call("cgo", rot("INVK", "0", "(phi_fine + " + power(l) + ") >> " + std::to_string(l + 1)), "cdone", "sin_val <= cy;");
+    p.call("cgo", rot("INVK", "0", "(phi_fine + " + power(l - 1) + ") >> " + std::to_string(l)), "cdone",
+           "cos_val <= cx;");
+    p.call("cgo", rot("INVK", "0", "(phi_fine + " + power(l) + ") >> " + std::to_string(l + 1)), "cdone",
+           "sin_val <= cy;");
     p.call("mgo", "ma <= t; mb <= phi_fine;", "mdone",
            "theta <= ((mp + " + power(l - 1) + ") >> " + std::to_string(l) + ") - half_psi;");
     for (int j = 0; j < 3; ++j)
@@ -153,16 +160,17 @@ std::string setup_unit_verilog(const ref::SetupUnitWidths& w) {
                "nv[" + std::to_string(j) + "] <= parallel ? a[" + std::to_string(j) + "] : cx;");
     p.raw("done <= 1; pc <= 0;");
     // D quantised to zero: psi = 0, N(t) = N_A; straight to the trigonometry.
-    p.set(check_parallel, "if (d[0] == 0 && d[1] == 0 && d[2] == 0) begin parallel <= 1; half_psi <= 0; phi_fine <= 0; pc <= " +
-                              std::to_string(trig) + "; end else begin parallel <= 0; pc <= " + std::to_string(normalise) +
-                              "; end");
+    p.set(check_parallel,
+          "if (d[0] == 0 && d[1] == 0 && d[2] == 0) begin parallel <= 1; half_psi <= 0; phi_fine <= 0; pc <= " +
+              std::to_string(trig) + "; end else begin parallel <= 0; pc <= " + std::to_string(normalise) + "; end");
     const std::string text = p.text();
 
     v << "module setup_unit(input clk, input rst, input start,\n"
       << "                  input signed [" << wd - 1 << ":0] a0, a1, a2, b0, b1, b2,  // N_A, N_B: F fraction bits\n"
       << "                  input [" << l - 1 << ":0] nm1, t,  // n - 1 and the t of N(t)\n"
       << "                  output reg done, output reg parallel,\n"
-      << "                  output reg signed [" << zw - 1 << ":0] half_psi, output reg [" << qw - 1 << ":0] phi_fine,\n"
+      << "                  output reg signed [" << zw - 1 << ":0] half_psi, output reg [" << qw - 1
+      << ":0] phi_fine,\n"
       << "                  output reg signed [" << wd - 1 << ":0] cos_val, sin_val,\n"
       << "                  output signed [" << wd - 1 << ":0] n0, n1, n2);\n"
       << "  localparam [" << wd - 1 << ":0] INVK = " << wd << "'h" << hex(table.inverse_gain) << ";\n"
@@ -179,7 +187,8 @@ std::string setup_unit_verilog(const ref::SetupUnitWidths& w) {
       << "  reg [" << ew - 1 << ":0] e, ek;\n  reg [" << bits_for(p.next()) - 1 << ":0] pc;\n  integer j;\n"
       << "  reg cgo, cmode, dgo, mgo;\n"
       << "  reg signed [" << wd - 1 << ":0] cx0, cy0;\n  reg signed [" << zw - 1 << ":0] cz0;\n"
-      << "  wire signed [" << wd - 1 << ":0] cx, cy;\n  wire signed [" << zw - 1 << ":0] cz;\n  wire cdone, ddone, mdone;\n"
+      << "  wire signed [" << wd - 1 << ":0] cx, cy;\n  wire signed [" << zw - 1
+      << ":0] cz;\n  wire cdone, ddone, mdone;\n"
       << "  reg [" << dw - 1 << ":0] dn;\n  reg [" << vw - 1 << ":0] dd;\n  wire [" << qw - 1 << ":0] dq;\n"
       << "  reg [" << ma - 1 << ":0] ma;\n  reg [" << mb - 1 << ":0] mb;\n  wire [" << ma + mb - 1 << ":0] mp;\n"
       << "  setup_cordic core(clk, cgo, cmode, cx0, cy0, cz0, cx, cy, cz, cdone);\n"

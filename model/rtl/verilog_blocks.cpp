@@ -32,7 +32,8 @@ module multiplier #(parameter W = 24, parameter C = 24, parameter NEAREST = 1) (
     assign out = rounded[C+W-2:C-1];
 endmodule
 )"},
-    {"shift_wiring", R"(// The x2 wiring in front of multipliers 2, 6, 10: bit i to bit i+1, bit 0 from the grounded net.
+    {"shift_wiring",
+     R"(// The x2 wiring in front of multipliers 2, 6, 10: bit i to bit i+1, bit 0 from the grounded net.
 module shift_wiring #(parameter W = 24) (
     input  wire [W-1:0] in,
     input  wire         bit_0,
@@ -80,7 +81,8 @@ module data_register #(parameter W = 24) (
     assign out = stored;
 endmodule
 )"},
-    {"data_register_inverted", R"(// Register 46 (Fig. 3): as data_register, with the inverted output ~N(t-1) into the adder.
+    {"data_register_inverted",
+     R"(// Register 46 (Fig. 3): as data_register, with the inverted output ~N(t-1) into the adder.
 module data_register_inverted #(parameter W = 24) (
     input  wire [W-1:0] data,
     input  wire         write,
@@ -91,7 +93,8 @@ module data_register_inverted #(parameter W = 24) (
     assign out_n = ~stored;
 endmodule
 )"},
-    {"down_counter", R"(// Counter 14 as cascaded 74193s counting down: parallel load while load_n is low (asynchronous),
+    {"down_counter",
+     R"(// Counter 14 as cascaded 74193s counting down: parallel load while load_n is low (asynchronous),
 // decrement on the rising edge of count_down (net 36), borrow low while the count is 0 and
 // count_down is low.
 module down_counter #(parameter K = 16) (

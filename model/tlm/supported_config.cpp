@@ -10,8 +10,10 @@ std::string unsupported_reason(const DeviceConfig& c) {
     auto add = [&why](const char* text) { why += (why.empty() ? "" : "; ") + std::string(text); };
     if (v.flip_flop_set == FlipFlopSet::grounded)
         add("OP3 --ff-set grounded holds flip-flops 39/41 set: 35 never falls, the device cannot be loaded or stopped");
-    if (v.ff41_data == Ff41Data::inverted_q_of_39) add("OP4 --ff41-d qn: the device runs while idle and stops when started");
-    if (v.mux_select == MuxSelect::text) add("OP5 --mux-select text: loads on 27/28 store the feedback, not pins 16-21");
+    if (v.ff41_data == Ff41Data::inverted_q_of_39)
+        add("OP4 --ff41-d qn: the device runs while idle and stops when started");
+    if (v.mux_select == MuxSelect::text)
+        add("OP5 --mux-select text: loads on 27/28 store the feedback, not pins 16-21");
     if (v.pin27_wiring == Pin27Wiring::claim) add("OP8 --pin27-wiring claim: register 7 is never loaded");
     return why;
 }

@@ -11,7 +11,9 @@ namespace normgen::bench {
 using Json = nlohmann::ordered_json;  // keys stay in the order written
 
 // Bytes that are not UTF-8 (a file name) become U+FFFD rather than an exception.
-std::string json_string(const std::string& text) { return Json(text).dump(-1, ' ', false, Json::error_handler_t::replace); }
+std::string json_string(const std::string& text) {
+    return Json(text).dump(-1, ' ', false, Json::error_handler_t::replace);
+}
 
 std::string json_number(double value) {
     if (!std::isfinite(value)) return "null";

@@ -70,8 +70,7 @@ ChildRun run_self(const std::vector<std::string>& args) {
     close(out[0]);
     int status = 0;
     rusage usage{};
-    while (wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
-    }
+    while (wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {}
     ChildRun run;
     run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     run.max_rss_kb = usage.ru_maxrss;

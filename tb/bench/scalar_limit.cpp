@@ -16,14 +16,16 @@ PlainPass run(const std::vector<PlainLine>& lines, const PlainFormat& f) {
         const std::int64_t c = line.cos_code;
         // N(t+1) = floor((2 cos N(t) + r) / 2^cut) - N(t-1) - 1 + cin, modulo 2^W, sign-extended.
         const auto next = [&](std::int64_t p, std::int64_t n) {
-            const auto v = static_cast<std::uint64_t>((c * (n * 2) + round) >> cut) - static_cast<std::uint64_t>(p) + offset;
+            const auto v =
+                static_cast<std::uint64_t>((c * (n * 2) + round) >> cut) - static_cast<std::uint64_t>(p) + offset;
             return static_cast<std::int64_t>(v << shift) >> shift;
         };
         for (long long k = line.strobes; k > 0; --k) {
             const std::int64_t nx = next(px, cx), ny = next(py, cy), nz = next(pz, cz);
             out.checksum = fold_codes(out.checksum, nx, ny, nz);
             if constexpr (Digest)
-                for (std::int64_t v : {nx, ny, nz}) digest = (digest ^ static_cast<std::uint64_t>(v)) * 1099511628211ULL;
+                for (std::int64_t v : {nx, ny, nz})
+                    digest = (digest ^ static_cast<std::uint64_t>(v)) * 1099511628211ULL;
             px = cx, py = cy, pz = cz;
             cx = nx, cy = ny, cz = nz;
         }

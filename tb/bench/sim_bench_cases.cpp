@@ -17,8 +17,8 @@ namespace normgen::bench {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-using sc_core::sc_time;
 using sc_core::SC_NS;
+using sc_core::sc_time;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -131,7 +131,8 @@ void run_tlm(const CaseRequest& r, const DeviceConfig& config, const std::vector
     out.simulated_ns = sc_core::sc_time_stamp().to_seconds() * 1e9;
     out.digest = digest.value();
     // Bit-exact: the TLM model's normals, in order, against the reference's.
-    out.errors = initiator.bus_errors() + (finished ? 0 : 1) + (digest.value() == reference_pass(config, lines).second ? 0 : 1);
+    out.errors =
+        initiator.bus_errors() + (finished ? 0 : 1) + (digest.value() == reference_pass(config, lines).second ? 0 : 1);
 }
 
 void run_pin(const CaseRequest& r, const DeviceConfig& config, const std::vector<ref::LineSetup>& lines,
@@ -183,7 +184,8 @@ void run_pin(const CaseRequest& r, const DeviceConfig& config, const std::vector
 }  // namespace
 
 const std::vector<std::string>& case_names() {
-    static const std::vector<std::string> names{"limit", "native", "tlm", "tlm_qk", "pin", "pin_vcd", "pin_delays", "rtl"};
+    static const std::vector<std::string> names{"limit", "native",  "tlm",        "tlm_qk",
+                                                "pin",   "pin_vcd", "pin_delays", "rtl"};
     return names;
 }
 
@@ -192,14 +194,10 @@ CaseResult run_case(const CaseRequest& r) {
     const std::vector<ref::LineSetup> lines = seeded_lines(config, r.lines, r.pixels, r.seed);
     CaseResult out;
     out.expected_normals = expected_normals(config, lines);
-    if (r.name == "limit")
-        run_limit(r, config, lines, out);
-    else if (r.name == "native")
-        run_native(r, config, lines, out);
-    else if (r.name == "tlm" || r.name == "tlm_qk")
-        run_tlm(r, config, lines, out);
-    else
-        run_pin(r, config, lines, out);
+    if (r.name == "limit") run_limit(r, config, lines, out);
+    else if (r.name == "native") run_native(r, config, lines, out);
+    else if (r.name == "tlm" || r.name == "tlm_qk") run_tlm(r, config, lines, out);
+    else run_pin(r, config, lines, out);
     if (out.normals != out.expected_normals) ++out.errors;
     out.normals_per_s = out.run_s > 0 ? static_cast<double>(out.normals) / out.run_s : 0;
     return out;

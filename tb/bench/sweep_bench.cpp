@@ -126,7 +126,9 @@ int main(int argc, char** argv) {
         if (!same_summary(results[k].summary, scalar_results[k].summary)) ++disagreements;
     const LaneIsa isa = best_lane_isa();
     std::printf("lane engine (%s) against the scalar engine: %s\n",
-                isa == LaneIsa::avx512 ? "AVX-512" : isa == LaneIsa::avx2 ? "AVX2" : "SSE2",
+                isa == LaneIsa::avx512 ? "AVX-512"
+                : isa == LaneIsa::avx2 ? "AVX2"
+                                       : "SSE2",
                 disagreements == 0 ? "every summary equal" : "DIFFERENT");
 
     const Rate engine = normals_per_second(seconds, [&] {
@@ -143,10 +145,11 @@ int main(int argc, char** argv) {
             for (const auto& line : lines) sink += baseline_point(line, point).sum_angle2;
         return sink >= 0 ? per_pass : 0;
     });
-    std::printf("patent, 1 thread: sweep engine %.3g normals/s (lanes; %.3g per CPU s), %.3g (one point at a time; %.3g "
-                "per CPU s; lanes %.2fx), baseline (reference API) %.3g normals/s, ratio %.1f\n",
-                engine.wall, engine.cpu, scalar.wall, scalar.cpu, engine.cpu / scalar.cpu, baseline.wall,
-                engine.wall / baseline.wall);
+    std::printf(
+        "patent, 1 thread: sweep engine %.3g normals/s (lanes; %.3g per CPU s), %.3g (one point at a time; %.3g "
+        "per CPU s; lanes %.2fx), baseline (reference API) %.3g normals/s, ratio %.1f\n",
+        engine.wall, engine.cpu, scalar.wall, scalar.cpu, engine.cpu / scalar.cpu, baseline.wall,
+        engine.wall / baseline.wall);
 
     SweepGrid accurate = patent_grid();
     accurate.widths = {26, 27, 28, 29};
@@ -160,10 +163,11 @@ int main(int argc, char** argv) {
         run_sweep(lines, accurate_points, scalar_engine);
         return normals_of(lines, accurate_points.size());
     });
-    std::printf("patent, 1 thread, accurate configurations only (W, C 26..29, errors < 0.6 degrees): %.3g normals/s "
-                "(lanes; %.3g per CPU s), %.3g (one point at a time; %.3g per CPU s; lanes %.2fx)\n",
-                accurate_rate.wall, accurate_rate.cpu, accurate_scalar.wall, accurate_scalar.cpu,
-                accurate_rate.cpu / accurate_scalar.cpu);
+    std::printf(
+        "patent, 1 thread, accurate configurations only (W, C 26..29, errors < 0.6 degrees): %.3g normals/s "
+        "(lanes; %.3g per CPU s), %.3g (one point at a time; %.3g per CPU s; lanes %.2fx)\n",
+        accurate_rate.wall, accurate_rate.cpu, accurate_scalar.wall, accurate_scalar.cpu,
+        accurate_rate.cpu / accurate_scalar.cpu);
 
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     SweepOptions all_cores;
@@ -188,8 +192,9 @@ int main(int argc, char** argv) {
         run_sweep(cold_lines, cold_points, one_thread);
         return normals_of(cold_lines, cold_points.size());
     });
-    std::printf("patent, 1 thread, one configuration per line (slerp table not shared): %.3g normals/s (%.3g per CPU s)\n",
-                cold_rate.wall, cold_rate.cpu);
+    std::printf(
+        "patent, 1 thread, one configuration per line (slerp table not shared): %.3g normals/s (%.3g per CPU s)\n",
+        cold_rate.wall, cold_rate.cpu);
 
     for (const char* name : {"reinsch", "restart:16", "lyon", "deering:256", "linear-renorm", "slerp"}) {
         SweepGrid g = patent_grid();

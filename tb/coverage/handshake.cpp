@@ -22,13 +22,15 @@ Covergroup make_handshake() {
         .value("strobe_fall_after_busy", transition(strobe_idle, idle))
         // 34 rising while 35 is low or falling (what the handshake checker reports as strobe-while-idle),
         // and 35 rising while 34 is still high from a line a reset ended.
-        .bin("strobe_while_idle",
-             [](double t) { return t == transition(idle, strobe_idle) || t == transition(busy, strobe_idle); },
-             BinKind::illegal)
+        .bin(
+            "strobe_while_idle",
+            [](double t) { return t == transition(idle, strobe_idle) || t == transition(busy, strobe_idle); },
+            BinKind::illegal)
         .value("strobe_with_busy_rise", transition(idle, strobe), BinKind::illegal)
-        .bin("busy_rise_during_strobe",
-             [](double t) { return t == transition(strobe_idle, busy) || t == transition(strobe_idle, strobe); },
-             BinKind::illegal);
+        .bin(
+            "busy_rise_during_strobe",
+            [](double t) { return t == transition(strobe_idle, busy) || t == transition(strobe_idle, strobe); },
+            BinKind::illegal);
     g.coverpoint("busy_fall")
         .value("without_strobe", static_cast<double>(BusyFall::without_strobe), BinKind::illegal)
         .value("after_last_strobe", static_cast<double>(BusyFall::after_last_strobe))

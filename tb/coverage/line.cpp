@@ -35,10 +35,10 @@ void sample_line(const ref::LineSetup& s, std::optional<long long> max_pixels) {
     const double psi_deg = s.parallel ? 0.0 : s.psi * 180.0 / M_PI;
     Covergroup& g = model().line;
     if (max_pixels)
-        g.sample({{"psi", psi_deg}, {"span", static_cast<double>(s.pixels)},
+        g.sample({{"psi", psi_deg},
+                  {"span", static_cast<double>(s.pixels)},
                   {"counter_max", s.pixels == *max_pixels ? 1.0 : 0.0}});
-    else
-        g.sample({{"psi", psi_deg}, {"span", static_cast<double>(s.pixels)}});
+    else g.sample({{"psi", psi_deg}, {"span", static_cast<double>(s.pixels)}});
 }
 
 }  // namespace normgen::coverage

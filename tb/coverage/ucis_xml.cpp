@@ -76,11 +76,11 @@ void write_group(std::ostream& o, const Covergroup& g) {
 void write_ucis(const Model& model, std::ostream& o, const std::string& test_name) {
     const std::string date = now_iso();
     o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<UCIS xmlns:ucis=\"http://www.w3.org/2001/XMLSchema-instance\" writtenBy=\"normgen\" writtenTime=\""
-      << date << "\" ucisVersion=\"1.0\">\n"
+      << "<UCIS xmlns:ucis=\"http://www.w3.org/2001/XMLSchema-instance\" writtenBy=\"normgen\" writtenTime=\"" << date
+      << "\" ucisVersion=\"1.0\">\n"
       << "  <sourceFiles fileName=\"__null__file__\" id=\"1\"/>\n"
-      << "  <historyNodes historyNodeId=\"0\" logicalName=\"" << escaped(test_name)
-      << "\" kind=\"1\" testStatus=\"" << (model.passed ? "true" : "false") << "\" cmd=\"" << escaped(test_name) << "\" date=\"" << date
+      << "  <historyNodes historyNodeId=\"0\" logicalName=\"" << escaped(test_name) << "\" kind=\"1\" testStatus=\""
+      << (model.passed ? "true" : "false") << "\" cmd=\"" << escaped(test_name) << "\" date=\"" << date
       << "\" toolCategory=\"UCIS:simulator\" ucisVersion=\"1.0\" vendorId=\"normgen\" vendorTool=\"normgen\""
          " vendorToolVersion=\"1\"/>\n"
       << "  <instanceCoverages name=\"normgen_tb\" key=\"0\" instanceId=\"0\" moduleName=\"normgen_tb\">\n"

@@ -31,7 +31,8 @@ std::string random_suffix() {
 AtomicFile::AtomicFile(OutputTarget target) : target_(std::move(target)) {
     if (target_.special) {
         // `-` shares fd 1's file offset with std::cout (a new open of /dev/stdout would not).
-        fd_ = target_.path == "-" ? fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 0) : open(target_.path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+        fd_ = target_.path == "-" ? fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 0)
+                                  : open(target_.path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
         if (fd_ < 0) fail("cannot write '" + target_.path + "'", errno);
     } else {
         const std::string dir = directory_of(target_.resolved);

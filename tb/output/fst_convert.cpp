@@ -12,9 +12,7 @@
 
 namespace normgen::output {
 
-bool is_fst_path(const std::string& path) {
-    return path.size() > 4 && path.compare(path.size() - 4, 4, ".fst") == 0;
-}
+bool is_fst_path(const std::string& path) { return path.size() > 4 && path.compare(path.size() - 4, 4, ".fst") == 0; }
 
 std::string find_vcd2fst(const std::string& option) {
     const char* path = std::getenv("PATH");
@@ -26,7 +24,8 @@ std::string find_vcd2fst(const std::string& option) {
         if (access(candidate.c_str(), X_OK) == 0) return candidate;
         begin = end + 1;
     }
-    throw InputError(option + " FILE.fst needs GTKWave's vcd2fst, which is not on PATH (tools/setup.sh installs "
+    throw InputError(option +
+                     " FILE.fst needs GTKWave's vcd2fst, which is not on PATH (tools/setup.sh installs "
                      "the Debian package gtkwave); or give a FILE.vcd");
 }
 

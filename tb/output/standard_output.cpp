@@ -18,7 +18,8 @@ void finish_standard_output() {
     const int error = errno;
     if (flushed && std::cout && !std::ferror(stdout)) return;
     std::clearerr(stdout);
-    throw InputError(std::string("cannot write standard output") + (error ? std::string(": ") + std::strerror(error) : ""));
+    throw InputError(std::string("cannot write standard output") +
+                     (error ? std::string(": ") + std::strerror(error) : ""));
 }
 
 void finish_standard_output(const char* what) {

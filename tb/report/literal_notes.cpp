@@ -8,8 +8,9 @@ void print_literal_notes(std::ostream& out, const DeviceConfig& c) {
     if (c.arith.carry_in == 0)
         note("OP1 carry-in 0: each adder computes B - A - 1, one LSB short per step; the error grows along the line");
     if (v.flip_flop_set == FlipFlopSet::grounded)
-        note("OP3 S inputs of flip-flops 39/41 grounded: active-low S holds both set, so 35 stays 1, 34 strobes "
-             "every clock and the device can neither be loaded nor stopped");
+        note(
+            "OP3 S inputs of flip-flops 39/41 grounded: active-low S holds both set, so 35 stays 1, 34 strobes "
+            "every clock and the device can neither be loaded nor stopped");
     if (v.ff41_data == Ff41Data::inverted_q_of_39)
         note("OP4 D of 41 from /Q of 39: the device runs while idle and stops when started");
     if (v.mux_select == MuxSelect::text)

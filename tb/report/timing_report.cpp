@@ -52,7 +52,8 @@ void print_op10(std::ostream& out, const std::vector<tb::Op10Capture>& captures,
         return;
     }
     out << "  OP10 race (35 falls on the clock edge of the last rising edge of 36), measured";
-    if (windowed) out << " (" << windowed << " set-up/hold windows it opens are not violations: the write is the line's last)";
+    if (windowed)
+        out << " (" << windowed << " set-up/hold windows it opens are not violations: the write is the line's last)";
     out << ":\n";
     for (const auto& [reg, s] : groups) {
         out << "    " << register_group(reg) << ':';
@@ -70,7 +71,8 @@ void print_op10(std::ostream& out, const std::vector<tb::Op10Capture>& captures,
         }
         out << '\n';
     }
-    if (by_reset) out << "    (" << by_reset << " further register writes raced a reset on 33 that ended a line early)\n";
+    if (by_reset)
+        out << "    (" << by_reset << " further register writes raced a reset on 33 that ended a line early)\n";
 }
 }  // namespace
 
@@ -91,10 +93,8 @@ void print_timing(std::ostream& out, const TimingFindings& findings) {
         for (const auto& p : findings.paths) out << "    " << tb::describe(p) << '\n';
         out << "  minimum clock period for these delays: " << min_period << " ns\n";
     }
-    if (findings.watches_registers)
-        print_op10(out, findings.op10, e.warnings("op10-race"));
-    else
-        out << "  OP10 race: not watched (no inner nets: registers 46/49 are inside the Verilated device)\n";
+    if (findings.watches_registers) print_op10(out, findings.op10, e.warnings("op10-race"));
+    else out << "  OP10 race: not watched (no inner nets: registers 46/49 are inside the Verilated device)\n";
 }
 
 }  // namespace normgen::report

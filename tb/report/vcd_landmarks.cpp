@@ -22,7 +22,8 @@ std::uint64_t ps_per_unit(const std::string& text) {
         unit = text.substr(digits);
         unit = unit.substr(0, unit.find_first_of(" \t\n"));
     }
-    static const std::map<std::string, std::uint64_t> units{{"ps", 1}, {"ns", 1000}, {"us", 1000000}, {"ms", 1000000000}};
+    static const std::map<std::string, std::uint64_t> units{
+        {"ps", 1}, {"ns", 1000}, {"us", 1000000}, {"ms", 1000000000}};
     const auto it = units.find(unit);
     return it == units.end() ? 0 : count * it->second;
 }
@@ -55,12 +56,9 @@ FirstLine first_line_landmarks(std::istream& vcd) {
             if (name == "pin_27_write_n0" || name == "pin_28_write_n1" || name == "pin_29_write_cos" ||
                 name == "pin_30_load_n")
                 pins[id] = Pin::load;
-            else if (name == "pin_31_start_n")
-                pins[id] = Pin::start;
-            else if (name == "pin_34_valid")
-                pins[id] = Pin::strobe;
-            else if (name == "pin_35_busy")
-                pins[id] = Pin::busy;
+            else if (name == "pin_31_start_n") pins[id] = Pin::start;
+            else if (name == "pin_34_valid") pins[id] = Pin::strobe;
+            else if (name == "pin_35_busy") pins[id] = Pin::busy;
         }
     }
     if (pins.empty()) return found;
@@ -79,22 +77,22 @@ FirstLine first_line_landmarks(std::istream& vcd) {
         if (it == pins.end()) continue;
         const bool high = word[0] == '1';
         switch (it->second) {
-        case Pin::load:
-            if (now > 0 && !found.first_load_ps) found.first_load_ps = now;
-            break;
-        case Pin::start:
-            if (now > 0 && !high && !found.start_ps) found.start_ps = now;
-            break;
-        case Pin::strobe:
-            if (high && busy) found.strobes_ps.push_back(now);
-            break;
-        case Pin::busy:
-            if (high) busy = true;
-            if (!high && busy) {
-                found.busy_fall_ps = now;
-                return found;
-            }
-            break;
+            case Pin::load:
+                if (now > 0 && !found.first_load_ps) found.first_load_ps = now;
+                break;
+            case Pin::start:
+                if (now > 0 && !high && !found.start_ps) found.start_ps = now;
+                break;
+            case Pin::strobe:
+                if (high && busy) found.strobes_ps.push_back(now);
+                break;
+            case Pin::busy:
+                if (high) busy = true;
+                if (!high && busy) {
+                    found.busy_fall_ps = now;
+                    return found;
+                }
+                break;
         }
     }
     return found;

@@ -24,8 +24,8 @@ std::string TimingViolation::message() const {
            " the edge at " + edge_time.to_string();
 }
 
-WindowCheck::WindowCheck(std::string where, const sc_core::sc_signal_in_if<bool>& edge,
-                         std::vector<WatchedSignal> data, const TimingLimits& limits, ViolationSink sink)
+WindowCheck::WindowCheck(std::string where, const sc_core::sc_signal_in_if<bool>& edge, std::vector<WatchedSignal> data,
+                         const TimingLimits& limits, ViolationSink sink)
     : where_(std::move(where)), data_(std::move(data)), limits_(limits), sink_(std::move(sink)) {
     spawn_watcher([this] { on_edge(); }, edge.posedge_event(), "window_edge");
     for (std::size_t i = 0; i < data_.size(); ++i)
@@ -45,10 +45,8 @@ void WindowCheck::on_edge() {
     edge_delta_ = sc_core::sc_delta_count();
     if (!last_change_) return;
     // Changes seen so far are at most in this delta cycle: at this instant, they are a race.
-    if (last_change_->time == now)
-        report("race", last_change_->index, now);
-    else if (now - last_change_->time < limits_.setup)
-        report("setup", last_change_->index, last_change_->time);
+    if (last_change_->time == now) report("race", last_change_->index, now);
+    else if (now - last_change_->time < limits_.setup) report("setup", last_change_->index, last_change_->time);
 }
 
 void WindowCheck::on_data(std::size_t index) {
@@ -56,10 +54,8 @@ void WindowCheck::on_data(std::size_t index) {
     if (now == sc_core::SC_ZERO_TIME) return;
     last_change_ = Change{now, index};
     if (!edge_time_) return;
-    if (now == *edge_time_ && sc_core::sc_delta_count() == edge_delta_)
-        report("race", index, now);
-    else if (now - *edge_time_ < limits_.hold)
-        report("hold", index, now);
+    if (now == *edge_time_ && sc_core::sc_delta_count() == edge_delta_) report("race", index, now);
+    else if (now - *edge_time_ < limits_.hold) report("hold", index, now);
 }
 
 PulseCheck::PulseCheck(std::string name, const sc_core::sc_signal_in_if<bool>& wire, sc_time min_pulse,

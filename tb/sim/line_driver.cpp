@@ -19,8 +19,8 @@ LineDriver::LineDriver(sc_core::sc_module_name name, sc_time clock_period, const
 
 void LineDriver::idle_levels() {
     // Strobes rest high: AND 45/48 pass net 36 to the registers only while 27/28 are high.
-    for (pin::WireOut* p : {&pin_27_write_n0, &pin_28_write_n1, &pin_29_write_cos, &pin_30_load_n,
-                            &pin_31_start_n, &pin_33_reset_n})
+    for (pin::WireOut* p :
+         {&pin_27_write_n0, &pin_28_write_n1, &pin_29_write_cos, &pin_30_load_n, &pin_31_start_n, &pin_33_reset_n})
         p->write(true);
 }
 
@@ -73,9 +73,7 @@ bool LineDriver::await_strobes(long long count, long long strobes_before) {
 void LineDriver::misuse_mid_line(const LineJob& job) {
     wait(period_ / 4);  // into the strobe's high phase, away from the clock edges
     switch (job.misuse) {
-        case Misuse::start_while_busy:
-            low_pulse(pin_31_start_n);
-            break;
+        case Misuse::start_while_busy: low_pulse(pin_31_start_n); break;
         case Misuse::load_while_busy:
             low_pulse(pin_27_write_n0);
             low_pulse(pin_28_write_n1);
@@ -87,11 +85,8 @@ void LineDriver::misuse_mid_line(const LineJob& job) {
                 clock_->start();
             }
             break;
-        case Misuse::load_held_low:
-            pin_30_load_n.write(false);
-            break;
-        default:
-            break;
+        case Misuse::load_held_low: pin_30_load_n.write(false); break;
+        default: break;
     }
 }
 
@@ -134,10 +129,8 @@ void LineDriver::run() {
     for (const LineJob& job : jobs_) {
         if (pin_35_busy.read() && !wait_for(false, 2 * period_))
             errors_.error("load-while-busy", "35 = 1 when the next line is loaded");
-        if (job.misuse == Misuse::overlapping_writes)
-            load_overlapping(job);
-        else if (job.misuse != Misuse::start_without_load)
-            load(job);
+        if (job.misuse == Misuse::overlapping_writes) load_overlapping(job);
+        else if (job.misuse != Misuse::start_without_load) load(job);
         for (LineListener* l : listeners_) l->begin_line(job);
         const long long busy_rises_before = busy_rises_, strobes_before = strobes_;
         low_pulse(pin_31_start_n);

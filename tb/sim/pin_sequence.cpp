@@ -23,7 +23,8 @@ void put_line_data(pin::DriverPorts& pins, const ref::LineSetup& line) {
 void load_line(pin::DriverPorts& pins, const ref::LineSetup& line, const DriverTiming& timing) {
     put_line_data(pins, line);
     sc_core::wait(timing.setup);
-    for (pin::WireOut* strobe : {&pins.pin_27_write_n0, &pins.pin_28_write_n1, &pins.pin_29_write_cos, &pins.pin_30_load_n})
+    for (pin::WireOut* strobe :
+         {&pins.pin_27_write_n0, &pins.pin_28_write_n1, &pins.pin_29_write_cos, &pins.pin_30_load_n})
         low_pulse(*strobe, timing);
 }
 

@@ -46,8 +46,9 @@ void ProtocolChecker::on_load() {
 void ProtocolChecker::on_start() {
     if (pin_35_busy.read()) return;  // start-while-busy: the handshake checker's finding
     if (!loaded_)
-        errors_.error("start-without-load", "Start on 31 at " + now() +
-                                                " with no load on 30 since the last line: counter 14 runs from what it holds");
+        errors_.error(
+            "start-without-load",
+            "Start on 31 at " + now() + " with no load on 30 since the last line: counter 14 runs from what it holds");
     loaded_ = false;
 }
 
@@ -61,7 +62,8 @@ void ProtocolChecker::on_clock() {
 }
 
 void ProtocolChecker::on_reset() {
-    if (pin_35_busy.read()) errors_.warning("reset-while-busy", "33 fell at " + now() + " while 35 = 1: the line is abandoned");
+    if (pin_35_busy.read())
+        errors_.warning("reset-while-busy", "33 fell at " + now() + " while 35 = 1: the line is abandoned");
     loaded_ = false;
 }
 

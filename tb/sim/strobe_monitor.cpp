@@ -4,8 +4,7 @@
 
 namespace normgen::tb {
 
-StrobeMonitor::StrobeMonitor(sc_core::sc_module_name name)
-    : sc_module(name) {
+StrobeMonitor::StrobeMonitor(sc_core::sc_module_name name) : sc_module(name) {
     pin::spawn_method(*this, &StrobeMonitor::sample, "sample", {pin_34_valid.pos()}, pin::FirstRun::on_trigger);
 }
 

@@ -30,8 +30,8 @@ std::vector<TimingPath> clocked_paths(const pin::DelayProfile& d, sc_core::sc_ti
         paths.push_back({std::move(name), std::move(blocks), delay, budget, (delay - fixed) / delay_per_p});
     };
     add("write edge of 36 -> pins 24-26 settled at the strobe on 34",
-        "32 fall, AND 42, inverter 43, AND 48, register 49, x2 wiring, multiplier, adder; set-up", 3 * g + r + m + a + su,
-        p / 2 + g, 0.5, g);
+        "32 fall, AND 42, inverter 43, AND 48, register 49, x2 wiring, multiplier, adder; set-up",
+        3 * g + r + m + a + su, p / 2 + g, 0.5, g);
     add("write edge of 36 -> register 49 data (mux 47) at the next write edge",
         "register 49, x2 wiring, multiplier, adder, mux 47; set-up", r + m + a + mux + su, p, 1, 0);
     add("write edge of 36 -> register 46 data (mux 44) at the next write edge", "register 49, mux 44; set-up",

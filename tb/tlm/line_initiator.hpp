@@ -77,10 +77,8 @@ private:
     void read_words(TlmLineOutcome& out);
     void read_blocks(std::uint32_t count, TlmLineOutcome& out);
     void keep(const TlmNormal* n, std::size_t count, TlmLineOutcome& out) {  // to the sink, or into the outcome
-        if (sink_)
-            sink_(n, count);
-        else
-            out.normals.insert(out.normals.end(), n, n + count);
+        if (sink_) sink_(n, count);
+        else out.normals.insert(out.normals.end(), n, n + count);
     }
     std::uint32_t read(std::uint32_t address);
     tlm::tlm_response_status write(std::uint32_t address, std::uint32_t value);

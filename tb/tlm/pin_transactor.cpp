@@ -15,8 +15,11 @@ PinTransactor::PinTransactor(sc_core::sc_module_name name, const DeviceConfig& c
                              const tlm_model::SequenceTiming& timing, std::uint64_t fifo_depth)
     : RegisterTarget(name, config, fifo_depth),
       pins_("net_"),
-      device_("device", config), clock_("clock_32", clock_period), monitor_("monitor"),
-      timeline_(clock_period), sequence_(timing) {
+      device_("device", config),
+      clock_("clock_32", clock_period),
+      monitor_("monitor"),
+      timeline_(clock_period),
+      sequence_(timing) {
     timing_.setup = timing.setup;
     timing_.pulse = timing.pulse;
     timing_.hold = timing.hold;
@@ -39,9 +42,9 @@ void PinTransactor::synchronise(sc_time& delay) {
 
 tlm::tlm_response_status PinTransactor::start_line(const ref::LineSetup& line, sc_time&) {
     const DeviceConfig& c = config();
-    const tlm_model::LineTimes expected = tlm_model::line_times(
-        sc_time_stamp(), sequence_, c.variant.start_edge, timeline_,
-        tlm_model::strobes_for_count(static_cast<std::uint64_t>(line.counter), c.counter_width));
+    const tlm_model::LineTimes expected =
+        tlm_model::line_times(sc_time_stamp(), sequence_, c.variant.start_edge, timeline_,
+                              tlm_model::strobes_for_count(static_cast<std::uint64_t>(line.counter), c.counter_width));
     deadline_ = expected.busy_fall + static_cast<double>(deadline_margin_cycles) * timeline_.cycle();
     line_active_ = true;  // before the pulses: a fast clock may end the line within Start's hold
     load_line(*this, line, timing_);
@@ -62,8 +65,9 @@ bool PinTransactor::wait_before_deadline(const Events& events) {
         wait(deadline_ - now, events);
         if (sc_time_stamp() < deadline_) return true;
     }
-    SC_REPORT_ERROR("normgen/transactor", ("35 did not fall by " + deadline_.to_string() +
-                                           ": the pin-level device never ended the line").c_str());
+    SC_REPORT_ERROR(
+        "normgen/transactor",
+        ("35 did not fall by " + deadline_.to_string() + ": the pin-level device never ended the line").c_str());
     timed_out_ = true;
     line_active_ = false;
     return false;

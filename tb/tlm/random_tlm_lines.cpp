@@ -27,8 +27,8 @@ std::vector<TlmLine> random_tlm_lines(const DeviceConfig& config, const RandomLi
     const tlm_model::ClockTimeline clock(clock_period);
     const long long max_pixels = std::min(o.max_pixels, config.max_pixels());
     // Offsets of START that put Start's active edge on a falling (index 0) or rising (1) clock edge.
-    const tlm_model::LineTimes at_zero = tlm_model::line_times(sc_core::SC_ZERO_TIME, timing, config.variant.start_edge,
-                                                               clock, 1);
+    const tlm_model::LineTimes at_zero =
+        tlm_model::line_times(sc_core::SC_ZERO_TIME, timing, config.variant.start_edge, clock, 1);
     const sc_time::value_type cycle = clock.cycle().value(), lead = at_zero.start_edge.value() % cycle;
     const sc_time edge_phase[2] = {sc_time::from_value((cycle - lead) % cycle),
                                    sc_time::from_value((cycle - lead + clock.half().value()) % cycle)};
@@ -37,7 +37,8 @@ std::vector<TlmLine> random_tlm_lines(const DeviceConfig& config, const RandomLi
         const ref::Vec3 na = random_unit(rng);
         ref::Vec3 nb = random_unit(rng);
         if (k % 4 == 3) nb = na + 0.01 * unit(rng) * random_unit(rng);
-        const double log_n = std::log(double(o.min_pixels)) + unit(rng) * std::log(double(max_pixels) / double(o.min_pixels));
+        const double log_n =
+            std::log(double(o.min_pixels)) + unit(rng) * std::log(double(max_pixels) / double(o.min_pixels));
         const long long n = std::min(max_pixels, std::max(o.min_pixels, std::llround(std::exp(log_n))));
         TlmLine line{ref::setup_line(na, nb, n, config), {}, {}, {}, {}};
         switch (std::uniform_int_distribution<int>(0, 3)(rng)) {

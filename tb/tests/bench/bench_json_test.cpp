@@ -19,8 +19,11 @@ TEST(BenchJson, ControlCharactersAreEscaped) {
 }
 
 TEST(BenchJson, FieldsRoundTripInOrder) {
-    const Fields written = {{"case", json_string("pin")}, {"run_s", json_number(0.123456789)}, {"lines", "1000"},
-                            {"digest", "null"}, {"ratio", json_number(1e-12)}};
+    const Fields written = {{"case", json_string("pin")},
+                            {"run_s", json_number(0.123456789)},
+                            {"lines", "1000"},
+                            {"digest", "null"},
+                            {"ratio", json_number(1e-12)}};
     const Fields read = parse_flat_json("child says: " + to_json(written));
     EXPECT_EQ(read, written);
     EXPECT_DOUBLE_EQ(*number(read, "run_s"), 0.123456789);

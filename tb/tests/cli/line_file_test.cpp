@@ -36,7 +36,8 @@ TEST(LineFile, RefComputesEveryLineAsItsOwnRunWould) {
     const auto first = run_normgen("ref --rows 0 --pixels 40 --na 0,0,1 --nb 1,0,0");
     EXPECT_EQ(accuracy_of(r.out), accuracy_of(first.out));
     // The second line's row of the table carries the max shade and register errors its own run reports.
-    const auto second = run_normgen("ref --rows 0 --pixels 40 --na 0.57677,0.577543,0.577737 --nb 0.628907,0.521951,0.576232");
+    const auto second =
+        run_normgen("ref --rows 0 --pixels 40 --na 0.57677,0.577543,0.577737 --nb 0.628907,0.521951,0.576232");
     std::smatch own_shade, own_lsb, row;
     const std::string own_accuracy = accuracy_of(second.out);
     ASSERT_TRUE(std::regex_search(own_accuracy, own_shade, std::regex("max ([0-9.e+-]+) shade LSB")));

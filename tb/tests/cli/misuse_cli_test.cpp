@@ -22,7 +22,8 @@ TEST(MisuseCli, ErrorsFailTheRunAndNameTheFinding) {
     expect_run("--misuse start-while-busy", 1, {"normgen/handshake: start-while-busy", "strobes per line 28 28"});
     expect_run("--misuse load-while-busy --misuse-after 3", 1,
                {"normgen/protocol: load-while-busy: write strobe 27", "normgen/scoreboard: mismatch"});
-    expect_run("--misuse clock-stopped --stop-cycles 5", 1, {"normgen/protocol: clock-stopped", "strobes per line 28 28"});
+    expect_run("--misuse clock-stopped --stop-cycles 5", 1,
+               {"normgen/protocol: clock-stopped", "strobes per line 28 28"});
     expect_run("--misuse load-held-low", 1, {"normgen/protocol: load-held-low", "normgen/driver: stuck-busy"});
     expect_run("--misuse start-without-load --counter-width 6", 1,
                {"normgen/protocol: start-without-load", "strobes per line 28 64 28"});
@@ -42,7 +43,8 @@ TEST(MisuseCli, BadMisuseOptionsExitTwo) {
         {"--misuse start-while-busy --stop-cycles 3", "--stop-cycles applies to --misuse clock-stopped only"},
         {"--misuse clock-stopped --stop-cycles 1", "--stop-cycles must be an integer in [2, 1000000], got 1"},
         {"--misuse reset-mid-line --reset-after 3", "--reset-after and --misuse exclude each other"},
-        {"--misuse start-without-load --counter-width 24", "--misuse start-without-load needs --counter-width at most 22"},
+        {"--misuse start-without-load --counter-width 24",
+         "--misuse start-without-load needs --counter-width at most 22"},
         {"--misuse load-held-low --model tlm", "--misuse applies to --model pin only"},
     };
     for (const auto& [args, message] : cases) {

@@ -83,10 +83,11 @@ TEST(OverflowReport, NamesThePixelAndTheBlockInTheReportAndTheCsv) {
     EXPECT_TRUE(harmless_wrap) << "a product wrap the adder undoes is reported too";
     EXPECT_TRUE(rows[0].blocks.empty() && rows[1].blocks.empty()) << "the loaded N(0), N(1) never wrap";
 
-    const std::string first = "first at pixel t=" + std::to_string(first_wrap->t) + " (" + with_commas(first_wrap->blocks) + ")";
+    const std::string first =
+        "first at pixel t=" + std::to_string(first_wrap->t) + " (" + with_commas(first_wrap->blocks) + ")";
     EXPECT_NE(r.out.find(first), std::string::npos) << first << "\n" << r.out;
-    const std::string warning =
-        "overflow: pixel t=" + std::to_string(first_wrong->t) + ": " + with_commas(first_wrong->blocks) + " wrapped at W=8";
+    const std::string warning = "overflow: pixel t=" + std::to_string(first_wrong->t) + ": " +
+                                with_commas(first_wrong->blocks) + " wrapped at W=8";
     EXPECT_NE(r.err.find(warning), std::string::npos) << warning;  // findings are on stderr
     EXPECT_NE(r.out.find("OVERFLOW " + with_commas(first_wrong->blocks)), std::string::npos)
         << "the printed rows mark the wrong normal with its blocks";

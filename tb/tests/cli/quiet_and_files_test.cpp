@@ -32,8 +32,8 @@ TEST(Quiet, DropsTheReportAndKeepsErrorsAndExitCodes) {
     const auto bad = run_normgen("run --width 5 --quiet");
     EXPECT_EQ(bad.exit_code, 2);
     EXPECT_EQ(bad.err, "normgen run: error: --width must be an integer in [6, 48], got 5\n");
-    for (const char* command : {"ref --pixels 8 --quiet", "compare --lines 2 --max-pixels 8 --quiet",
-                                "run --model tlm --pixels 8 --quiet"}) {
+    for (const char* command :
+         {"ref --pixels 8 --quiet", "compare --lines 2 --max-pixels 8 --quiet", "run --model tlm --pixels 8 --quiet"}) {
         const auto r = run_normgen(command);
         EXPECT_EQ(r.exit_code, 0) << command << r.err;
         EXPECT_EQ(r.out, "") << command;
@@ -73,7 +73,8 @@ TEST(Fst, RunWritesFstThroughVcd2fstAndASessionForIt) {
 
 TEST(Fst, WithoutVcd2fstIsBadInputBeforeAnyWork) {
     const std::string fst = temp_path("none.fst"), err = temp_path("none.err");
-    const int status = std::system(("PATH=/nonexistent " NORMGEN_BINARY " run --pixels 8 --vcd " + fst + " >/dev/null 2>" + err).c_str());
+    const int status = std::system(
+        ("PATH=/nonexistent " NORMGEN_BINARY " run --pixels 8 --vcd " + fst + " >/dev/null 2>" + err).c_str());
     EXPECT_EQ(WEXITSTATUS(status), 2);
     EXPECT_TRUE(has(read_file(err), "normgen run: error: --vcd FILE.fst needs GTKWave's vcd2fst")) << read_file(err);
     EXPECT_FALSE(exists(fst));

@@ -51,7 +51,8 @@ public:
     }
     ~TestDirectory() {
         std::error_code error;
-        std::filesystem::permissions(path_, std::filesystem::perms::owner_all, std::filesystem::perm_options::add, error);
+        std::filesystem::permissions(path_, std::filesystem::perms::owner_all, std::filesystem::perm_options::add,
+                                     error);
         std::filesystem::remove_all(path_, error);
     }
     const std::string& path() const { return path_; }
@@ -68,7 +69,8 @@ std::string temp_path(const std::string& name) {
 
 ProcessResult run_normgen(const std::string& args, const std::string& stdout_path) {
     const std::string err = temp_path("stderr.txt");
-    const std::string command = std::string(NORMGEN_BINARY) + " " + args + " >" + stdout_path + " 2>" + err + " </dev/null";
+    const std::string command =
+        std::string(NORMGEN_BINARY) + " " + args + " >" + stdout_path + " 2>" + err + " </dev/null";
     const int status = std::system(command.c_str());
     ProcessResult r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

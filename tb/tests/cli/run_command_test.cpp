@@ -55,10 +55,8 @@ TEST(RunCommand, CsvHasTheContractedHeaderAndOneRowPerPixel) {
     while (std::getline(in, line)) {
         if (line.rfind("# ", 0) == 0 && line.find('=') != std::string::npos)
             keys.push_back(line.substr(2, line.find('=') - 2));
-        else if (line[0] != '#' && columns.empty())
-            columns = line;
-        else if (line[0] != '#')
-            ++rows;
+        else if (line[0] != '#' && columns.empty()) columns = line;
+        else if (line[0] != '#') ++rows;
     }
     for (const char* key : {"width", "frac_bits", "cos_width", "cos_frac_bits", "cos_code", "counter", "variant",
                             "rounding", "carry_in", "model", "pixels"})

@@ -19,7 +19,11 @@ long long count_of(const Coverpoint& cp, const std::string& bin) {
 
 TEST(Covergroup, CountsEachSampleInEveryBinHoldingItAndIgnoredValuesInTheIgnoreBinOnly) {
     Covergroup g("g");
-    g.coverpoint("n").value("3", 3).range("3_to_8", 3, 8).above("above_8", 8).value("5", 5, BinKind::ignore)
+    g.coverpoint("n")
+        .value("3", 3)
+        .range("3_to_8", 3, 8)
+        .above("above_8", 8)
+        .value("5", 5, BinKind::ignore)
         .value("0", 0, BinKind::illegal);
     for (double v : {3.0, 5.0, 7.0, 9.0, 100.0}) g.sample({{"n", v}});
     const Coverpoint& n = g.coverpoints()[0];

@@ -31,8 +31,9 @@ struct Worst {
     void check(double cross2_in, double dot_in) {
         const long double want = reference(cross2_in, dot_in);
         const double got = angle_squared_atan(cross2_in, dot_in, 1.0);
-        const double e = want == 0 ? (got == 0 ? 0 : INFINITY)
-                                   : static_cast<double>(fabsl(static_cast<long double>(got) - want) / want) / DBL_EPSILON;
+        const double e = want == 0
+                             ? (got == 0 ? 0 : INFINITY)
+                             : static_cast<double>(fabsl(static_cast<long double>(got) - want) / want) / DBL_EPSILON;
         ++count;
         if (e > eps) std::tie(eps, cross2, dot) = std::tie(e, cross2_in, dot_in);
     }

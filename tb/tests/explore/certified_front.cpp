@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
         const auto pixels = explore::parse_int_list(argv[2], "PIXELS", 3, 16384);
         const explore::WidthTarget target{std::atof(argv[3]), std::nullopt};
         const int threads = std::atoi(argv[4]);
-        std::printf("form,pixels,width,cos_width,rounding,carry_in,total_cost_ge,depth_levels,normals_per_s,bound_shade8_lsb,on_front\n");
+        std::printf(
+            "form,pixels,width,cos_width,rounding,carry_in,total_cost_ge,depth_levels,normals_per_s,bound_shade8_lsb,on_front\n");
         for (const auto& form : forms)
             for (const long long n : pixels) {
                 const auto all = explore::candidates(*form, {3, n, {0, 179.9}, 0.5}, true, threads);

@@ -22,18 +22,25 @@ using test::BoundCase;
 using test::case_name;
 
 const BoundCase bound_cases[] = {
-    {"patent", 20, 22, ref::Rounding::nearest, 1, 64},   {"patent", 20, 22, ref::Rounding::truncate, 1, 64},
-    {"patent", 22, 22, ref::Rounding::nearest, 0, 64},   {"patent", 22, 22, ref::Rounding::truncate, 0, 64},
-    {"patent", 25, 26, ref::Rounding::nearest, 1, 256},  {"patent", 16, 14, ref::Rounding::truncate, 1, 16},
-    {"restart:16", 16, 20, ref::Rounding::nearest, 1, 256}, {"restart:8", 14, 16, ref::Rounding::truncate, 0, 100},
-    {"reinsch", 22, 12, ref::Rounding::nearest, 1, 256}, {"reinsch", 20, 8, ref::Rounding::truncate, 1, 128},
+    {"patent", 20, 22, ref::Rounding::nearest, 1, 64},
+    {"patent", 20, 22, ref::Rounding::truncate, 1, 64},
+    {"patent", 22, 22, ref::Rounding::nearest, 0, 64},
+    {"patent", 22, 22, ref::Rounding::truncate, 0, 64},
+    {"patent", 25, 26, ref::Rounding::nearest, 1, 256},
+    {"patent", 16, 14, ref::Rounding::truncate, 1, 16},
+    {"restart:16", 16, 20, ref::Rounding::nearest, 1, 256},
+    {"restart:8", 14, 16, ref::Rounding::truncate, 0, 100},
+    {"reinsch", 22, 12, ref::Rounding::nearest, 1, 256},
+    {"reinsch", 20, 8, ref::Rounding::truncate, 1, 128},
     {"slerp", 10, 16, ref::Rounding::nearest, 1, 64},
-    {"feedback", 18, 24, ref::Rounding::nearest, 1, 256}, {"feedback", 20, 22, ref::Rounding::truncate, 0, 64},
-    {"reinsch-scaled:8", 18, 10, ref::Rounding::nearest, 1, 256}, {"reinsch-scaled:3", 18, 9, ref::Rounding::truncate, 1, 128},
-    {"lookahead:2", 20, 22, ref::Rounding::nearest, 1, 256}, {"lookahead:4", 18, 17, ref::Rounding::truncate, 0, 128},
+    {"feedback", 18, 24, ref::Rounding::nearest, 1, 256},
+    {"feedback", 20, 22, ref::Rounding::truncate, 0, 64},
+    {"reinsch-scaled:8", 18, 10, ref::Rounding::nearest, 1, 256},
+    {"reinsch-scaled:3", 18, 9, ref::Rounding::truncate, 1, 128},
+    {"lookahead:2", 20, 22, ref::Rounding::nearest, 1, 256},
+    {"lookahead:4", 18, 17, ref::Rounding::truncate, 0, 128},
     {"lookahead:8", 17, 19, ref::Rounding::nearest, 1, 256},
 };
-
 
 std::vector<TestLine> random_lines(std::size_t count, std::uint64_t seed) {
     std::vector<TestLine> lines;
@@ -160,17 +167,20 @@ TEST(RegressionCertifiedAnswers, HoldOnLinesTheSearchNeverSawAtEveryLength) {
                              "lookahead:4", "lookahead:8"})
         for (const long long n : {64LL, 256LL, 1024LL, 4096LL}) {
             const auto form = make_form(name);
-            const auto chosen = cheapest_certified(candidates(*form, BoundDomain{3, n, {0, 179.9}, 0.5}, true), {0.5, std::nullopt});
+            const auto chosen =
+                cheapest_certified(candidates(*form, BoundDomain{3, n, {0, 179.9}, 0.5}, true), {0.5, std::nullopt});
             ASSERT_TRUE(chosen.has_value()) << name << " n " << n;
             std::mt19937_64 rng(4242 + static_cast<std::uint64_t>(n));
             std::uniform_real_distribution<double> log_length(std::log(3.0), std::log(static_cast<double>(n) + 1));
             double worst = 0;
             long long k = 0;
             for (const TestLine& line : random_lines(n >= 4096 ? 400 : 1500, 777000 + static_cast<std::uint64_t>(n))) {
-                const long long m = k++ % 4 == 0 ? n : std::clamp(static_cast<long long>(std::exp(log_length(rng))), 3LL, n);
+                const long long m =
+                    k++ % 4 == 0 ? n : std::clamp(static_cast<long long>(std::exp(log_length(rng))), 3LL, n);
                 const LineError e = measure_line(*form, chosen->arith, m, line);
                 worst = std::max(worst, e.shade8);
-                ASSERT_LE(e.shade8, chosen->bound->shade8()) << name << " n " << n << " m " << m << " psi " << e.psi_deg;
+                ASSERT_LE(e.shade8, chosen->bound->shade8())
+                    << name << " n " << n << " m " << m << " psi " << e.psi_deg;
             }
             ASSERT_LE(worst, 0.5) << name << " n " << n;
         }

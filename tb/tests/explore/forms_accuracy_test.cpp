@@ -148,7 +148,8 @@ TEST(LinearRenorm, IsTheRoundedNormalisedInterpolation) {
         const ref::ArithConfig a = wide(40, 16);
         const FormRun r = run("linear-renorm", a, 200, psi);
         const double bound = 0.5 + 0.75 * std::sqrt(3.0) / std::cos(psi / 2 * M_PI / 180);
-        for (long long t = 0; t < 200; ++t) EXPECT_LE(max_component_lsb(r.result.trace[t].code, unit(lerp(r.setup, t)), a), bound);
+        for (long long t = 0; t < 200; ++t)
+            EXPECT_LE(max_component_lsb(r.result.trace[t].code, unit(lerp(r.setup, t)), a), bound);
     }
 }
 

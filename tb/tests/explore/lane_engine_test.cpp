@@ -87,7 +87,8 @@ TEST(LaneEngine, EqualsThePatentFormOnRandomConfigurationsAndLines) {
         while (static_cast<int>(points.size()) < count) {
             const int w = 6 + static_cast<int>(rng() % 43), c = 6 + static_cast<int>(rng() % 43);
             if (w + c > 61) continue;
-            points.push_back(patent_point(forms[0].get(), w, c, rng() % 2 ? ref::Rounding::nearest : ref::Rounding::truncate,
+            points.push_back(patent_point(forms[0].get(), w, c,
+                                          rng() % 2 ? ref::Rounding::nearest : ref::Rounding::truncate,
                                           static_cast<int>(rng() % 2)));
         }
         checked += check_lanes(line, points, 0.01 + static_cast<double>(rng() % 100) / 10);

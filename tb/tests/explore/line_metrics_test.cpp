@@ -15,7 +15,9 @@ namespace {
 constexpr double deg = 180.0 / M_PI;
 
 // N_A = N_B = +z: the ideal is exactly (0, 0, 1) at every pixel.
-ref::LineSetup constant_line(long long pixels) { return patent_setup({0, 0, 1}, {0, 0, 1}, pixels, ref::ArithConfig{}); }
+ref::LineSetup constant_line(long long pixels) {
+    return patent_setup({0, 0, 1}, {0, 0, 1}, pixels, ref::ArithConfig{});
+}
 
 ref::code_t one(int frac_bits) { return ref::code_t{1} << frac_bits; }
 }  // namespace

@@ -73,7 +73,8 @@ TEST(LookaheadForm, OneIsThePatentFormCodeForCode) {
 
 TEST(LookaheadForm, IsTheDefinitionsInterleavedRecurrences) {
     for (const int k : {2, 3, 4, 8, 16})
-        for (const auto& a : {arith(18, 20), arith(22, 19, ref::Rounding::truncate, 0), arith(12, 10, ref::Rounding::nearest, 0)})
+        for (const auto& a :
+             {arith(18, 20), arith(22, 19, ref::Rounding::truncate, 0), arith(12, 10, ref::Rounding::nearest, 0)})
             for (std::uint64_t seed = 1; seed <= 12; ++seed) {
                 const LinePoint line = pair_line(100 * k + seed, 2 + static_cast<long long>(seed * 53 % 300));
                 ASSERT_EQ(codes(LookaheadForm(k), a, line), by_definition(k, a, line)) << "K " << k << " seed " << seed;

@@ -60,7 +60,8 @@ TEST(PatentCrossCheck, CodesAreBitExactWithReferenceLine) {
         for (std::size_t k = 0; k < reference.size(); ++k) {
             const PixelTrace& px = r.trace[k + 2];
             ASSERT_EQ(px.t, reference[k].t);
-            ASSERT_EQ(px.code, reference[k].code) << "W=" << s.arith.width << " C=" << s.arith.cos_width << " t=" << px.t;
+            ASSERT_EQ(px.code, reference[k].code)
+                << "W=" << s.arith.width << " C=" << s.arith.cos_width << " t=" << px.t;
             bool overflow = false;
             for (const auto& f : reference[k].overflow) overflow |= f.result;
             EXPECT_EQ(px.overflow, overflow);

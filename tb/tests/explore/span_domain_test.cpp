@@ -34,7 +34,8 @@ TEST(SpanDomain, IntervalsCoverEveryLengthAndAngle) {
     std::mt19937_64 rng(3);
     for (int k = 0; k < 20000; ++k) {
         const long long m = 3 + static_cast<long long>(rng() % 698);
-        const double psi = (0.5 + (120 - 0.5) * std::ldexp(static_cast<double>(rng() >> 11), -53)) * 3.14159265358979323846 / 180;
+        const double psi =
+            (0.5 + (120 - 0.5) * std::ldexp(static_cast<double>(rng() >> 11), -53)) * 3.14159265358979323846 / 180;
         const double phi = psi / static_cast<double>(m - 1);
         bool covered = false;
         for (const PhiInterval& i : intervals) covered |= phi >= i.lo && phi <= i.hi && i.span >= m;
@@ -56,7 +57,8 @@ TEST(SpanDomain, ShortSpanOfACoarseCoefficientIsBounded) {
     EXPECT_LT(exact->shade8(), 0.5);  // what made it the old answer
     EXPECT_GE(spans->shade8(), e.shade8);
     // The chooser's answer over the domain holds on that line at every length of the issue.
-    const auto chosen = cheapest_certified(candidates(*form, BoundDomain{3, 1024, whole, 0.5}, true), {0.5, std::nullopt});
+    const auto chosen =
+        cheapest_certified(candidates(*form, BoundDomain{3, 1024, whole, 0.5}, true), {0.5, std::nullopt});
     ASSERT_TRUE(chosen);
     for (const long long m : {16LL, 256LL, 700LL, 1024LL})
         EXPECT_LE(measure_line(*form, chosen->arith, {line.na, line.nb, m}).shade8, 0.5) << m;
@@ -67,11 +69,16 @@ using test::case_name;
 
 // Coarse coefficients on purpose: their error lives on the short spans.
 const DomainCase domain_cases[] = {
-    {"patent", 20, 18, ref::Rounding::nearest, 1, 256},    {"patent", 18, 16, ref::Rounding::truncate, 1, 64},
-    {"restart:16", 19, 10, ref::Rounding::nearest, 1, 1024}, {"restart:8", 16, 8, ref::Rounding::truncate, 1, 300},
-    {"reinsch", 20, 8, ref::Rounding::nearest, 1, 256},    {"feedback", 20, 18, ref::Rounding::nearest, 1, 128},
-    {"reinsch-scaled:8", 18, 8, ref::Rounding::nearest, 1, 256}, {"slerp", 10, 16, ref::Rounding::nearest, 1, 64},
-    {"lookahead:4", 18, 14, ref::Rounding::nearest, 1, 256}, {"lookahead:8", 18, 13, ref::Rounding::truncate, 1, 512},
+    {"patent", 20, 18, ref::Rounding::nearest, 1, 256},
+    {"patent", 18, 16, ref::Rounding::truncate, 1, 64},
+    {"restart:16", 19, 10, ref::Rounding::nearest, 1, 1024},
+    {"restart:8", 16, 8, ref::Rounding::truncate, 1, 300},
+    {"reinsch", 20, 8, ref::Rounding::nearest, 1, 256},
+    {"feedback", 20, 18, ref::Rounding::nearest, 1, 128},
+    {"reinsch-scaled:8", 18, 8, ref::Rounding::nearest, 1, 256},
+    {"slerp", 10, 16, ref::Rounding::nearest, 1, 64},
+    {"lookahead:4", 18, 14, ref::Rounding::nearest, 1, 256},
+    {"lookahead:8", 18, 13, ref::Rounding::truncate, 1, 512},
 };
 
 class SpanBoundHolds : public testing::TestWithParam<DomainCase> {
@@ -88,12 +95,12 @@ protected:
         std::uniform_real_distribution<double> log_length(std::log(3.0), std::log(static_cast<double>(c.pixels) + 1));
         double worst_ratio = 0;
         for (long long k = 0; k < count; ++k) {
-            const auto [na, nb] = k % 2 ? random_pair(seed + static_cast<std::uint64_t>(k))
-                                        : [&] {
-                                              const auto l = random_small_psi_lines(1, seed + static_cast<std::uint64_t>(k), whole, 0);
-                                              return std::make_pair(l[0].na, l[0].nb);
-                                          }();
-            const long long m = k < 8 ? 3 + k : std::clamp(static_cast<long long>(std::exp(log_length(rng))), 3LL, c.pixels);
+            const auto [na, nb] = k % 2 ? random_pair(seed + static_cast<std::uint64_t>(k)) : [&] {
+                const auto l = random_small_psi_lines(1, seed + static_cast<std::uint64_t>(k), whole, 0);
+                return std::make_pair(l[0].na, l[0].nb);
+            }();
+            const long long m =
+                k < 8 ? 3 + k : std::clamp(static_cast<long long>(std::exp(log_length(rng))), 3LL, c.pixels);
             const LineError e = measure_line(*form, a, {na, nb, m});
             const auto own = form->error_bound(a, exact_length(m, {e.psi_deg, e.psi_deg}));
             ASSERT_TRUE(own.has_value());
@@ -154,7 +161,8 @@ TEST(SetupError, FaithfulLoadsStayWithinTheirBound) {
             return static_cast<ref::code_t>(rng() % 2 ? std::floor(scaled) : std::ceil(scaled));
         };
         std::array<ref::code_t, 3> n0{}, n1{};
-        const double v0[3] = {ideal.vec(0).x, ideal.vec(0).y, ideal.vec(0).z}, v1[3] = {ideal.vec(1).x, ideal.vec(1).y, ideal.vec(1).z};
+        const double v0[3] = {ideal.vec(0).x, ideal.vec(0).y, ideal.vec(0).z},
+                     v1[3] = {ideal.vec(1).x, ideal.vec(1).y, ideal.vec(1).z};
         for (int i = 0; i < 3; ++i) {
             n0[i] = faithful_code(v0[i], a.frac_bits());
             n1[i] = faithful_code(v1[i], a.frac_bits());
@@ -227,7 +235,8 @@ TEST(AdversarialSearch, TriesTheShortSpans) {
         EXPECT_GE(count, static_cast<long>(dense.size())) << m;
     }
     EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [&](const TestLine& l) { return l.pixels == 200; }));
-    EXPECT_TRUE(std::all_of(lines.begin(), lines.end(), [&](const TestLine& l) { return l.pixels >= 3 && l.pixels <= 200; }));
+    EXPECT_TRUE(
+        std::all_of(lines.begin(), lines.end(), [&](const TestLine& l) { return l.pixels >= 3 && l.pixels <= 200; }));
 }
 
 // The search's answer does not depend on its threads: the same worst line, the same count of
@@ -253,7 +262,8 @@ TEST(AdversarialSearch, SameAnswerOnAnyNumberOfThreads) {
             for (int run = 0; run < 5; ++run) {
                 o.threads = threads;
                 const SearchResult r = adversarial_search(*form, arith(12, 12), 12, o);
-                EXPECT_EQ(r.lines_tried, one.lines_tried) << threads << " threads, run " << run << ", stop " << stop_at_break;
+                EXPECT_EQ(r.lines_tried, one.lines_tried)
+                    << threads << " threads, run " << run << ", stop " << stop_at_break;
                 EXPECT_EQ(r.broken, one.broken);
                 EXPECT_EQ(r.worst.shade8, one.worst.shade8) << threads << " threads, run " << run;
                 EXPECT_EQ(r.worst.line.pixels, one.worst.line.pixels);
@@ -287,6 +297,8 @@ TEST(WidthChooser, CertifiedOverTheDomainHoldsBelowN) {
     const auto chosen = cheapest_certified(candidates(*form, d, true), {0.5, std::nullopt});
     ASSERT_TRUE(chosen);
     for (const long long m : {3LL, 4LL, 17LL, 95LL})
-        EXPECT_LE(form->error_bound(chosen->arith, BoundDomain{3, m, whole, 0.5})->normal, chosen->bound->normal * (1 + 1e-12)) << m;
+        EXPECT_LE(form->error_bound(chosen->arith, BoundDomain{3, m, whole, 0.5})->normal,
+                  chosen->bound->normal * (1 + 1e-12))
+            << m;
 }
 }  // namespace

@@ -70,8 +70,10 @@ TEST(SweepCli, EveryInvalidOptionExitsTwoWithOneLineNamingIt) {
         {"--forms patent,patent", "--forms lists patent twice"},
         {"--threads 0", "--threads must be an integer in [1, 256], got 0"},
         {"--threshold-shade8 0", "--threshold-shade8 must be a number in (0"},
-        {"--csv /nonexistent-dir/x.csv", "--csv: cannot write '/nonexistent-dir/x.csv': directory '/nonexistent-dir' does not exist"},
-        {"--per-pixel-csv /tmp/x.csv --widths 6..48 --carry-in 0,1 --pixels 100000", "--per-pixel-csv: the grid has 8600000 pixel rows, more than 5000000"},
+        {"--csv /nonexistent-dir/x.csv",
+         "--csv: cannot write '/nonexistent-dir/x.csv': directory '/nonexistent-dir' does not exist"},
+        {"--per-pixel-csv /tmp/x.csv --widths 6..48 --carry-in 0,1 --pixels 100000",
+         "--per-pixel-csv: the grid has 8600000 pixel rows, more than 5000000"},
         {"--widths 6..48 --cos-widths 6..48 --rounding truncate,nearest --carry-in 0,1 --pixels 3..1000 --psi-deg 1,2,3",
          "the grid has 22143624 points, more than 10000000"},
         {"--bogus 1", "unknown option '--bogus'"},
@@ -90,7 +92,8 @@ TEST(SweepCli, EveryInvalidOptionExitsTwoWithOneLineNamingIt) {
 TEST(SweepCli, WritesTheCsvAndNoPartialFile) {
     const std::string path = normgen::test::temp_path("sweep_cli.csv");
     std::remove(path.c_str());
-    const Outcome o = run_sweep("--forms patent,reinsch --widths 10,12 --carry-in 0,1 --pixels 20 --psi-deg 30 --threads 2 --csv " + path);
+    const Outcome o = run_sweep(
+        "--forms patent,reinsch --widths 10,12 --carry-in 0,1 --pixels 20 --psi-deg 30 --threads 2 --csv " + path);
     EXPECT_EQ(o.exit_code, 0) << o.stderr_text;
     std::ifstream csv(path);
     ASSERT_TRUE(csv.good());
@@ -106,8 +109,8 @@ TEST(SweepCli, WritesTheCsvAndNoPartialFile) {
 TEST(SweepCli, HelpListsEveryOption) {
     const Outcome o = run_sweep("--help");
     EXPECT_EQ(o.exit_code, 0);
-    for (const char* option : {"--forms", "--widths", "--cos-widths", "--rounding", "--carry-in", "--pixels", "--psi-deg",
-                               "--random-pairs", "--seed", "--threshold-shade8", "--threads", "--csv", "--per-pixel-csv",
-                               "--no-progress"})
+    for (const char* option :
+         {"--forms", "--widths", "--cos-widths", "--rounding", "--carry-in", "--pixels", "--psi-deg", "--random-pairs",
+          "--seed", "--threshold-shade8", "--threads", "--csv", "--per-pixel-csv", "--no-progress"})
         EXPECT_NE(o.stdout_text.find(option), std::string::npos) << option;
 }

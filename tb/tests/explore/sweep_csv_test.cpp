@@ -125,7 +125,8 @@ TEST(SweepCsv, OneRowPerGridPointWithUnusedAxesEmpty) {
             EXPECT_EQ(std::stoll(row.at("table_bits")), 32 * std::stoll(row.at("cos_width")));
         }
         EXPECT_GE(std::stoll(row.at("overflow_count")), 0);
-        for (const char* column : {"max_angle_deg", "rms_angle_deg", "max_err_lsb", "max_err_shade8_lsb", "max_norm_err"})
+        for (const char* column :
+             {"max_angle_deg", "rms_angle_deg", "max_err_lsb", "max_err_shade8_lsb", "max_norm_err"})
             EXPECT_GE(std::stod(row.at(column)), 0.0) << column;
         EXPECT_LE(std::stod(row.at("rms_angle_deg")), std::stod(row.at("max_angle_deg")) * (1 + 1e-9));
     }

@@ -62,8 +62,7 @@ TEST(SweepShardCli, ShardsConcatenateToTheUnshardedCsvButForTheCommandLine) {
             for (std::size_t i = 0; i < got.header.size(); ++i) {
                 if (got.header[i].rfind("# command=", 0) == 0)
                     EXPECT_EQ(got.header[i], expected.header[i] + " --shard " + shard);
-                else
-                    EXPECT_EQ(got.header[i], expected.header[i]) << shard;
+                else EXPECT_EQ(got.header[i], expected.header[i]) << shard;
             }
             rows += got.rows;
         }

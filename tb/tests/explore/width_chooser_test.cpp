@@ -48,7 +48,8 @@ TEST(WidthChooser, CertifiedIsTheCheapestBoundWithinTargetOfTheWholeGrid) {
                             const SetupUnitPrice unit = price_setup_unit(*form->setup_needs(a, domain));
                             ASSERT_GE(k->domain.setup_error_lsb, unit.error_lsb);  // the bound covers the unit
                             const auto b = form->error_bound(a, k->domain);
-                            if (b && b->shade8() <= target) best = std::min(best, cost_ge(form->cost(a, 200)) + unit.cost_ge);
+                            if (b && b->shade8() <= target)
+                                best = std::min(best, cost_ge(form->cost(a, 200)) + unit.cost_ge);
                         }
             const auto chosen = cheapest_certified(all, {target, std::nullopt});
             ASSERT_TRUE(chosen.has_value()) << name;

@@ -64,9 +64,10 @@ TEST(WidthsCli, CsvHasTheContractColumnsAndOneRowPerFormPixelsKind) {
     const auto r = run_normgen("widths --no-progress --pixels 16,40 --forms patent,lyon --psi-max-deg 60 --csv " + csv);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const Table t = parse(read_file(csv));
-    for (const char* column : {"form", "pixels", "kind", "width", "cos_width", "rounding", "carry_in", "target_shade8_lsb",
-                               "bound_shade8_lsb", "worst_found_shade8_lsb", "worst_psi_deg", "worst_na", "worst_nb",
-                               "cost_ge", "multipliers", "adders", "register_bits", "table_bits"})
+    for (const char* column :
+         {"form", "pixels", "kind", "width", "cos_width", "rounding", "carry_in", "target_shade8_lsb",
+          "bound_shade8_lsb", "worst_found_shade8_lsb", "worst_psi_deg", "worst_na", "worst_nb", "cost_ge",
+          "multipliers", "adders", "register_bits", "table_bits"})
         EXPECT_NE(std::find(t.columns.begin(), t.columns.end(), column), t.columns.end()) << column;
     EXPECT_EQ(t.columns, normgen::explore::widths_columns);
     ASSERT_EQ(t.rows.size(), 8u);
@@ -103,9 +104,10 @@ TEST(WidthsCli, WorstLineReplaysThroughTheSweep) {
             std::ofstream out(lines);
             out << with_commas(row.at("worst_na")) << ' ' << with_commas(row.at("worst_nb")) << '\n';
         }
-        const auto replay = run_normgen("sweep --no-progress --forms " + row.at("form") + " --widths " + row.at("width") +
-                                        " --cos-widths " + row.at("cos_width") + " --rounding " + row.at("rounding") +
-                                        " --carry-in " + row.at("carry_in") + " --pixels " + std::to_string(m) + " --lines " + lines);
+        const auto replay =
+            run_normgen("sweep --no-progress --forms " + row.at("form") + " --widths " + row.at("width") +
+                        " --cos-widths " + row.at("cos_width") + " --rounding " + row.at("rounding") + " --carry-in " +
+                        row.at("carry_in") + " --pixels " + std::to_string(m) + " --lines " + lines);
         ASSERT_EQ(replay.exit_code, 0) << replay.err;
         const Table s = parse(replay.out);
         ASSERT_EQ(s.rows.size(), 1u);
@@ -115,7 +117,8 @@ TEST(WidthsCli, WorstLineReplaysThroughTheSweep) {
 
 // Standard output is a table a person reads, with or without --csv FILE; --csv - keeps it pure CSV.
 TEST(WidthsCli, StandardOutputIsATableUnlessTheCsvGoesThere) {
-    const std::string args = "widths --no-progress --threads 1 --pixels 16 --forms patent,lyon --psi-max-deg 30 --target-shade8 0.5,2";
+    const std::string args =
+        "widths --no-progress --threads 1 --pixels 16 --forms patent,lyon --psi-max-deg 30 --target-shade8 0.5,2";
     const auto table = run_normgen(args);
     ASSERT_EQ(table.exit_code, 0) << table.err;
     EXPECT_EQ(table.out.rfind("Lines of 3..n pixels, psi 0.0..30.0 deg", 0), 0u) << table.out;
@@ -147,7 +150,8 @@ TEST(WidthsCli, StandardOutputIsATableUnlessTheCsvGoesThere) {
 // certified again when the device never draws them.
 TEST(WidthsCli, MinPixelsSetsTheDomain) {
     const auto all = run_normgen("widths --no-progress --pixels 1024 --forms restart:16 --csv -");
-    const auto long_only = run_normgen("widths --no-progress --pixels 1024 --min-pixels 1024 --forms restart:16 --csv -");
+    const auto long_only =
+        run_normgen("widths --no-progress --pixels 1024 --min-pixels 1024 --forms restart:16 --csv -");
     ASSERT_EQ(all.exit_code, 0) << all.err;
     ASSERT_EQ(long_only.exit_code, 0) << long_only.err;
     const Table a = parse(all.out), b = parse(long_only.out);
@@ -183,9 +187,10 @@ int replay_certified_rows(const Table& t, int pairs, std::uint64_t seed) {
         std::string lengths = std::to_string(n);
         for (int i = 0; i < 4; ++i)
             lengths += "," + std::to_string(std::clamp(static_cast<long long>(std::exp(log_length(rng))), 3LL, n - 1));
-        const auto replay = run_normgen("sweep --no-progress --forms " + row.at("form") + " --widths " + row.at("width") +
-                                        " --cos-widths " + row.at("cos_width") + " --rounding " + row.at("rounding") +
-                                        " --carry-in " + row.at("carry_in") + " --pixels " + lengths + " --lines " + lines);
+        const auto replay =
+            run_normgen("sweep --no-progress --forms " + row.at("form") + " --widths " + row.at("width") +
+                        " --cos-widths " + row.at("cos_width") + " --rounding " + row.at("rounding") + " --carry-in " +
+                        row.at("carry_in") + " --pixels " + lengths + " --lines " + lines);
         EXPECT_EQ(replay.exit_code, 0) << replay.err;
         const Table s = parse(replay.out);
         EXPECT_EQ(s.rows.size(), static_cast<std::size_t>(2 * pairs * 5));
@@ -201,7 +206,8 @@ int replay_certified_rows(const Table& t, int pairs, std::uint64_t seed) {
 // --objective rate: every row with its depth, clock and rate; the answer is the fastest certified
 // configuration, the look-ahead faster than the patent's loop, and the rows hold on fresh lines.
 TEST(WidthsCli, RateObjectiveRowsCarryTheirRateAndHoldOnFreshLines) {
-    const auto r = run_normgen("widths --no-progress --pixels 48 --forms patent,lookahead:2,lookahead:4 --objective rate --csv -");
+    const auto r =
+        run_normgen("widths --no-progress --pixels 48 --forms patent,lookahead:2,lookahead:4 --objective rate --csv -");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const Table t = parse(r.out);
     ASSERT_EQ(t.rows.size(), 6u);
@@ -221,7 +227,8 @@ TEST(WidthsCli, RateObjectiveRowsCarryTheirRateAndHoldOnFreshLines) {
 // The default objective is area, as before: no objective key and no rate columns in the table.
 TEST(WidthsCli, AreaIsTheDefaultObjective) {
     const std::string args = "widths --no-progress --threads 1 --pixels 16 --forms patent,lookahead:2 --psi-max-deg 30";
-    const auto by_default = run_normgen(args), area = run_normgen(args + " --objective area"), rate = run_normgen(args + " --objective rate");
+    const auto by_default = run_normgen(args), area = run_normgen(args + " --objective area"),
+               rate = run_normgen(args + " --objective rate");
     ASSERT_EQ(by_default.exit_code, 0) << by_default.err;
     EXPECT_EQ(by_default.out, area.out);
     EXPECT_EQ(by_default.out.find("normals/s"), std::string::npos);
@@ -262,8 +269,8 @@ TEST(WidthsCli, BadInputExitsTwoWithOneLine) {
 TEST(WidthsCli, HelpListsTheOptions) {
     const auto r = run_normgen("widths --help");
     EXPECT_EQ(r.exit_code, 0);
-    for (const char* option : {"--pixels", "--target-shade8", "--target-deg", "--forms", "--psi-max-deg", "--csv", "--threads",
-                               "--no-progress", "--min-pixels", "--setup-error-lsb", "--objective"})
+    for (const char* option : {"--pixels", "--target-shade8", "--target-deg", "--forms", "--psi-max-deg", "--csv",
+                               "--threads", "--no-progress", "--min-pixels", "--setup-error-lsb", "--objective"})
         EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 }  // namespace
@@ -272,8 +279,9 @@ namespace {
 // The look-ahead forms' acceptance: certified rows at n = 256 and 1024 by rate, each with depth,
 // clock and rate, holding on lines the search never saw (about 3 minutes on 2 cores).
 TEST(RegressionWidthsCli, LookaheadRateRowsHoldOnLinesTheyNeverSaw) {
-    const auto r = run_normgen("widths --no-progress --pixels 256,1024 --forms patent,lookahead:2,lookahead:4,lookahead:8 "
-                               "--objective rate --csv -");
+    const auto r = run_normgen(
+        "widths --no-progress --pixels 256,1024 --forms patent,lookahead:2,lookahead:4,lookahead:8 "
+        "--objective rate --csv -");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const Table t = parse(r.out);
     ASSERT_EQ(t.rows.size(), 16u);

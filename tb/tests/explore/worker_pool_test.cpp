@@ -15,10 +15,13 @@ TEST(WorkerPool, AnExceptionInAnotherThreadReachesTheCaller) {
     const std::thread::id caller = std::this_thread::get_id();
     std::atomic<int> ran{0};
     std::atomic<bool> stop{false};
-    EXPECT_THROW(run_workers(4, [&] {
-                     ++ran;
-                     if (std::this_thread::get_id() != caller) throw std::invalid_argument("bad line");
-                 }, &stop),
+    EXPECT_THROW(run_workers(
+                     4,
+                     [&] {
+                         ++ran;
+                         if (std::this_thread::get_id() != caller) throw std::invalid_argument("bad line");
+                     },
+                     &stop),
                  std::invalid_argument);
     EXPECT_EQ(ran, 4);  // every thread ran and was joined
     EXPECT_TRUE(stop);
@@ -27,10 +30,11 @@ TEST(WorkerPool, AnExceptionInAnotherThreadReachesTheCaller) {
 TEST(WorkerPool, AnExceptionInTheCallingThreadWaitsForTheOthers) {
     const std::thread::id caller = std::this_thread::get_id();
     std::atomic<int> finished{0};
-    EXPECT_THROW(run_workers(3, [&] {
-                     if (std::this_thread::get_id() == caller) throw std::runtime_error("here");
-                     ++finished;
-                 }),
+    EXPECT_THROW(run_workers(3,
+                             [&] {
+                                 if (std::this_thread::get_id() == caller) throw std::runtime_error("here");
+                                 ++finished;
+                             }),
                  std::runtime_error);
     EXPECT_EQ(finished, 2);
 }

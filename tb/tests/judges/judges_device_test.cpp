@@ -22,7 +22,8 @@ tb::TestbenchOptions with_timing(const DeviceConfig& c, const tb::TimingLimits& 
 }
 
 long long outcomes(const tb::TimingChecker& t, tb::Op10Outcome outcome) {
-    return std::count_if(t.op10().begin(), t.op10().end(), [outcome](const tb::Op10Capture& c) { return c.outcome == outcome; });
+    return std::count_if(t.op10().begin(), t.op10().end(),
+                         [outcome](const tb::Op10Capture& c) { return c.outcome == outcome; });
 }
 
 }  // namespace
@@ -49,9 +50,9 @@ TEST(CheckersOnTheDevice, StoppedClockIsAProtocolAndATimingFinding) {
 
 TEST(CheckersOnTheDevice, CleanLinesWithTheTimingCheckerRaiseNothing) {
     const DeviceConfig c = DeviceConfig::preset("corrected");
-    const test::PinRun run = test::run_pin(with_timing(c, tb::TimingLimits::for_zero_delay()),
-                                           {test::line_job(c, {0, 0, 1}, {1, 0, 0}, 30),
-                                            test::line_job(c, {0, 1, 0}, {0, 0.6, 0.8}, 20)});
+    const test::PinRun run =
+        test::run_pin(with_timing(c, tb::TimingLimits::for_zero_delay()),
+                      {test::line_job(c, {0, 0, 1}, {1, 0, 0}, 30), test::line_job(c, {0, 1, 0}, {0, 0.6, 0.8}, 20)});
     EXPECT_EQ(run.result.errors, 0);
     EXPECT_EQ(run.bench->timing_checker()->errors().by_kind(), Kinds{});
     EXPECT_EQ(run.bench->protocol_checker().errors().by_kind(), Kinds{});

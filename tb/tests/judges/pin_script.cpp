@@ -30,8 +30,14 @@ std::vector<Finding> findings_of(const std::string& type, const std::string& kin
 }
 
 PinScript::PinScript(sc_core::sc_module_name name, const ScriptOptions& o, Script script)
-    : sc_module(name), options(o), clock("clock_32", o.period), monitor("monitor"), handshake("handshake_checker"),
-      protocol("protocol_checker", o.period), scoreboard(o.config, false), script_(std::move(script)) {
+    : sc_module(name),
+      options(o),
+      clock("clock_32", o.period),
+      monitor("monitor"),
+      handshake("handshake_checker"),
+      protocol("protocol_checker", o.period),
+      scoreboard(o.config, false),
+      script_(std::move(script)) {
     for (sc_core::sc_module* user : std::initializer_list<sc_core::sc_module*>{&monitor, &handshake, &protocol})
         pins.bind(*user);
     clock.clock(pins.pin_32_clock);

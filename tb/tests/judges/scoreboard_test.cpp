@@ -17,9 +17,7 @@ namespace {
 const DeviceConfig corrected = DeviceConfig::preset("corrected");
 constexpr long long pixels = 12;  // 10 strobes, N(2) .. N(11)
 
-tb::LineJob line() {
-    return {ref::setup_line({0.2, -0.3, 0.9}, {0.8, 0.5, -0.1}, pixels, corrected), pixels - 2};
-}
+tb::LineJob line() { return {ref::setup_line({0.2, -0.3, 0.9}, {0.8, 0.5, -0.1}, pixels, corrected), pixels - 2}; }
 
 using Codes = std::array<ref::code_t, 3>;
 
@@ -33,8 +31,8 @@ std::vector<Codes> reference(const tb::LineJob& job, const DeviceConfig& c = cor
 std::string hex(const Codes& c, int width) {
     const std::uint64_t mask = (std::uint64_t{1} << width) - 1;
     std::ostringstream s;
-    s << std::hex << "0x" << (static_cast<std::uint64_t>(c[0]) & mask) << ",0x" << (static_cast<std::uint64_t>(c[1]) & mask)
-      << ",0x" << (static_cast<std::uint64_t>(c[2]) & mask);
+    s << std::hex << "0x" << (static_cast<std::uint64_t>(c[0]) & mask) << ",0x"
+      << (static_cast<std::uint64_t>(c[1]) & mask) << ",0x" << (static_cast<std::uint64_t>(c[2]) & mask);
     return s.str();
 }
 

@@ -34,10 +34,8 @@ void line_with(PinScript& s, std::size_t k_odd, const std::function<void(PinScri
     s.wait_fall();
     s.busy(true);
     for (std::size_t k = 0; k < codes.size(); ++k) {
-        if (k == k_odd)
-            odd(s, std::vector<Codes>(codes.begin() + static_cast<std::ptrdiff_t>(k), codes.end()));
-        else
-            s.strobe(codes[k]);
+        if (k == k_odd) odd(s, std::vector<Codes>(codes.begin() + static_cast<std::ptrdiff_t>(k), codes.end()));
+        else s.strobe(codes[k]);
     }
     if (before_end) before_end(s);
     s.busy(false);
@@ -185,7 +183,8 @@ TEST(TimingFindings, LateBusyIsStartLate) {
 // 35 falls one clock period after the falling edge that ends the last strobe: 150 ns after its
 // rising edge, between the limit (one period) and twice it.
 TEST(TimingFindings, LateIdleIsEndLate) {
-    const auto bench = test::run_script(ttl(), [](PinScript& s) { line_with(s, 99, {}, [](PinScript& p) { p.wait_fall(); }); });
+    const auto bench =
+        test::run_script(ttl(), [](PinScript& s) { line_with(s, 99, {}, [](PinScript& p) { p.wait_fall(); }); });
     EXPECT_EQ(timing_kinds(*bench), (Kinds{{"end-late", 1}}));
     const auto found = test::findings_of("normgen/timing", "end-late");
     ASSERT_EQ(found.size(), 1u);

@@ -35,7 +35,9 @@ struct CounterBench {
     Bus data{"data"};
     Wire load_n{"load_n"}, count_down{"count_down"}, borrow_n{"borrow_n"};
     DownCounter counter{"counter_14", width, zero};
-    CounterBench() { counter.data(data), counter.load_n(load_n), counter.count_down(count_down), counter.borrow_n(borrow_n); }
+    CounterBench() {
+        counter.data(data), counter.load_n(load_n), counter.count_down(count_down), counter.borrow_n(borrow_n);
+    }
     void load(bus_t value) {
         data.write(value);
         load_n.write(false);

@@ -4,8 +4,8 @@
 #include "tests/support/pin_harness.hpp"
 
 using namespace normgen;
-using sc_core::sc_time;
 using sc_core::SC_NS;
+using sc_core::sc_time;
 
 TEST(Handshake, EveryFigure5StepAtTheClock) {
     const DeviceConfig c = DeviceConfig::preset("corrected");

@@ -22,13 +22,30 @@ std::string expand(std::string text, const std::map<std::string, std::string>& v
 Netlist transcribed_netlist() {
     std::ifstream in(NORMGEN_NETLIST_TABLE);
     EXPECT_TRUE(in) << NORMGEN_NETLIST_TABLE;
-    const std::map<std::string, std::string> slices[3] = {
-        {{"{s}", "x"}, {"{A}", "1"}, {"{M}", "2"}, {"{P}", "3"}, {"{C}", "4"},
-         {"{N0}", "pin_16_x_n0"}, {"{N1}", "pin_17_x_n1"}, {"{OUT}", "pin_24_x"}},
-        {{"{s}", "y"}, {"{A}", "5"}, {"{M}", "6"}, {"{P}", "7"}, {"{C}", "8"},
-         {"{N0}", "pin_18_y_n0"}, {"{N1}", "pin_19_y_n1"}, {"{OUT}", "pin_25_y"}},
-        {{"{s}", "z"}, {"{A}", "9"}, {"{M}", "10"}, {"{P}", "11"}, {"{C}", "12"},
-         {"{N0}", "pin_20_z_n0"}, {"{N1}", "pin_21_z_n1"}, {"{OUT}", "pin_26_z"}}};
+    const std::map<std::string, std::string> slices[3] = {{{"{s}", "x"},
+                                                           {"{A}", "1"},
+                                                           {"{M}", "2"},
+                                                           {"{P}", "3"},
+                                                           {"{C}", "4"},
+                                                           {"{N0}", "pin_16_x_n0"},
+                                                           {"{N1}", "pin_17_x_n1"},
+                                                           {"{OUT}", "pin_24_x"}},
+                                                          {{"{s}", "y"},
+                                                           {"{A}", "5"},
+                                                           {"{M}", "6"},
+                                                           {"{P}", "7"},
+                                                           {"{C}", "8"},
+                                                           {"{N0}", "pin_18_y_n0"},
+                                                           {"{N1}", "pin_19_y_n1"},
+                                                           {"{OUT}", "pin_25_y"}},
+                                                          {{"{s}", "z"},
+                                                           {"{A}", "9"},
+                                                           {"{M}", "10"},
+                                                           {"{P}", "11"},
+                                                           {"{C}", "12"},
+                                                           {"{N0}", "pin_20_z_n0"},
+                                                           {"{N1}", "pin_21_z_n1"},
+                                                           {"{OUT}", "pin_26_z"}}};
     Netlist netlist;
     bool in_slice = false;
     for (std::string line; std::getline(in, line);) {

@@ -45,7 +45,8 @@ TEST(OpenPoint1, CarryInOneKeepsAParallelLineExact) {
     const DeviceConfig c = corrected();
     const test::PinRun run = test::run_pin(c, {test::line_job(c, na, na, 300)});
     ASSERT_EQ(run.result.errors, 0);
-    for (const auto& row : run.scoreboard().records().at(0).rows) EXPECT_EQ(row.code, run.scoreboard().records()[0].setup.n0);
+    for (const auto& row : run.scoreboard().records().at(0).rows)
+        EXPECT_EQ(row.code, run.scoreboard().records()[0].setup.n0);
 }
 
 TEST(OpenPoint3, GroundedSetInputsHoldTheDeviceBusy) {

@@ -58,9 +58,9 @@ TEST(PinBundle, BindsADriverAndAnObserverToAllTheirPinsBesideTheDevice) {
     EXPECT_EQ(pins.bind(driver), 20);
     EXPECT_EQ(pins.bind(observer), 20);
     int same_net = 0;
-#define NORMGEN_SAME_NET(name, carries, driven_by, idle)                          \
-    same_net += observer.name.get_interface() == &pins.name &&                    \
-                driver.name.get_interface() == &pins.name && device.name.get_interface() == &pins.name;
+#define NORMGEN_SAME_NET(name, carries, driven_by, idle) \
+    same_net += observer.name.get_interface() == &pins.name && driver.name.get_interface() == &pins.name && \
+                device.name.get_interface() == &pins.name;
     NORMGEN_PINS(NORMGEN_SAME_NET)
 #undef NORMGEN_SAME_NET
     sc_core::sc_start(sc_core::SC_ZERO_TIME);  // one writer a net: the device's outputs, the driver's inputs

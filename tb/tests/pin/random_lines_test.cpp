@@ -63,6 +63,6 @@ INSTANTIATE_TEST_SUITE_P(Corrected, RandomLines,
 INSTANTIATE_TEST_SUITE_P(Regression, RandomLines,
                          ::testing::Values(CleanRun{"ManyWidthsW18C22", 18, 22, Rounding::nearest, 1, 11, 3000, 1024},
                                            CleanRun{"TruncateW32", 32, 32, Rounding::truncate, 1, 12, 3000, 1024},
-                                           CleanRun{"LiteralArithmeticW20", 20, 20, Rounding::truncate, 0, 13, 3000, 1024}),
+                                           CleanRun{"LiteralArithmeticW20", 20, 20, Rounding::truncate, 0, 13, 3000,
+                                                    1024}),
                          name_of);
-

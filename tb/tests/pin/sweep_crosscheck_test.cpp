@@ -43,6 +43,12 @@ void expect_sweep_equals_pin(int width, int cos_width, ref::Rounding rounding, i
 }
 }  // namespace
 
-TEST(SweepCrossCheck, PinModelEqualsSweepW16C16Truncate) { expect_sweep_equals_pin(16, 16, ref::Rounding::truncate, 1, 100); }
-TEST(SweepCrossCheck, PinModelEqualsSweepW24C28Nearest) { expect_sweep_equals_pin(24, 28, ref::Rounding::nearest, 1, 200); }
-TEST(SweepCrossCheck, PinModelEqualsSweepLiteralCarryW20) { expect_sweep_equals_pin(20, 18, ref::Rounding::truncate, 0, 300); }
+TEST(SweepCrossCheck, PinModelEqualsSweepW16C16Truncate) {
+    expect_sweep_equals_pin(16, 16, ref::Rounding::truncate, 1, 100);
+}
+TEST(SweepCrossCheck, PinModelEqualsSweepW24C28Nearest) {
+    expect_sweep_equals_pin(24, 28, ref::Rounding::nearest, 1, 200);
+}
+TEST(SweepCrossCheck, PinModelEqualsSweepLiteralCarryW20) {
+    expect_sweep_equals_pin(20, 18, ref::Rounding::truncate, 0, 300);
+}

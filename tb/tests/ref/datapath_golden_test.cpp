@@ -110,12 +110,14 @@ TEST(DatapathGolden, MultiplierAdderAndStepAtTheEdges) {
                 for (i128 cos_code : cos_edges(k.c))
                     for (i128 cur : normal_edges(k.w)) {
                         const i128 p = o.product_unwrapped(cos_code, cur);
-                        const BlockResult m = multiplier_product(static_cast<code_t>(cos_code), static_cast<code_t>(cur), a);
+                        const BlockResult m =
+                            multiplier_product(static_cast<code_t>(cos_code), static_cast<code_t>(cur), a);
                         ASSERT_EQ(m.code, static_cast<code_t>(wrap(p, k.w))) << where;
                         ASSERT_EQ(m.overflow, !fits(p, k.w)) << where;
                         for (i128 prev : normal_edges(k.w)) {
                             const i128 s = o.sum_unwrapped(prev, wrap(p, k.w));
-                            const BlockResult add = adder_sum(inverted_output(static_cast<code_t>(prev), k.w), m.code, cin, k.w);
+                            const BlockResult add =
+                                adder_sum(inverted_output(static_cast<code_t>(prev), k.w), m.code, cin, k.w);
                             ASSERT_EQ(add.code, static_cast<code_t>(wrap(s, k.w))) << where;
                             ASSERT_EQ(add.overflow, !fits(s, k.w)) << where;
                             // The step, and whether N(t+1) differs from an unbounded datapath.
@@ -193,9 +195,9 @@ TEST(DatapathGolden, QuantizeAtTheEdges) {
         const double lsb = std::ldexp(1.0, -f);
         EXPECT_EQ(quantize(1.0, f, lo, hi), code_t{1} << f);
         EXPECT_EQ(quantize(-2.0, f, lo, hi), lo);
-        EXPECT_EQ(quantize(2.0, f, lo, hi), hi);   // saturates
+        EXPECT_EQ(quantize(2.0, f, lo, hi), hi);  // saturates
         EXPECT_EQ(quantize(-3.0, f, lo, hi), lo);
-        EXPECT_EQ(quantize(0.5 * lsb, f, lo, hi), 1);     // tie: away from zero
+        EXPECT_EQ(quantize(0.5 * lsb, f, lo, hi), 1);  // tie: away from zero
         EXPECT_EQ(quantize(-0.5 * lsb, f, lo, hi), -1);
         EXPECT_EQ(quantize(2.5 * lsb, f, lo, hi), 3);
         EXPECT_EQ(quantize(0.49 * lsb, f, lo, hi), 0);

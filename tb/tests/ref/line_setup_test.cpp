@@ -40,7 +40,8 @@ TEST(LineSetup, TinyAndHugeVectorsAreScaledBeforeNormalising) {
     // Their squares under- or overflow; a power-of-two scale first keeps the direction.
     for (const Vec3 v : {Vec3{1e-320, 0, 0}, Vec3{1e-200, 1e-200, 1e-200}, Vec3{1e308, 1e308, 1e308}}) {
         const LineSetup s = setup_line(v, {0, 0, 1}, 8, cfg());
-        const LineSetup unit = setup_line({v.x > 0 ? 1.0 : 0.0, v.y > 0 ? 1.0 : 0.0, v.z > 0 ? 1.0 : 0.0}, {0, 0, 1}, 8, cfg());
+        const LineSetup unit =
+            setup_line({v.x > 0 ? 1.0 : 0.0, v.y > 0 ? 1.0 : 0.0, v.z > 0 ? 1.0 : 0.0}, {0, 0, 1}, 8, cfg());
         EXPECT_NEAR(s.na.x, unit.na.x, 1e-15);
         EXPECT_NEAR(s.na.y, unit.na.y, 1e-15);
         EXPECT_NEAR(s.na.z, unit.na.z, 1e-15);
@@ -61,8 +62,7 @@ TEST(LineSetup, ParallelInputsGiveAConstantExactLine) {
     const LineSetup s = setup_line({0.6, 0, 0.8}, {0.6, 0, 0.8}, 100, c);
     EXPECT_TRUE(s.parallel);
     EXPECT_EQ(s.cos_code, code_t{1} << c.arith.cos_frac_bits());
-    for (const auto& normal : reference_line(s, c.arith, 98))
-        EXPECT_EQ(normal.code, s.n0) << "t=" << normal.t;
+    for (const auto& normal : reference_line(s, c.arith, 98)) EXPECT_EQ(normal.code, s.n0) << "t=" << normal.t;
 }
 
 TEST(LineSetup, UnitAxisParallelLineWrapsTheProductButNotTheNormal) {

@@ -84,7 +84,8 @@ TEST_P(RecurrenceWithinBound, EveryErrorWithinTheDerivedBound) {
     for (int w : b.widths)
         for (long long n : b.pixels)
             for (int k = 0; k < 8; ++k) {
-                const LineErrorStats run = measure(random_unit(rng), random_unit(rng), n, corrected(w, w, b.rounding), b.d_max);
+                const LineErrorStats run =
+                    measure(random_unit(rng), random_unit(rng), n, corrected(w, w, b.rounding), b.d_max);
                 EXPECT_LE(run.worst_ratio, 1.0) << "W=" << w << " n=" << n;
             }
 }

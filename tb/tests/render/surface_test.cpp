@@ -31,8 +31,10 @@ TEST(Surface, NormalIsUnitAndOrthogonalToTheSurface) {
                 const ref::Vec3 du = surface.position(u + h, s) - surface.position(u - h, s);
                 const ref::Vec3 ds = surface.position(u, s + h) - surface.position(u, s - h);
                 EXPECT_NEAR(ref::norm(n), 1.0, 1e-12) << surface.name();
-                EXPECT_LT(std::fabs(ref::dot(n, du)) / ref::norm(du), 1e-8) << surface.name() << " u " << u << " s " << s;
-                EXPECT_LT(std::fabs(ref::dot(n, ds)) / ref::norm(ds), 1e-8) << surface.name() << " u " << u << " s " << s;
+                EXPECT_LT(std::fabs(ref::dot(n, du)) / ref::norm(du), 1e-8)
+                    << surface.name() << " u " << u << " s " << s;
+                EXPECT_LT(std::fabs(ref::dot(n, ds)) / ref::norm(ds), 1e-8)
+                    << surface.name() << " u " << u << " s " << s;
             }
     }
 }
@@ -65,9 +67,7 @@ TEST(Surface, IcosphereHasFaceAveragedNormalsOnTheSphere) {
     }
 }
 
-TEST(Surface, UnknownNameIsRejected) {
-    EXPECT_THROW(make_scene("cube"), InputError);
-}
+TEST(Surface, UnknownNameIsRejected) { EXPECT_THROW(make_scene("cube"), InputError); }
 
 }  // namespace
 }  // namespace normgen::render

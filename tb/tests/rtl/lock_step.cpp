@@ -12,7 +12,8 @@ PinTrace::PinTrace(sc_core::sc_module_name name)
 
 void PinTrace::on_valid() {
     std::string e = sc_core::sc_time_stamp().to_string() + (valid.read() ? " 34 rises" : " 34 falls");
-    if (valid.read()) e += " " + std::to_string(x.read()) + " " + std::to_string(y.read()) + " " + std::to_string(z.read());
+    if (valid.read())
+        e += " " + std::to_string(x.read()) + " " + std::to_string(y.read()) + " " + std::to_string(z.read());
     events.push_back(e);
 }
 
@@ -33,7 +34,10 @@ std::unique_ptr<tb::Testbench> pin_bench(const DeviceConfig& config, const std::
 }  // namespace
 
 LockStep::LockStep(const DeviceConfig& pin_config, const DeviceConfig& rtl_config, const std::vector<tb::LineJob>& jobs)
-    : bench(pin_bench(pin_config, jobs)), rtl("rtl_device", rtl_config), rtl_pins("rtl_"), pin_trace("pin_trace"),
+    : bench(pin_bench(pin_config, jobs)),
+      rtl("rtl_device", rtl_config),
+      rtl_pins("rtl_"),
+      pin_trace("pin_trace"),
       rtl_trace("rtl_trace") {
     // The Verilated device reads the testbench's nets and drives its own outputs.
     const pin::PinBundle& p = bench->pins();
@@ -41,7 +45,8 @@ LockStep::LockStep(const DeviceConfig& pin_config, const DeviceConfig& rtl_confi
     NORMGEN_IF_INPUT(driven_by, rtl.name(p.name);) NORMGEN_IF_OUTPUT(driven_by, rtl.name(rtl_pins.name);)
     NORMGEN_PINS(NORMGEN_BIND_RTL)
 #undef NORMGEN_BIND_RTL
-    for (auto [trace, pins] : {std::pair{&pin_trace, &p}, std::pair{&rtl_trace, static_cast<const pin::PinBundle*>(&rtl_pins)}}) {
+    for (auto [trace, pins] :
+         {std::pair{&pin_trace, &p}, std::pair{&rtl_trace, static_cast<const pin::PinBundle*>(&rtl_pins)}}) {
         trace->valid(pins->pin_34_valid);
         trace->busy(pins->pin_35_busy);
         trace->x(pins->pin_24_x);

@@ -32,7 +32,8 @@ int fail(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc != 8) return fail("usage: prior_art_vectors lyon|deering:T WIDTH COS_WIDTH GUARD_BITS truncate|nearest COUNT SEED");
+    if (argc != 8)
+        return fail("usage: prior_art_vectors lyon|deering:T WIDTH COS_WIDTH GUARD_BITS truncate|nearest COUNT SEED");
     const std::string form = argv[1];
     normgen::ref::ArithConfig arith;
     arith.width = std::atoi(argv[2]);
@@ -59,7 +60,8 @@ int main(int argc, char** argv) {
 
     if (deering) {
         std::printf("table");
-        for (const code_t entry : deering->table(arith.cos_width)) std::printf(" %llx", static_cast<unsigned long long>(entry));
+        for (const code_t entry : deering->table(arith.cos_width))
+            std::printf(" %llx", static_cast<unsigned long long>(entry));
         std::printf("\n");
     }
     const int acc_width = arith.width + guard, frac = arith.frac_bits() + guard;
@@ -80,7 +82,8 @@ int main(int argc, char** argv) {
         std::array<code_t, 3> n{};
         bool overflow = false;
         for (int i = 0; i < 3; ++i)
-            n[i] = normgen::ref::wrap_signed(normgen::explore::cut_low_bits(acc[i], guard, arith.rounding), arith.width);
+            n[i] =
+                normgen::ref::wrap_signed(normgen::explore::cut_low_bits(acc[i], guard, arith.rounding), arith.width);
         const std::array<code_t, 3> out =
             deering ? deering->normalise(n, arith, overflow) : normgen::explore::lyon_normalise(n, arith, overflow);
         std::printf("%llx %llx %llx %llx %llx %llx\n", bits_of(acc[0], acc_width), bits_of(acc[1], acc_width),

@@ -28,7 +28,9 @@ void expect_usage_error(const std::string& args, const std::string& fragment) {
 }  // namespace
 
 TEST(SetupCli, ExactIsTheDefaultByteForByte) {
-    for (const std::string& args : {"ref" + line + " --rows 5", std::string("sweep --forms patent,restart:16,reinsch --widths 18 --pixels 64 --no-progress")}) {
+    for (const std::string& args :
+         {"ref" + line + " --rows 5",
+          std::string("sweep --forms patent,restart:16,reinsch --widths 18 --pixels 64 --no-progress")}) {
         const auto plain = run_normgen(args), exact = run_normgen(args + " --setup exact");
         ASSERT_EQ(plain.exit_code, 0) << plain.err;
         // The sweep's header names its command line; everything else is the same.
@@ -48,7 +50,8 @@ TEST(SetupCli, DeviceRunsPassTheScoreboardWithTheUnitsCodes) {
     // Coarse guard bits: the unit's cos phi differs from the correctly rounded one, and the
     // scoreboard still agrees, so its reference is loaded with the same codes.
     for (const std::string& model : {"pin", "tlm"}) {
-        const auto device = run_normgen("run" + line + " --rows 0 --setup device --setup-guard-bits 0 --model " + model);
+        const auto device =
+            run_normgen("run" + line + " --rows 0 --setup device --setup-guard-bits 0 --model " + model);
         ASSERT_EQ(device.exit_code, 0) << device.err;
         EXPECT_NE(device.out.find("result: PASS"), std::string::npos) << device.out;
         if (model == "pin") {
@@ -58,7 +61,8 @@ TEST(SetupCli, DeviceRunsPassTheScoreboardWithTheUnitsCodes) {
     }
     const auto fine = run_normgen("run" + line + " --rows 0 --setup device");
     ASSERT_EQ(fine.exit_code, 0) << fine.err;
-    EXPECT_NE(fine.out.find("set-up: the set-up unit of docs/setup-unit.md, F=40 (21 guard bits)"), std::string::npos) << fine.out;
+    EXPECT_NE(fine.out.find("set-up: the set-up unit of docs/setup-unit.md, F=40 (21 guard bits)"), std::string::npos)
+        << fine.out;
     EXPECT_EQ(exact.out.find("set-up:"), std::string::npos);
     EXPECT_EQ(field(fine.out, "cos_code="), field(exact.out, "cos_code="));  // 1/32 LSB: the nearest code here
 }
@@ -68,13 +72,16 @@ TEST(SetupCli, PerPixelCsvNamesTheSetUp) {
     const auto r = run_normgen("ref" + line + " --rows 0 --setup device --setup-guard-bits 5 --csv " + path);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string csv = normgen::test::read_file(path);
-    EXPECT_NE(csv.find("# code_encoding=twos_complement_raw_unsigned\n# setup=device\n# setup_guard_bits=5\n"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("# code_encoding=twos_complement_raw_unsigned\n# setup=device\n# setup_guard_bits=5\n"),
+              std::string::npos)
+        << csv;
     std::remove(path.c_str());
 }
 
 TEST(SetupCli, SweepThroughTheUnitSaysSoAndDiffersAtCoarseGuardBits) {
-    const std::string args = "sweep --forms patent,restart:16,reinsch-scaled:12 --widths 19 --cos-widths 16 --pixels 256 "
-                             "--psi-deg 30 --no-progress";
+    const std::string args =
+        "sweep --forms patent,restart:16,reinsch-scaled:12 --widths 19 --cos-widths 16 --pixels 256 "
+        "--psi-deg 30 --no-progress";
     const auto exact = run_normgen(args), device = run_normgen(args + " --setup device --setup-guard-bits 0");
     ASSERT_EQ(device.exit_code, 0) << device.err;
     EXPECT_NE(device.out.find("# setup=device\n# setup_guard_bits=0\n"), std::string::npos) << device.out;

@@ -35,7 +35,8 @@ TEST(SetupPrice, CorrectlyRoundedAsksForOneThirtySecondBeyond) {
 }
 
 TEST(SetupPrice, FaithfulIsCheaperAndWithinItsRequest) {
-    const SetupUnitPrice rounded = price_setup_unit(needs(20, 24, 1024)), faithful = price_setup_unit(needs(20, 24, 1024, 1.0));
+    const SetupUnitPrice rounded = price_setup_unit(needs(20, 24, 1024)),
+                         faithful = price_setup_unit(needs(20, 24, 1024, 1.0));
     EXPECT_LE(faithful.error_lsb, 1.0);
     EXPECT_LT(faithful.guard_bits, rounded.guard_bits);
     EXPECT_LT(faithful.cost_ge, rounded.cost_ge);
@@ -44,7 +45,8 @@ TEST(SetupPrice, FaithfulIsCheaperAndWithinItsRequest) {
 
 TEST(SetupPrice, CostGrowsWithWidthAndReplicatesForShortLines) {
     EXPECT_LT(price_setup_unit(needs(16, 16, 4096)).cost_ge, price_setup_unit(needs(28, 28, 4096)).cost_ge);
-    const SetupUnitPrice long_lines = price_setup_unit(needs(16, 16, 4096)), short_lines = price_setup_unit(needs(16, 16, 64));
+    const SetupUnitPrice long_lines = price_setup_unit(needs(16, 16, 4096)),
+                         short_lines = price_setup_unit(needs(16, 16, 64));
     EXPECT_EQ(long_lines.units, 1);
     EXPECT_GT(short_lines.units, 1);
     EXPECT_EQ(short_lines.units, (short_lines.clocks + 63) / 64);
@@ -78,7 +80,7 @@ TEST(SetupPrice, AnUnreachableRequestReturnsTheProvenFloor) {
     const SetupUnitPrice p = price_setup_unit(needs(44, 44, 4096));
     EXPECT_GT(p.error_lsb, 0.5 + 1.0 / 32);
     EXPECT_DOUBLE_EQ(p.error_lsb, 0.5 + ref::setup_unit_excess_lsb(ref::setup_unit_widths(43, p.guard_bits, 12), 44, 44,
-                                                                    ref::default_psi_max_rad));
+                                                                   ref::default_psi_max_rad));
     SetupNeeds narrow = needs(44, 44, 4096);
     narrow.psi_max_rad = 1.5;  // away from antiparallel it is reachable
     EXPECT_LE(price_setup_unit(narrow).error_lsb, 0.5 + 1.0 / 32);

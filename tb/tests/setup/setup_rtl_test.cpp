@@ -50,7 +50,8 @@ std::vector<Line> lines(int l, unsigned seed, int count) {
     // Adversarial: parallel, tiny and near-antiparallel angles, n = 3 and n = 2^L, axis planes.
     const Vec3 a{0, 0, 1};
     for (double psi : {0.0, 1e-9, 1e-5, 0.3, 1.5707963, 3.0, 3.14})
-        for (long long n : {3LL, 17LL, max_n}) out.push_back({a, {std::sin(psi), 0, std::cos(psi)}, n, n == 3 ? 1 : n / 3});
+        for (long long n : {3LL, 17LL, max_n})
+            out.push_back({a, {std::sin(psi), 0, std::cos(psi)}, n, n == 3 ? 1 : n / 3});
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> g;
     std::uniform_int_distribution<long long> pixels(3, max_n);
@@ -99,9 +100,9 @@ void run_config(int guard_bits, int register_frac, int l, int count) {
     }
     tb << "    $finish;\n  end\nendmodule\n";
     { std::ofstream(dir / "tb.v") << tb.str(); }
-    const std::string command = std::string(NORMGEN_IVERILOG) + " -o " + (dir / "sim").string() + " " + (dir / "tb.v").string() +
-                                " " + (dir / "unit.v").string() + " && " + NORMGEN_VVP + " -n " + (dir / "sim").string() +
-                                " > " + (dir / "out.txt").string();
+    const std::string command = std::string(NORMGEN_IVERILOG) + " -o " + (dir / "sim").string() + " " +
+                                (dir / "tb.v").string() + " " + (dir / "unit.v").string() + " && " + NORMGEN_VVP +
+                                " -n " + (dir / "sim").string() + " > " + (dir / "out.txt").string();
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
     std::ifstream out(dir / "out.txt");
     std::string row;
@@ -122,8 +123,8 @@ void run_config(int guard_bits, int register_frac, int l, int count) {
     EXPECT_EQ(k, expected.size());
     // The cost model's clocks: the sequencer's worst case (D shifted F times) plus 4 roundings.
     const long long model = explore::setup_unit_clocks(f, w.iterations, l, false, 2) - 4;
-    std::printf("F=%d N=%d L=%d: %zu lines, clocks per set-up (non-parallel) %lld..%lld, model %lld\n", f, w.iterations, l, k, fewest,
-                most, model);
+    std::printf("F=%d N=%d L=%d: %zu lines, clocks per set-up (non-parallel) %lld..%lld, model %lld\n", f, w.iterations,
+                l, k, fewest, most, model);
     EXPECT_LE(most, model);
     EXPECT_GE(fewest, model - 2 * f);
     std::filesystem::remove_all(dir);

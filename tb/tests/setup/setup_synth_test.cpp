@@ -25,11 +25,12 @@ TEST(SetupUnitSynthesisRegression, FormulaWithinFifteenPercentOfYosys) {
     char pattern[] = "/tmp/normgen-setup-synth-XXXXXX";
     ASSERT_NE(mkdtemp(pattern), nullptr);
     const std::filesystem::path dir(pattern);
-    std::string command = std::string(NORMGEN_PYTHON) + " " + NORMGEN_SYNTH_SETUP + " --work " + (dir / "work").string() +
-                          " --csv " + (dir / "synth.csv").string();
+    std::string command = std::string(NORMGEN_PYTHON) + " " + NORMGEN_SYNTH_SETUP + " --work " +
+                          (dir / "work").string() + " --csv " + (dir / "synth.csv").string();
     for (const Config& c : configs) {
         const std::string tag = "F" + std::to_string(c.frac_bits) + "L" + std::to_string(c.counter_bits);
-        std::ofstream(dir / (tag + ".v")) << rtl::setup_unit_verilog(ref::setup_unit_widths(c.frac_bits, 0, c.counter_bits));
+        std::ofstream(dir / (tag + ".v"))
+            << rtl::setup_unit_verilog(ref::setup_unit_widths(c.frac_bits, 0, c.counter_bits));
         command += " --verilog " + tag + "=" + (dir / (tag + ".v")).string();
     }
     ASSERT_EQ(std::system((command + " 2>/dev/null").c_str()), 0) << command;

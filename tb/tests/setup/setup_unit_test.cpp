@@ -41,8 +41,8 @@ Vec3 rotated(Vec3 a, Vec3 axis, double psi) {
     return std::cos(psi) * a + std::sin(psi) * cross(k, a) + (1 - std::cos(psi)) * dot(k, a) * k;
 }
 
-void check_line(Vec3 na, Vec3 nb, long long n, const Config& c, const SetupUnitWidths& w, double bound,
-                double k_bound, double k_phi_min, Worst& worst) {
+void check_line(Vec3 na, Vec3 nb, long long n, const Config& c, const SetupUnitWidths& w, double bound, double k_bound,
+                double k_phi_min, Worst& worst) {
     na = unit(na), nb = unit(nb);
     const SetupUnit unit_(na, nb, n, w);
     const ExactSetup exact(na, nb, n);
@@ -56,7 +56,8 @@ void check_line(Vec3 na, Vec3 nb, long long n, const Config& c, const SetupUnitW
             worst.excess = std::max(worst.excess, e);
             if (t > 0) {
                 const __float128 v = ldexpq(static_cast<__float128>(unit_.normal_value(t, i)), -w.frac_bits);
-                worst.value = std::max(worst.value, static_cast<double>(fabsq(v - exact.normal(t, i)) * ldexpq(1, frac)));
+                worst.value =
+                    std::max(worst.value, static_cast<double>(fabsq(v - exact.normal(t, i)) * ldexpq(1, frac)));
             }
             ASSERT_LE(e, bound) << "N(" << t << ")_" << i << " n=" << n << " psi=" << static_cast<double>(exact.psi);
             ++worst.codes;
@@ -127,18 +128,20 @@ void run_lines(const Config& c, long long random_lines, unsigned seed) {
     for (long long line = 0; line < random_lines; ++line) {
         const Vec3 a{gauss(rng), gauss(rng), gauss(rng)}, axis{gauss(rng), gauss(rng), gauss(rng)};
         // psi log-uniform over 1e-9 .. psi_max half the time, uniform otherwise.
-        const double psi = line % 2 ? psi_max * unit_interval(rng) : 1e-9 * std::pow(psi_max / 1e-9, unit_interval(rng));
+        const double psi =
+            line % 2 ? psi_max * unit_interval(rng) : 1e-9 * std::pow(psi_max / 1e-9, unit_interval(rng));
         const long long n = line % 3 ? 3 + static_cast<long long>(unit_interval(rng) * 2000)
                                      : 3 + static_cast<long long>(unit_interval(rng) * (max_n - 3));
         const Vec3 ap = unit(a - dot(a, unit(axis)) * unit(axis));
         check_line(ap, rotated(ap, axis, psi), n, c, w, bound, k_bound, k_phi_min, worst);
         if (::testing::Test::HasFatalFailure()) return;
     }
-    std::printf("W=%d C=%d g=%d F=%d N=%d: %lld codes; unit value error worst %.4g LSB, proven excess %.4g "
-                "(measured/bound %.3f); codes: worst error %.4g LSB, %lld N(1)/cos codes unlike the double set-up's; "
-                "k (phi >= %.3g): worst %.4g LSB\n",
-                c.width, c.cos_width, g, w.frac_bits, w.iterations, worst.codes, worst.value, bound, worst.value / bound,
-                0.5 + worst.excess, worst.differ_from_double, k_phi_min, 0.5 + worst.k_excess);
+    std::printf(
+        "W=%d C=%d g=%d F=%d N=%d: %lld codes; unit value error worst %.4g LSB, proven excess %.4g "
+        "(measured/bound %.3f); codes: worst error %.4g LSB, %lld N(1)/cos codes unlike the double set-up's; "
+        "k (phi >= %.3g): worst %.4g LSB\n",
+        c.width, c.cos_width, g, w.frac_bits, w.iterations, worst.codes, worst.value, bound, worst.value / bound,
+        0.5 + worst.excess, worst.differ_from_double, k_phi_min, 0.5 + worst.k_excess);
     EXPECT_GT(worst.codes, 1000);
     EXPECT_LE(worst.value, bound);  // the unit's value, before any rounding, inside the proven excess
     EXPECT_GT(worst.value, 0);      // and measured, not vacuous
@@ -152,9 +155,7 @@ TEST(SetupUnit, DenseAndAdversarialLinesWithinTheProvenExcess) {
     }
 }
 
-TEST(SetupUnitRegression, HundredThousandRandomLines) {
-    run_lines({20, 24, 16}, 100000, 99);
-}
+TEST(SetupUnitRegression, HundredThousandRandomLines) { run_lines({20, 24, 16}, 100000, 99); }
 
 // Guard bits are the smallest that meet the request: one fewer does not.
 TEST(SetupUnit, GuardBitsAreTheSmallestMeetingTheExcess) {
@@ -163,8 +164,11 @@ TEST(SetupUnit, GuardBitsAreTheSmallestMeetingTheExcess) {
             const int g = setup_guard_bits(c.width, c.cos_width, c.counter_bits, default_psi_max_rad, excess);
             ASSERT_GT(g, 0);
             const int frac = std::max(c.width - 2, c.cos_width - 1);
-            EXPECT_LE(setup_unit_excess_lsb(setup_unit_widths(frac, g, 16), c.width, c.cos_width, default_psi_max_rad), excess);
-            EXPECT_GT(setup_unit_excess_lsb(setup_unit_widths(frac, g - 1, 16), c.width, c.cos_width, default_psi_max_rad), excess);
+            EXPECT_LE(setup_unit_excess_lsb(setup_unit_widths(frac, g, 16), c.width, c.cos_width, default_psi_max_rad),
+                      excess);
+            EXPECT_GT(
+                setup_unit_excess_lsb(setup_unit_widths(frac, g - 1, 16), c.width, c.cos_width, default_psi_max_rad),
+                excess);
         }
 }
 

@@ -37,7 +37,8 @@ std::vector<tb::LineJob> random_lines(const DeviceConfig& config, unsigned seed,
         const ref::Vec3 na = random_unit(rng);
         ref::Vec3 nb = random_unit(rng);
         if (k % 4 == 3) nb = na + 0.01 * unit(rng) * random_unit(rng);
-        const double log_n = std::log(double(min_pixels)) + unit(rng) * std::log(double(max_pixels) / double(min_pixels));
+        const double log_n =
+            std::log(double(min_pixels)) + unit(rng) * std::log(double(max_pixels) / double(min_pixels));
         const long long n = std::min(max_pixels, std::max(min_pixels, std::llround(std::exp(log_n))));
         jobs.push_back(line_job(config, na, nb, n));
     }

@@ -22,7 +22,7 @@ struct TimedRun {
 
 // One line of n = 6 between two non-parallel unit normals, every component distinguishable.
 TimedRun run_line(const std::string& variant, const pin::DelayProfile& delays, sc_time period,
-             const TimingLimits& limits, const DriverTiming& timing = {}) {
+                  const TimingLimits& limits, const DriverTiming& timing = {}) {
     TimedRun r;
     r.options.config = DeviceConfig::preset(variant);
     r.options.clock_period = period;
@@ -37,7 +37,8 @@ TimedRun run_line(const std::string& variant, const pin::DelayProfile& delays, s
 }
 
 long long count_of(const std::vector<Op10Capture>& captures, Op10Outcome outcome) {
-    return std::count_if(captures.begin(), captures.end(), [outcome](const Op10Capture& c) { return c.outcome == outcome; });
+    return std::count_if(captures.begin(), captures.end(),
+                         [outcome](const Op10Capture& c) { return c.outcome == outcome; });
 }
 
 const DriverTiming wide_driver{sc_time(50, SC_NS), sc_time(50, SC_NS), sc_time(50, SC_NS)};
@@ -119,7 +120,8 @@ TEST(DeviceTiming, InjectedSetupViolationAtRegister46IsCaught) {
     });
     ASSERT_NE(at_46, findings.end());
     EXPECT_EQ(at_46->edge_time - at_46->change_time, tight.pulse + d.gate - d.mux);
-    EXPECT_EQ(r.bench->timing_checker()->errors().count("setup"), 2);  // registers 3 and 11: N(0).y = 0 leaves pin 18 still
+    EXPECT_EQ(r.bench->timing_checker()->errors().count("setup"),
+              2);  // registers 3 and 11: N(0).y = 0 leaves pin 18 still
     EXPECT_GT(r.result.errors, 0);
 }
 

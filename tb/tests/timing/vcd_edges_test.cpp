@@ -53,15 +53,15 @@ TEST(VcdReaders, EdgesFromTheVcdMatchTheCheckerRecord) {
     bench->add_line(job);  // back to back: two 35 pulses
     ASSERT_EQ(bench->run().errors, 0);
     const TimingRecord record = bench->timing_checker()->record();
-    const long long monitor_strobes = bench->checker().figures().strobes_per_line.at(0) +
-                                      bench->checker().figures().strobes_per_line.at(1);
+    const long long monitor_strobes =
+        bench->checker().figures().strobes_per_line.at(0) + bench->checker().figures().strobes_per_line.at(1);
     bench.reset();  // closes the VCD
 
     ASSERT_EQ(std::system(("vcd2fst " + vcd + " " + fst + " > /dev/null").c_str()), 0);
     EXPECT_GT(read_file(fst).size(), 0u);
 
-    const std::string command = std::string(NORMGEN_PYTHON) + " " + NORMGEN_TOOLS_DIR + "/vcd/edges.py " + vcd +
-                                " --out " + json;
+    const std::string command =
+        std::string(NORMGEN_PYTHON) + " " + NORMGEN_TOOLS_DIR + "/vcd/edges.py " + vcd + " --out " + json;
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
     const std::string text = read_file(json);
     const auto strobes = json_array(text, "strobes", "rise_ps");

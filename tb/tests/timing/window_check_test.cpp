@@ -20,8 +20,9 @@ struct Harness : sc_core::sc_module {
     pin::Wire edge{"edge"}, wire{"wire"};
     pin::Bus data{"data"};
     std::vector<TimingViolation> found;
-    WindowCheck window{"register_under_test", edge, {{"data", &data}}, limits,
-                       [this](const TimingViolation& v) { found.push_back(v); }};
+    WindowCheck window{"register_under_test", edge, {{"data", &data}}, limits, [this](const TimingViolation& v) {
+                           found.push_back(v);
+                       }};
     PulseCheck pulses{"wire", wire, limits.min_pulse, [this](const TimingViolation& v) { found.push_back(v); }};
     std::function<void(Harness&)> script;
 

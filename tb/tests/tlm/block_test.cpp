@@ -48,7 +48,8 @@ std::vector<tlm_model::ResultEntry> decode(const std::vector<unsigned char>& dat
 }
 
 // k records from the window; empty on an error response.
-std::vector<tlm_model::ResultEntry> burst(Probe& p, std::size_t k, tlm::tlm_response_status expected = tlm::TLM_OK_RESPONSE) {
+std::vector<tlm_model::ResultEntry> burst(Probe& p, std::size_t k,
+                                          tlm::tlm_response_status expected = tlm::TLM_OK_RESPONSE) {
     std::vector<unsigned char> data(k * reg::block_record, canary);
     EXPECT_EQ(p.burst(TLM_READ_COMMAND, reg::result_block, data), expected) << p.target_name << " " << k << " records";
     return expected == tlm::TLM_OK_RESPONSE ? decode(data, data.size()) : std::vector<tlm_model::ResultEntry>{};
@@ -79,18 +80,20 @@ TEST(Block, EveryErrorResponseAndARefusedBurstChangesNothing) {
         run_to_done(p, line);
         ASSERT_EQ(level(p), 6u) << p.target_name;
         auto untouched = [&](tlm::tlm_command command, sc_dt::uint64 address, std::size_t length, unsigned int width,
-                           const std::vector<unsigned char>& enables, tlm::tlm_response_status expected,
-                           bool null_data = false) {
+                             const std::vector<unsigned char>& enables, tlm::tlm_response_status expected,
+                             bool null_data = false) {
             std::vector<unsigned char> data(length, canary);
             EXPECT_EQ(p.burst(command, address, data, width, enables, null_data), expected)
                 << p.target_name << " command " << command << " address " << address << " length " << length
                 << " width " << width;
-            EXPECT_EQ(std::count(data.begin(), data.end(), canary), static_cast<std::ptrdiff_t>(length)) << "data touched";
+            EXPECT_EQ(std::count(data.begin(), data.end(), canary), static_cast<std::ptrdiff_t>(length))
+                << "data touched";
         };
         using tlm::TLM_WRITE_COMMAND;
         // Inside the window but not at its start, the reserved word, past the map.
-        for (sc_dt::uint64 a : {sc_dt::uint64{reg::result_block + 4}, sc_dt::uint64{reg::result_block + 32},
-                                sc_dt::uint64{reg::size - 32}, sc_dt::uint64{reg::registers_end}, sc_dt::uint64{reg::size}})
+        for (sc_dt::uint64 a :
+             {sc_dt::uint64{reg::result_block + 4}, sc_dt::uint64{reg::result_block + 32},
+              sc_dt::uint64{reg::size - 32}, sc_dt::uint64{reg::registers_end}, sc_dt::uint64{reg::size}})
             untouched(TLM_READ_COMMAND, a, 32, 0, {}, tlm::TLM_ADDRESS_ERROR_RESPONSE);
         untouched(TLM_WRITE_COMMAND, reg::result_block, 32, 0, {}, tlm::TLM_COMMAND_ERROR_RESPONSE);
         untouched(TLM_READ_COMMAND, reg::result_block, 32, 0, {}, tlm::TLM_GENERIC_ERROR_RESPONSE, true);
@@ -106,7 +109,7 @@ TEST(Block, EveryErrorResponseAndARefusedBurstChangesNothing) {
         late[40] = TLM_BYTE_DISABLED;
         untouched(TLM_READ_COMMAND, reg::result_block, 64, 0, late, tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
         untouched(TLM_READ_COMMAND, reg::result_block, 64, 0, {TLM_BYTE_ENABLED, TLM_BYTE_DISABLED},
-                tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
+                  tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
         untouched(tlm::TLM_IGNORE_COMMAND, reg::result_block, 32, 0, {}, tlm::TLM_OK_RESPONSE);
         EXPECT_EQ(p.read(reg::status), 6u << bits::fifo_level_shift | bits::fifo_not_empty) << p.target_name;
 
@@ -143,7 +146,8 @@ TEST(Block, BurstPopsTheOldestNormalsAsTheWordRegistersShowThem) {
         // The word registers now show the fourth normal at the head.
         EXPECT_EQ(p.read(reg::result_index), static_cast<std::uint32_t>(expected[3].t)) << p.target_name;
         for (int i = 0; i < 3; ++i) {
-            const std::uint64_t lo = p.read(reg::lo(reg::result_base, i)), hi = p.read(reg::lo(reg::result_base, i) + 4);
+            const std::uint64_t lo = p.read(reg::lo(reg::result_base, i)),
+                                hi = p.read(reg::lo(reg::result_base, i) + 4);
             EXPECT_EQ(static_cast<ref::code_t>(lo | hi << 32), expected[3].code[i]) << p.target_name;
         }
         expect_entries(burst(p, 15), expected, 3, p.target_name);

@@ -56,8 +56,8 @@ TEST(Control, BackToBackLinesEachEndWhenTheTimingModelSays) {
             ASSERT_EQ(p.write(reg::control, control::start), tlm::TLM_OK_RESPONSE);
             const auto normals = read_line(p);
             EXPECT_EQ(p.read(reg::done), static_cast<std::uint32_t>(n - 2)) << p.target_name;
-            const tlm_model::LineTimes expected = tlm_model::line_times(
-                start, {}, c.variant.start_edge, tlm_model::ClockTimeline(period), n - 2);
+            const tlm_model::LineTimes expected =
+                tlm_model::line_times(start, {}, c.variant.start_edge, tlm_model::ClockTimeline(period), n - 2);
             EXPECT_EQ(sc_core::sc_time_stamp(), expected.busy_fall) << p.target_name << " n=" << n;
             expect_reference(c, line, normals, p.target_name);
             EXPECT_EQ(p.read(reg::status) & (bits::busy | bits::line_active | bits::fifo_not_empty), 0u);

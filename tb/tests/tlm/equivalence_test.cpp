@@ -16,9 +16,9 @@
 #include "tlm/tlm_bench.hpp"
 
 using namespace normgen;
-using sc_core::sc_time;
 using sc_core::SC_NS;
 using sc_core::SC_PS;
+using sc_core::sc_time;
 
 namespace {
 DeviceConfig config_of(const char* preset, int width, int cos_width, ref::Rounding rounding) {
@@ -96,8 +96,10 @@ void expect_block_path_equivalent(const DeviceConfig& config, sc_time period, un
     using tb::ReadPath;
     using tb::TlmTarget;
     tb::TlmBench bench("bench", options,
-                       {{TlmTarget::tlm_model, ReadPath::word}, {TlmTarget::pin_transactor, ReadPath::word},
-                        {TlmTarget::tlm_model, ReadPath::block}, {TlmTarget::pin_transactor, ReadPath::block}});
+                       {{TlmTarget::tlm_model, ReadPath::word},
+                        {TlmTarget::pin_transactor, ReadPath::word},
+                        {TlmTarget::tlm_model, ReadPath::block},
+                        {TlmTarget::pin_transactor, ReadPath::block}});
     const auto lines = add_random_lines(bench, config, period, seed, count);
     ASSERT_TRUE(bench.run());
     for (std::size_t i = 0; i < bench.targets(); ++i) EXPECT_EQ(bench.initiator(i).bus_errors(), 0) << i;
@@ -116,8 +118,8 @@ void expect_block_path_equivalent(const DeviceConfig& config, sc_time period, un
     long long block_lines = 0, word_lines = 0;
     for (std::size_t l = 0; l < lines.size(); ++l) {
         if (lines[l].reset_after) continue;
-        const long long strobes = tlm_model::strobes_for_count(static_cast<std::uint32_t>(lines[l].setup.counter),
-                                                               config.counter_width);
+        const long long strobes =
+            tlm_model::strobes_for_count(static_cast<std::uint32_t>(lines[l].setup.counter), config.counter_width);
         const bool block = strobes <= static_cast<long long>(depth);
         ++(block ? block_lines : word_lines);
         const tb::TlmLineOutcome& out = model_block[l];
@@ -176,13 +178,16 @@ INSTANTIATE_TEST_SUITE_P(
     Corrected, Equivalence,
     ::testing::Values(
         EquivalenceRun{"W16C16Truncate", config_of("corrected", 16, 16, ref::Rounding::truncate), 100000, 1, 250},
-        EquivalenceRun{"W24C20NearestOddPicosecondPeriod", config_of("corrected", 24, 20, ref::Rounding::nearest), 37501, 2, 250},
-        EquivalenceRun{"LiteralArithmeticCarryIn0CounterN2", literal_n2(config_of("corrected", 12, 10, ref::Rounding::truncate)),
-                       50000, 3, 250},
-        EquivalenceRun{"FallingStartEdgeWidest", falling_start(config_of("corrected", 48, 48, ref::Rounding::nearest)), 7300, 4, 150},
-        EquivalenceRun{"NarrowestFormatsFastClock", config_of("corrected", 6, 6, ref::Rounding::truncate), 3000, 5, 100},
-        EquivalenceRun{"TemporalDecouplingKeepsEveryTime", config_of("corrected", 16, 16, ref::Rounding::truncate), 100000, 6,
-                       100, 1000000}),
+        EquivalenceRun{"W24C20NearestOddPicosecondPeriod", config_of("corrected", 24, 20, ref::Rounding::nearest),
+                       37501, 2, 250},
+        EquivalenceRun{"LiteralArithmeticCarryIn0CounterN2",
+                       literal_n2(config_of("corrected", 12, 10, ref::Rounding::truncate)), 50000, 3, 250},
+        EquivalenceRun{"FallingStartEdgeWidest", falling_start(config_of("corrected", 48, 48, ref::Rounding::nearest)),
+                       7300, 4, 150},
+        EquivalenceRun{"NarrowestFormatsFastClock", config_of("corrected", 6, 6, ref::Rounding::truncate), 3000, 5,
+                       100},
+        EquivalenceRun{"TemporalDecouplingKeepsEveryTime", config_of("corrected", 16, 16, ref::Rounding::truncate),
+                       100000, 6, 100, 1000000}),
     name_of);
 
 // >= 100,000 lines, label "regression".
@@ -190,10 +195,11 @@ INSTANTIATE_TEST_SUITE_P(
     Regression, Equivalence,
     ::testing::Values(
         EquivalenceRun{"CorrectedManyLines", config_of("corrected", 18, 22, ref::Rounding::nearest), 100000, 11, 40000},
-        EquivalenceRun{"LiteralArithmeticManyLines", literal_n2(config_of("corrected", 20, 16, ref::Rounding::truncate)), 33333,
-                       12, 40000},
-        EquivalenceRun{"FallingEdgeDecoupledManyLines", falling_start(config_of("corrected", 32, 32, ref::Rounding::truncate)),
-                       10001, 13, 20000, 500000}),
+        EquivalenceRun{"LiteralArithmeticManyLines",
+                       literal_n2(config_of("corrected", 20, 16, ref::Rounding::truncate)), 33333, 12, 40000},
+        EquivalenceRun{"FallingEdgeDecoupledManyLines",
+                       falling_start(config_of("corrected", 32, 32, ref::Rounding::truncate)), 10001, 13, 20000,
+                       500000}),
     name_of);
 
 namespace {
@@ -218,28 +224,29 @@ TEST_P(EquivalenceBlock, BothTargetsOnBothReadPaths) {
     const BlockRun& r = GetParam();
     std::optional<sc_time> quantum;
     if (r.quantum_ps > 0) quantum = sc_time(static_cast<double>(r.quantum_ps), SC_PS);
-    expect_block_path_equivalent(r.config, sc_time(static_cast<double>(r.period_ps), SC_PS), r.seed, r.count, r.fifo_depth,
-                                 quantum);
+    expect_block_path_equivalent(r.config, sc_time(static_cast<double>(r.period_ps), SC_PS), r.seed, r.count,
+                                 r.fifo_depth, quantum);
 }
 
 // WholeLines: the default FIFO holds every line; lines above 128 normals take several bursts.
 // LongerThanTheFifo: lines the 100-deep FIFO cannot hold are read by words.
 INSTANTIATE_TEST_SUITE_P(
     Corrected, EquivalenceBlock,
-    ::testing::Values(
-        BlockRun{"WholeLinesInOneOrMoreBursts", config_of("corrected", 24, 20, ref::Rounding::nearest), 37501, 7, 150, 0},
-        BlockRun{"LinesLongerThanTheFifoFallBackToWords", falling_start(config_of("corrected", 48, 48, ref::Rounding::truncate)),
-                 50000, 8, 150, 100},
-        BlockRun{"TemporalDecouplingAndAFastClock", config_of("corrected", 6, 6, ref::Rounding::truncate), 3000, 9, 100, 0,
-                 1000000}),
+    ::testing::Values(BlockRun{"WholeLinesInOneOrMoreBursts", config_of("corrected", 24, 20, ref::Rounding::nearest),
+                               37501, 7, 150, 0},
+                      BlockRun{"LinesLongerThanTheFifoFallBackToWords",
+                               falling_start(config_of("corrected", 48, 48, ref::Rounding::truncate)), 50000, 8, 150,
+                               100},
+                      BlockRun{"TemporalDecouplingAndAFastClock", config_of("corrected", 6, 6, ref::Rounding::truncate),
+                               3000, 9, 100, 0, 1000000}),
     block_name_of);
 
 // >= 100,000 lines, label "regression".
-INSTANTIATE_TEST_SUITE_P(
-    Regression, EquivalenceBlock,
-    ::testing::Values(BlockRun{"ManyLinesBothPathsBothTargets", literal_n2(config_of("corrected", 20, 16, ref::Rounding::truncate)),
-                               33333, 14, 10000, 300, 500000}),
-    block_name_of);
+INSTANTIATE_TEST_SUITE_P(Regression, EquivalenceBlock,
+                         ::testing::Values(BlockRun{"ManyLinesBothPathsBothTargets",
+                                                    literal_n2(config_of("corrected", 20, 16, ref::Rounding::truncate)),
+                                                    33333, 14, 10000, 300, 500000}),
+                         block_name_of);
 
 TEST(OutcomeComparison, FindsADifferentCodeTimeOrStatus) {
     tb::TlmLineOutcome line;
@@ -273,8 +280,10 @@ TEST(TlmStreaming, TheSinkGetsTheNormalsTheOutcomesWouldHold) {
     using tb::ReadPath;
     using tb::TlmTarget;
     tb::TlmBench bench("bench", options,
-                       {{TlmTarget::tlm_model, ReadPath::block}, {TlmTarget::tlm_model, ReadPath::block},
-                        {TlmTarget::tlm_model, ReadPath::word}, {TlmTarget::tlm_model, ReadPath::word}});
+                       {{TlmTarget::tlm_model, ReadPath::block},
+                        {TlmTarget::tlm_model, ReadPath::block},
+                        {TlmTarget::tlm_model, ReadPath::word},
+                        {TlmTarget::tlm_model, ReadPath::word}});
     add_random_lines(bench, c, period, 21, 40);
     std::vector<tb::TlmNormal> streamed[2];
     for (int k = 0; k < 2; ++k)

@@ -22,7 +22,8 @@ public:
         if (p.address == reg::result_block && pick(10) < 9) {
             p.length = p.streaming_width = reg::block_record * static_cast<unsigned int>(1 + pick(pick(8) ? 4 : 200));
         } else if (p.address == reg::result_block) {
-            static const unsigned int lengths[] = {0, 4, 8, 24, 33, 48, reg::block_size, reg::block_size + 32, 0xFFFFFFE0u};
+            static const unsigned int lengths[] = {0,          4, 8, 24, 33, 48, reg::block_size, reg::block_size + 32,
+                                                   0xFFFFFFE0u};
             p.length = lengths[pick(std::size(lengths))];
             p.streaming_width = pick(2) ? p.length : reg::block_record * static_cast<unsigned int>(pick(3));
         } else if (pick(10) < 9) {
@@ -39,8 +40,9 @@ public:
             const std::size_t n = pick(9);
             for (std::size_t i = 0; i < n; ++i) {
                 const int b = pick(4);
-                p.byte_enables.push_back(b < 2 ? TLM_BYTE_ENABLED : b == 2 ? TLM_BYTE_DISABLED
-                                                                           : static_cast<unsigned char>(pick(256)));
+                p.byte_enables.push_back(b < 2    ? TLM_BYTE_ENABLED
+                                         : b == 2 ? TLM_BYTE_DISABLED
+                                                  : static_cast<unsigned char>(pick(256)));
             }
         }
         p.delay = sc_time(static_cast<double>(pick(4) == 0 ? pick(2000) : 0), SC_NS);
@@ -52,16 +54,16 @@ public:
 
 private:
     std::uint64_t address() {
-        static const std::uint32_t line_registers[] = {reg::control, reg::control,       reg::control,
-                                                       reg::wait_result, reg::done,     reg::status,
+        static const std::uint32_t line_registers[] = {reg::control,      reg::control,     reg::control,
+                                                       reg::wait_result,  reg::done,        reg::status,
                                                        reg::result_index, reg::result_base, reg::result_block};
         const int kind = static_cast<int>(pick(20));
         if (kind < 6) return line_registers[pick(std::size(line_registers))];  // drive and read lines
-        if (kind < 13) return 4 * pick(reg::registers_end / 4 + 1);              // any register, or the reserved word
-        if (kind < 14) return reg::result_block + 4 * pick(reg::block_size / 4); // in the window
-        if (kind < 16) return pick(reg::result_block + 8) | (1 + pick(3));       // unaligned, in and around the registers
-        if (kind < 18) return reg::size + 4 * pick(256);                         // just past the map
-        return rng_();                                                           // anywhere
+        if (kind < 13) return 4 * pick(reg::registers_end / 4 + 1);  // any register, or the reserved word
+        if (kind < 14) return reg::result_block + 4 * pick(reg::block_size / 4);  // in the window
+        if (kind < 16) return pick(reg::result_block + 8) | (1 + pick(3));  // unaligned, in and around the registers
+        if (kind < 18) return reg::size + 4 * pick(256);  // just past the map
+        return rng_();  // anywhere
     }
 
     std::uint32_t value(std::uint64_t address) {
@@ -78,6 +80,5 @@ private:
     std::mt19937_64 rng_;
     bool short_counts_;
 };
-
 
 }  // namespace normgen::fuzz

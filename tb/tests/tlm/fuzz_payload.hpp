@@ -14,8 +14,8 @@ namespace normgen::fuzz {
 namespace reg = tlm_model::reg;
 namespace bits = tlm_model::status_bits;
 namespace ctl = tlm_model::control_bits;
-using sc_core::sc_time;
 using sc_core::SC_NS;
+using sc_core::sc_time;
 
 inline constexpr std::size_t buffer_size = 1 << 16;
 inline constexpr std::size_t canary_span = reg::block_size + 256;  // checked after every access
@@ -41,7 +41,9 @@ struct Payload {
     sc_time delay;
 };
 
-inline bool is_block_read(const Payload& p) { return p.command == tlm::TLM_READ_COMMAND && p.address == reg::result_block; }
+inline bool is_block_read(const Payload& p) {
+    return p.command == tlm::TLM_READ_COMMAND && p.address == reg::result_block;
+}
 
 // The response docs/tlm.md ("Base protocol") defines, before any START-specific outcome and
 // before a RESULT_BLOCK burst finds enough normals in the FIFO.
@@ -59,7 +61,8 @@ inline tlm::tlm_response_status defined_response(const Payload& p) {
     if (p.has_byte_enables) {
         if (p.byte_enables.empty()) return tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE;
         for (unsigned int i = 0; i < p.length; ++i)
-            if (p.byte_enables[i % p.byte_enables.size()] != TLM_BYTE_ENABLED) return tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE;
+            if (p.byte_enables[i % p.byte_enables.size()] != TLM_BYTE_ENABLED)
+                return tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE;
     }
     return tlm::TLM_OK_RESPONSE;
 }

@@ -18,7 +18,9 @@ struct Shadow {
 
     void write(std::uint64_t a, std::uint32_t v) {
         const unsigned shift = (a / 4) % 2 ? 32 : 0;
-        auto set = [&](std::uint64_t& r) { r = (r & ~(std::uint64_t{0xFFFFFFFF} << shift)) | std::uint64_t{v} << shift; };
+        auto set = [&](std::uint64_t& r) {
+            r = (r & ~(std::uint64_t{0xFFFFFFFF} << shift)) | std::uint64_t{v} << shift;
+        };
         if (a >= reg::n0_base && a < reg::n1_base) set(n0[(a - reg::n0_base) / 8]);
         if (a >= reg::n1_base && a < reg::cos_lo) set(n1[(a - reg::n1_base) / 8]);
         if (a == reg::cos_lo || a == reg::cos_hi) set(cos);

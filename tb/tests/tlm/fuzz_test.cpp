@@ -24,9 +24,9 @@ DeviceConfig config(int width, int cos_width, int counter_width) {
 
 void expect_every_kind_exercised(const FuzzTally& t) {
     EXPECT_EQ(t.by_status[index_of(tlm::TLM_INCOMPLETE_RESPONSE)], 0) << "every access gets a response";
-    for (const auto status : {tlm::TLM_OK_RESPONSE, tlm::TLM_GENERIC_ERROR_RESPONSE, tlm::TLM_ADDRESS_ERROR_RESPONSE,
-                              tlm::TLM_COMMAND_ERROR_RESPONSE, tlm::TLM_BURST_ERROR_RESPONSE,
-                              tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE})
+    for (const auto status :
+         {tlm::TLM_OK_RESPONSE, tlm::TLM_GENERIC_ERROR_RESPONSE, tlm::TLM_ADDRESS_ERROR_RESPONSE,
+          tlm::TLM_COMMAND_ERROR_RESPONSE, tlm::TLM_BURST_ERROR_RESPONSE, tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE})
         EXPECT_GT(t.by_status[index_of(status)], 0) << "response " << status << " never drawn";
     EXPECT_GT(t.starts, 0);
     EXPECT_GT(t.resets, 0);
@@ -76,14 +76,16 @@ TEST_P(RandomTraffic, EveryResponseKindIsDrawnAndDefined) {
 
 // SmallFifoAndWideCodes: 48-bit codes use both halves of every pair; a 4-deep FIFO overflows on
 // most lines.
-INSTANTIATE_TEST_SUITE_P(TlmFuzz, RandomTraffic,
-                         ::testing::Values(FuzzRun{"TenThousandRandomTransactionsOnTheTlmModel", 24, 24, 16, false, 0, 10000, 1},
-                                           FuzzRun{"SmallFifoAndWideCodesOnTheTlmModel", 48, 48, 8, false, 4, 10000, 2},
-                                           FuzzRun{"TenThousandRandomTransactionsOnThePinTransactor", 16, 16, 8, true, 0, 10000, 4}),
-                         name_of);
+INSTANTIATE_TEST_SUITE_P(
+    TlmFuzz, RandomTraffic,
+    ::testing::Values(FuzzRun{"TenThousandRandomTransactionsOnTheTlmModel", 24, 24, 16, false, 0, 10000, 1},
+                      FuzzRun{"SmallFifoAndWideCodesOnTheTlmModel", 48, 48, 8, false, 4, 10000, 2},
+                      FuzzRun{"TenThousandRandomTransactionsOnThePinTransactor", 16, 16, 8, true, 0, 10000, 4}),
+    name_of);
 
 // Label "regression".
-INSTANTIATE_TEST_SUITE_P(RegressionTlmFuzz, RandomTraffic,
-                         ::testing::Values(FuzzRun{"MillionRandomTransactionsOnTheTlmModel", 20, 22, 12, false, 64, 1000000, 20240601},
-                                           FuzzRun{"MillionRandomTransactionsOnThePinTransactor", 16, 16, 8, true, 0, 1000000, 5}),
-                         name_of);
+INSTANTIATE_TEST_SUITE_P(
+    RegressionTlmFuzz, RandomTraffic,
+    ::testing::Values(FuzzRun{"MillionRandomTransactionsOnTheTlmModel", 20, 22, 12, false, 64, 1000000, 20240601},
+                      FuzzRun{"MillionRandomTransactionsOnThePinTransactor", 16, 16, 8, true, 0, 1000000, 5}),
+    name_of);

@@ -28,7 +28,6 @@ struct FuzzTally {
 // TLM_OK_RESPONSE (1) .. TLM_BYTE_ENABLE_ERROR_RESPONSE (-5) to 0 .. 6.
 inline std::size_t index_of(tlm::tlm_response_status s) { return static_cast<std::size_t>(1 - static_cast<int>(s)); }
 
-
 // Elaborates and runs the fuzzer against a fresh target; once per process.
 FuzzTally run_fuzzer(const FuzzOptions& options);
 

@@ -33,7 +33,8 @@ void expect_timing_model_figures(sc_time period) {
     EXPECT_LE(*f.start_to_busy.max, timing.pulse + clock.cycle());
     ASSERT_EQ(f.strobes_per_line.size(), jobs.size());
     for (std::size_t i = 0; i < jobs.size(); ++i)
-        EXPECT_EQ(f.strobes_per_line[i], tlm_model::strobes_for_count(jobs[i].setup.counter, options.config.counter_width));
+        EXPECT_EQ(f.strobes_per_line[i],
+                  tlm_model::strobes_for_count(jobs[i].setup.counter, options.config.counter_width));
 }
 }  // namespace
 
@@ -52,5 +53,6 @@ TEST_P(PinTiming, FiguresOfTheTimingModel) {
     expect_timing_model_figures(sc_time(static_cast<double>(GetParam().ps), sc_core::SC_PS));
 }
 
-INSTANTIATE_TEST_SUITE_P(Clocks, PinTiming, ::testing::Values(Period{"At100ns", 100000}, Period{"AtAnOddPicosecondPeriod", 37501}),
+INSTANTIATE_TEST_SUITE_P(Clocks, PinTiming,
+                         ::testing::Values(Period{"At100ns", 100000}, Period{"AtAnOddPicosecondPeriod", 37501}),
                          [](const ::testing::TestParamInfo<Period>& info) { return std::string(info.param.name); });

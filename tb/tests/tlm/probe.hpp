@@ -33,7 +33,8 @@ public:
     tlm_utils::simple_initiator_socket<Probe> socket;
     const std::string target_name;
 
-    Probe(sc_core::sc_module_name name, std::string target) : sc_module(name), socket("socket"), target_name(std::move(target)) {}
+    Probe(sc_core::sc_module_name name, std::string target)
+        : sc_module(name), socket("socket"), target_name(std::move(target)) {}
 
     // One b_transport; the delay it returns is waited out. `a.value` is updated by reads.
     tlm::tlm_response_status transact(Access& a);

@@ -75,12 +75,13 @@ TEST(Protocol, ByteEnableErrorUnlessAllFourBytesAreEnabled) {
 
 TEST(Protocol, CommandErrorForWritesToReadOnlyAndReadsOfWriteOnly) {
     test::run_on_both(corrected(), [](Probe& p) {
-        const std::uint32_t read_only[] = {reg::id, reg::config_widths, reg::config_variant, reg::fifo_depth,
-                                           reg::status, reg::strobes, reg::done, reg::wait_result,
-                                           reg::result_base, reg::result_base + 20, reg::result_index};
+        const std::uint32_t read_only[] = {
+            reg::id,   reg::config_widths, reg::config_variant, reg::fifo_depth,       reg::status,      reg::strobes,
+            reg::done, reg::wait_result,   reg::result_base,    reg::result_base + 20, reg::result_index};
         const std::uint32_t status_before = p.read(reg::status);
         for (std::uint32_t a : read_only)
-            EXPECT_EQ(access(p, TLM_WRITE_COMMAND, a, 0xFFFFFFFF), tlm::TLM_COMMAND_ERROR_RESPONSE) << p.target_name << " " << a;
+            EXPECT_EQ(access(p, TLM_WRITE_COMMAND, a, 0xFFFFFFFF), tlm::TLM_COMMAND_ERROR_RESPONSE)
+                << p.target_name << " " << a;
         EXPECT_EQ(access(p, TLM_READ_COMMAND, reg::control), tlm::TLM_COMMAND_ERROR_RESPONSE) << p.target_name;
         EXPECT_EQ(p.read(reg::id), tlm_model::id_value) << p.target_name;
         EXPECT_EQ(p.read(reg::status), status_before) << p.target_name;
@@ -91,7 +92,8 @@ TEST(Protocol, IgnoreCommandIsAcceptedAndDoesNothing) {
     test::run_on_both(corrected(), [](Probe& p) {
         ASSERT_EQ(p.write(reg::count, 5), tlm::TLM_OK_RESPONSE);
         EXPECT_EQ(access(p, tlm::TLM_IGNORE_COMMAND, reg::count, 9), tlm::TLM_OK_RESPONSE) << p.target_name;
-        EXPECT_EQ(access(p, tlm::TLM_IGNORE_COMMAND, reg::control, tlm_model::control_bits::start), tlm::TLM_OK_RESPONSE);
+        EXPECT_EQ(access(p, tlm::TLM_IGNORE_COMMAND, reg::control, tlm_model::control_bits::start),
+                  tlm::TLM_OK_RESPONSE);
         EXPECT_EQ(p.read(reg::count), 5u) << p.target_name;
         EXPECT_EQ(p.read(reg::status) & bits::line_active, 0u) << p.target_name;
         EXPECT_EQ(access(p, tlm::TLM_IGNORE_COMMAND, 0x1000), tlm::TLM_ADDRESS_ERROR_RESPONSE) << p.target_name;
@@ -131,7 +133,8 @@ TEST(Protocol, GenericErrorWhenTheTlmModelCannotRunTheLiteralControlUnit) {
 TEST(Protocol, DebugTransportReadsWithoutSideEffectsAndWritesOnlyInputs) {
     test::run_on_both(corrected(), [](Probe& p) {
         unsigned char all[reg::size] = {};
-        EXPECT_EQ(p.debug(TLM_READ_COMMAND, reg::id, all, reg::size), reg::control) << p.target_name;  // stops at CONTROL
+        EXPECT_EQ(p.debug(TLM_READ_COMMAND, reg::id, all, reg::size), reg::control)
+            << p.target_name;  // stops at CONTROL
         EXPECT_EQ(all[0] | all[1] << 8 | all[2] << 16, int(tlm_model::id_value)) << p.target_name;
         const unsigned int registers = reg::registers_end - reg::status;
         EXPECT_EQ(p.debug(TLM_READ_COMMAND, reg::status, all, reg::size - reg::status), registers);  // stops at 0x7C

@@ -68,10 +68,8 @@ public:
 
     void pop(const std::string& what) {
         p_.write(reg::control, control::pop);
-        if (s_.level == 0)
-            s_.bits |= bits::fifo_underflow;
-        else
-            --s_.level;
+        if (s_.level == 0) s_.bits |= bits::fifo_underflow;
+        else --s_.level;
         check(what);
     }
 
@@ -101,7 +99,8 @@ public:
     // Everything that must leave every sticky bit as it is (and sets FIFO_UNDERFLOW only where
     // docs/tlm.md says so), each followed by a look at STATUS.
     void exercise() {
-        for (std::uint32_t a : {reg::id, reg::config_widths, reg::config_variant, reg::fifo_depth, reg::status, reg::strobes})
+        for (std::uint32_t a :
+             {reg::id, reg::config_widths, reg::config_variant, reg::fifo_depth, reg::status, reg::strobes})
             p_.read(a);
         check("reads of ID, CONFIG_*, FIFO_DEPTH, STATUS, STROBES");
         for (std::uint32_t a = reg::n0_base; a < reg::wait_result; a += 4) p_.read(a);
@@ -156,43 +155,55 @@ const DeviceConfig corrected = DeviceConfig::preset("corrected");
 }  // namespace
 
 TEST(StickyStatus, FifoOverflowSurvivesEverythingButReset) {
-    test::run_on_both(corrected, [](Probe& p) {
-        Sequence s(p, corrected);
-        s.check("power-up");
-        s.run_line(12, "a line of 10 normals into a FIFO of 4");
-        s.exercise();
-        s.reset();
-    }, depth);
+    test::run_on_both(
+        corrected,
+        [](Probe& p) {
+            Sequence s(p, corrected);
+            s.check("power-up");
+            s.run_line(12, "a line of 10 normals into a FIFO of 4");
+            s.exercise();
+            s.reset();
+        },
+        depth);
 }
 
 TEST(StickyStatus, FifoUnderflowSurvivesEverythingButReset) {
-    test::run_on_both(corrected, [](Probe& p) {
-        Sequence s(p, corrected);
-        s.pop("a POP of the empty FIFO at power-up");
-        s.exercise();
-        s.reset();
-    }, depth);
+    test::run_on_both(
+        corrected,
+        [](Probe& p) {
+            Sequence s(p, corrected);
+            s.pop("a POP of the empty FIFO at power-up");
+            s.exercise();
+            s.reset();
+        },
+        depth);
 }
 
 TEST(StickyStatus, StartRefusedSurvivesEverythingButReset) {
-    test::run_on_both(corrected, [](Probe& p) {
-        Sequence s(p, corrected);
-        s.refused_start();
-        s.exercise();
-        s.reset();
-    }, depth);
+    test::run_on_both(
+        corrected,
+        [](Probe& p) {
+            Sequence s(p, corrected);
+            s.refused_start();
+            s.exercise();
+            s.reset();
+        },
+        depth);
 }
 
 TEST(StickyStatus, AllThreeTogetherAndAgainAfterReset) {
-    test::run_on_both(corrected, [](Probe& p) {
-        Sequence s(p, corrected);
-        s.refused_start();
-        s.run_line(12, "a line overflowing the FIFO");
-        s.exercise();
-        s.reset();
-        s.run_line(12, "an overflow after the reset");
-        s.pop("a POP after the reset");
-        s.exercise();
-        s.reset();
-    }, depth);
+    test::run_on_both(
+        corrected,
+        [](Probe& p) {
+            Sequence s(p, corrected);
+            s.refused_start();
+            s.run_line(12, "a line overflowing the FIFO");
+            s.exercise();
+            s.reset();
+            s.run_line(12, "an overflow after the reset");
+            s.pop("a POP after the reset");
+            s.exercise();
+            s.reset();
+        },
+        depth);
 }

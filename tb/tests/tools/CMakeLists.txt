@@ -38,7 +38,7 @@ endforeach()
 set_tests_properties(docs.commands_default PROPERTIES LABELS "integration")
 set_tests_properties(docs.commands_regression PROPERTIES LABELS "regression")
 
-# The C++ format (.clang-format, tools/format.sh): every source off tools/format-pending.txt is
+# The C++ format (.clang-format, tools/format.sh): every source of model/, tb/ and examples/ is
 # formatted. clang-tidy (.clang-tidy) over every model/ layer, under the regression label.
 add_test(NAME lint.format COMMAND ${PROJECT_SOURCE_DIR}/tools/format.sh --check)
 set_tests_properties(lint.format PROPERTIES LABELS "unit;lint")
